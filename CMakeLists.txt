@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+# C is declared because PCL's CMake config pulls in VTK, whose MPI target needs the C language (DESIGN §9).
+project(vantage C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(VANTAGE_WERROR "Treat warnings as errors" ON)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(zstd REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(TBB REQUIRED)
+find_package(octomap REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
+
+# Warnings for Vantage's own code only (generated protobuf code is compiled without them).
+function(vantage_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(VANTAGE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+enable_testing()
+
+# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests.
+function(vantage_unit_test name)
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/unit/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  vantage_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
+endfunction()
+
+add_subdirectory(proto)
+add_subdirectory(services/common)
+add_subdirectory(services/registration)
+add_subdirectory(services/nbv)
+add_subdirectory(services/mission)
+add_subdirectory(edge-agent)
+add_subdirectory(tests)

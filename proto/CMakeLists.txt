@@ -1,0 +1,26 @@
+# One proto source, generated at build time into one library every target links; nothing generated is committed.
+file(GLOB VANTAGE_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/vantage/v1/*.proto)
+set(VANTAGE_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${VANTAGE_PROTO_OUT})
+get_target_property(GRPC_CPP_PLUGIN gRPC::grpc_cpp_plugin LOCATION)
+
+set(VANTAGE_PROTO_SRCS)
+foreach(proto ${VANTAGE_PROTOS})
+  get_filename_component(name ${proto} NAME_WE)
+  set(base ${VANTAGE_PROTO_OUT}/vantage/v1/${name})
+  add_custom_command(
+    OUTPUT ${base}.pb.cc ${base}.pb.h ${base}.grpc.pb.cc ${base}.grpc.pb.h
+    COMMAND protobuf::protoc
+      --proto_path=${CMAKE_CURRENT_SOURCE_DIR}
+      --cpp_out=${VANTAGE_PROTO_OUT}
+      --grpc_out=${VANTAGE_PROTO_OUT}
+      --plugin=protoc-gen-grpc=${GRPC_CPP_PLUGIN}
+      ${proto}
+    DEPENDS ${proto}
+    COMMENT "protoc ${name}.proto")
+  list(APPEND VANTAGE_PROTO_SRCS ${base}.pb.cc ${base}.grpc.pb.cc)
+endforeach()
+
+add_library(vantage_proto STATIC ${VANTAGE_PROTO_SRCS})
+target_include_directories(vantage_proto PUBLIC ${VANTAGE_PROTO_OUT})
+target_link_libraries(vantage_proto PUBLIC protobuf::libprotobuf gRPC::grpc++ gRPC::grpc++_reflection)

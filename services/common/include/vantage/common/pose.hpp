@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "vantage/v1/geometry.pb.h"
+
+namespace vantage {
+
+Eigen::Isometry3d ToIsometry(const v1::Pose& pose);
+v1::Pose ToProto(const Eigen::Isometry3d& transform, const std::string& frame);
+
+// A planar pose (x, y, yaw) at height z, as a 3D transform.
+Eigen::Isometry3d PlanarPose(double x, double y, double yaw_rad, double z = 0.0);
+double YawOf(const Eigen::Isometry3d& transform);
+
+// Translation (m) and rotation (deg) between two poses, for error reports.
+double TranslationDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+double RotationAngleDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
+}  // namespace vantage
