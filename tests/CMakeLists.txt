@@ -1,2 +1,8 @@
 # Module unit tests are registered by each module's CMakeLists; shared ones and the integration tests live here.
 vantage_unit_test(codec_test vantage_common)
+
+# The whole stack on loopback with a real PostgreSQL (see the script's header for what it asserts).
+add_test(NAME integration_mission
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/integration/mission_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(integration_mission PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1500
+                     LABELS integration)

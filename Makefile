@@ -1,0 +1,42 @@
+# The two set-up commands of the README:
+#   make demo   — a complete autonomous scanning mission on a built-in simulated building
+#   make test   — every test: unit tests, the whole stack on loopback with PostgreSQL, independent gRPC clients
+# Both install what they need (Debian packages, npm ci) when it is missing.
+BUILD ?= build
+JOBS ?= 2
+WORLD ?= two_rooms
+SEED ?= 1
+BUILD_TYPE ?= Release
+
+.PHONY: all deps configure build test unit-test demo format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+tests/node/node_modules/.package-lock.json: tests/node/package.json tests/node/package-lock.json
+	@cd tests/node && npm ci --no-audit --no-fund --loglevel=error
+
+node-deps: deps tests/node/node_modules/.package-lock.json
+
+test: build node-deps
+	@cd $(BUILD) && ctest --output-on-failure --timeout 1800
+
+unit-test: build
+	@cd $(BUILD) && ctest --output-on-failure -LE integration
+
+demo: build
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD)
+
+format:
+	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+clean:
+	@rm -rf $(BUILD)

@@ -1,0 +1,76 @@
+# Starts and stops the Vantage stack on loopback: a throwaway PostgreSQL cluster and one process per service.
+# Sourced by scripts/demo.sh and tests/integration/*.sh.  Needs VANTAGE_BIN (the build's bin folder) and RUN_DIR.
+# Every server listens on 127.0.0.1 only, on ports picked free at start.
+
+stack_free_port() {
+  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
+}
+
+# stack_service NAME ARGS...: starts build/bin/vantage-NAME in the background, logging to RUN_DIR/logs/NAME.log.
+stack_service() {
+  local name=$1
+  shift
+  "$VANTAGE_BIN/vantage-$name" "$@" >>"$RUN_DIR/logs/$name.log" 2>&1 &
+  echo $! >"$RUN_DIR/pids/$name"
+}
+
+# stack_wait_listening NAME: waits until the service logs that it listens (it logs this after binding its port).
+stack_wait_listening() {
+  local name=$1 log="$RUN_DIR/logs/$1.log" pid
+  pid=$(cat "$RUN_DIR/pids/$name")
+  for _ in $(seq 1 300); do
+    if grep -q "event=listening" "$log" 2>/dev/null && [ "$(grep -c 'event=listening' "$log")" -ge "${2:-1}" ]; then
+      return 0
+    fi
+    kill -0 "$pid" 2>/dev/null || { echo "vantage-$name exited at start; its log:" >&2; tail -20 "$log" >&2; return 1; }
+    sleep 0.1
+  done
+  echo "vantage-$name did not start listening within 30 s" >&2
+  return 1
+}
+
+stack_start_mission() {
+  stack_service mission --listen "127.0.0.1:$MISSION_PORT" --database-url "$DATABASE_URL" \
+    --registration "127.0.0.1:$REGISTRATION_PORT" --planner "127.0.0.1:$NBV_PORT"
+}
+
+stack_start() {
+  mkdir -p "$RUN_DIR/logs" "$RUN_DIR/pids"
+  PG_DIR=$(mktemp -d "${TMPDIR:-/tmp}/vantage-pg.XXXXXX")
+  DATABASE_URL=$(scripts/pg-start.sh "$PG_DIR") || return 1
+  REGISTRATION_PORT=$(stack_free_port)
+  NBV_PORT=$(stack_free_port)
+  MISSION_PORT=$(stack_free_port)
+  export DATABASE_URL REGISTRATION_PORT NBV_PORT MISSION_PORT PG_DIR
+  stack_service registration --listen "127.0.0.1:$REGISTRATION_PORT"
+  stack_service nbv --listen "127.0.0.1:$NBV_PORT"
+  stack_start_mission
+  stack_wait_listening registration && stack_wait_listening nbv && stack_wait_listening mission
+}
+
+# stack_kill NAME: kills a service at once (SIGKILL), as a crash would.
+stack_kill() {
+  local pid
+  pid=$(cat "$RUN_DIR/pids/$1" 2>/dev/null) || return 0
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null || true
+}
+
+stack_stop() {
+  local name pid
+  for name in agent mission nbv registration; do
+    pid=$(cat "$RUN_DIR/pids/$name" 2>/dev/null) || continue
+    kill -TERM "$pid" 2>/dev/null || true
+  done
+  for name in agent mission nbv registration; do
+    pid=$(cat "$RUN_DIR/pids/$name" 2>/dev/null) || continue
+    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2>/dev/null || true
+    rm -f "$RUN_DIR/pids/$name"
+  done
+  if [ -n "${PG_DIR:-}" ]; then
+    scripts/pg-stop.sh "$PG_DIR"
+    rm -rf "$PG_DIR"
+    PG_DIR=""
+  fi
+}

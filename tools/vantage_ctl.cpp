@@ -1,0 +1,154 @@
+// vantage-ctl: a small fleet tool over the Fleet gRPC API, used by `make demo` and the integration test, and handy
+// for operators: list robots, create, watch and abort missions.
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include <grpcpp/grpcpp.h>
+
+#include "vantage/common/flags.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/v1/fleet.grpc.pb.h"
+
+namespace vantage {
+namespace {
+
+std::chrono::system_clock::time_point In(double seconds) {
+  return std::chrono::system_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+}
+
+int Fail(const std::string& what, const grpc::Status& status) {
+  std::cerr << "vantage-ctl: " << what << " failed: " << status.error_message() << " (gRPC code "
+            << static_cast<int>(status.error_code()) << ")\n";
+  return 1;
+}
+
+bool Terminal(v1::MissionState state) {
+  return state == v1::MISSION_STATE_COMPLETED || state == v1::MISSION_STATE_ABORTED ||
+         state == v1::MISSION_STATE_FAILED;
+}
+
+int ListRobots(v1::Fleet::Stub& fleet) {
+  grpc::ClientContext context;
+  context.set_deadline(In(10));
+  v1::ListRobotsResponse response;
+  const grpc::Status status = fleet.ListRobots(&context, {}, &response);
+  if (!status.ok()) return Fail("ListRobots", status);
+  for (const v1::Robot& robot : response.robots()) {
+    std::cout << robot.robot_id() << "  " << robot.name() << "  " << robot.status() << "  " << robot.last_seen_at()
+              << "\n";
+  }
+  return 0;
+}
+
+// Waits until a robot with this name has registered, for up to `timeout_s`, retrying while the service starts.
+std::string WaitForRobot(v1::Fleet::Stub& fleet, const std::string& name, double timeout_s) {
+  const auto deadline = In(timeout_s);
+  while (std::chrono::system_clock::now() < deadline) {
+    grpc::ClientContext context;
+    context.set_deadline(In(5));
+    v1::ListRobotsResponse response;
+    if (fleet.ListRobots(&context, {}, &response).ok()) {
+      for (const v1::Robot& robot : response.robots()) {
+        if (robot.name() == name) return robot.robot_id();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  return {};
+}
+
+int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
+  std::string robot_id = flags.Get("robot-id");
+  if (robot_id.empty()) robot_id = WaitForRobot(fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
+  if (robot_id.empty()) {
+    std::cerr << "vantage-ctl: no robot named '" << flags.Get("robot-name") << "' registered within "
+              << flags.Get("timeout-s") << " s\n";
+    return 1;
+  }
+  v1::CreateMissionRequest request;
+  request.set_robot_id(robot_id);
+  request.set_name(flags.Get("name"));
+  v1::PlannerSettings& planner = *request.mutable_settings()->mutable_planner();
+  planner.set_max_scans(static_cast<std::uint32_t>(flags.GetInt("max-scans")));
+  planner.set_resolution_m(flags.GetDouble("resolution-m"));
+  grpc::ClientContext context;
+  context.set_deadline(In(10));
+  v1::Mission mission;
+  const grpc::Status status = fleet.CreateMission(&context, request, &mission);
+  if (!status.ok()) return Fail("CreateMission", status);
+  std::cout << mission.mission_id() << "\n";
+  return 0;
+}
+
+// Streams the mission's events as progress lines until it ends; reconnects (from the last event seen) when the
+// mission service restarts. Exit code 0 only for a completed mission.
+int Watch(v1::Fleet::Stub& fleet, const Flags& flags) {
+  const std::string mission_id = flags.Get("mission");
+  const auto deadline = In(flags.GetDouble("timeout-s"));
+  std::int64_t last_event = 0;
+  v1::MissionState state = v1::MISSION_STATE_UNSPECIFIED;
+  while (std::chrono::system_clock::now() < deadline) {
+    grpc::ClientContext context;
+    context.set_deadline(deadline);
+    v1::WatchMissionRequest request;
+    request.set_mission_id(mission_id);
+    request.set_after_event_id(last_event);
+    auto reader = fleet.WatchMission(&context, request);
+    v1::MissionEvent event;
+    while (reader->Read(&event)) {
+      last_event = event.event_id();
+      if (event.state() != v1::MISSION_STATE_UNSPECIFIED) state = event.state();
+      std::cout << "[" << event.created_at() << "] " << event.type() << " " << event.json() << std::endl;
+    }
+    const grpc::Status status = reader->Finish();
+    if (Terminal(state)) break;
+    if (status.error_code() == grpc::StatusCode::NOT_FOUND || status.error_code() == grpc::StatusCode::INVALID_ARGUMENT) {
+      return Fail("WatchMission", status);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  std::cout << "mission " << mission_id << " " << v1::MissionState_Name(state) << std::endl;
+  return state == v1::MISSION_STATE_COMPLETED ? 0 : 1;
+}
+
+int Abort(v1::Fleet::Stub& fleet, const Flags& flags) {
+  grpc::ClientContext context;
+  context.set_deadline(In(10));
+  v1::GetMissionRequest request;
+  request.set_mission_id(flags.Get("mission"));
+  v1::Mission mission;
+  const grpc::Status status = fleet.AbortMission(&context, request, &mission);
+  if (!status.ok()) return Fail("AbortMission", status);
+  std::cout << mission.mission_id() << " " << v1::MissionState_Name(mission.state()) << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace vantage
+
+int main(int argc, char** argv) {
+  using vantage::FlagSpec;
+  const std::string command = argc > 1 && argv[1][0] != '-' ? argv[1] : "";
+  const vantage::Flags flags(
+      argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
+      "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
+      "Commands: robots | create-mission | watch | abort",
+      {
+          FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
+          FlagSpec{"robot-id", "", "create-mission: the robot's id", ""},
+          FlagSpec{"robot-name", "sim-1", "create-mission: wait for a robot of this name when no id is given", ""},
+          FlagSpec{"name", "demo", "create-mission: the mission's name", ""},
+          FlagSpec{"max-scans", "30", "create-mission: a hard cap on the number of scans", ""},
+          FlagSpec{"resolution-m", "0.4", "create-mission: occupancy map resolution of the structural phase", ""},
+          FlagSpec{"mission", "", "watch/abort: the mission id", ""},
+          FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
+      });
+  auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
+  if (command == "robots") return vantage::ListRobots(*fleet);
+  if (command == "create-mission") return vantage::CreateMission(*fleet, flags);
+  if (command == "watch") return vantage::Watch(*fleet, flags);
+  if (command == "abort") return vantage::Abort(*fleet, flags);
+  std::cerr << "vantage-ctl: unknown command '" << command << "'; see --help\n";
+  return 2;
+}
