@@ -1,0 +1,79 @@
+# Each cloud service is a stateless Deployment behind a Service; PostgreSQL is external (managed or replicated),
+# its URL in the Secret `vantage-db` (key `url`).
+apiVersion: apps/v1
+kind: Deployment
+metadata: {name: vantage-registration}
+spec:
+  replicas: 2
+  selector: {matchLabels: {app: vantage-registration}}
+  template:
+    metadata: {labels: {app: vantage-registration}}
+    spec:
+      containers:
+        - name: registration
+          image: vantage:latest
+          args: ["vantage-registration", "--listen", "0.0.0.0:50061"]
+          ports: [{containerPort: 50061}]
+          readinessProbe: {grpc: {port: 50061}}
+          livenessProbe: {grpc: {port: 50061}}
+          resources: {requests: {cpu: "2", memory: 4Gi}}
+---
+apiVersion: v1
+kind: Service
+metadata: {name: vantage-registration}
+spec:
+  selector: {app: vantage-registration}
+  ports: [{port: 50061, targetPort: 50061}]
+---
+apiVersion: apps/v1
+kind: Deployment
+metadata: {name: vantage-nbv}
+spec:
+  replicas: 2
+  selector: {matchLabels: {app: vantage-nbv}}
+  template:
+    metadata: {labels: {app: vantage-nbv}}
+    spec:
+      containers:
+        - name: nbv
+          image: vantage:latest
+          args: ["vantage-nbv", "--listen", "0.0.0.0:50062"]
+          ports: [{containerPort: 50062}]
+          readinessProbe: {grpc: {port: 50062}}
+          livenessProbe: {grpc: {port: 50062}}
+          resources: {requests: {cpu: "2", memory: 4Gi}}
+---
+apiVersion: v1
+kind: Service
+metadata: {name: vantage-nbv}
+spec:
+  selector: {app: vantage-nbv}
+  ports: [{port: 50062, targetPort: 50062}]
+---
+apiVersion: apps/v1
+kind: Deployment
+metadata: {name: vantage-mission}
+spec:
+  replicas: 2
+  selector: {matchLabels: {app: vantage-mission}}
+  template:
+    metadata: {labels: {app: vantage-mission}}
+    spec:
+      containers:
+        - name: mission
+          image: vantage:latest
+          args: ["vantage-mission", "--listen", "0.0.0.0:50060", "--registration", "vantage-registration:50061",
+                 "--planner", "vantage-nbv:50062"]
+          env:
+            - name: VANTAGE_DATABASE_URL
+              valueFrom: {secretKeyRef: {name: vantage-db, key: url}}
+          ports: [{containerPort: 50060}]
+          readinessProbe: {grpc: {port: 50060}}
+          livenessProbe: {grpc: {port: 50060}}
+---
+apiVersion: v1
+kind: Service
+metadata: {name: vantage-mission}
+spec:
+  selector: {app: vantage-mission}
+  ports: [{port: 50060, targetPort: 50060}]
