@@ -1,1 +1,12 @@
-# filled in by its module
+# Edge agent: drivers (interfaces), the simulated world and drivers, the evaluator and the agent loop.
+add_library(vantage_sim STATIC
+  sim/surface_class.cpp sim/mesh.cpp sim/floor_grid.cpp sim/world.cpp sim/two_rooms.cpp sim/surface_sampling.cpp
+  sim/ray_caster.cpp sim/sim_scanner.cpp sim/sim_base.cpp)
+target_include_directories(vantage_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb)
+vantage_warnings(vantage_sim)
+
+vantage_unit_test(sim_world_test vantage_sim)
+vantage_unit_test(sim_ray_caster_test vantage_sim)
+vantage_unit_test(sim_scanner_test vantage_sim)
+vantage_unit_test(sim_base_test vantage_sim)

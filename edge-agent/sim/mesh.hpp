@@ -1,0 +1,35 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/surface_class.hpp"
+
+namespace vantage::sim {
+
+// A classified triangle mesh of exposed surfaces only, so the mesh itself is the ground-truth surface.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from the exposed side
+  std::vector<SurfaceClass> classes;                    // one per triangle
+
+  std::size_t triangle_count() const { return triangles.size(); }
+};
+
+// Adds the parallelogram corner, corner + u, corner + u + v, corner + v as two triangles; the exposed side is the one
+// u × v points to.
+void AddQuad(TriangleMesh& mesh, const Eigen::Vector3d& corner, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+             SurfaceClass surface_class);
+
+// Adds the faces of an axis-aligned box with outward normals: the four sides always, top and bottom on request
+// (a box standing on the floor has no exposed bottom).
+void AddBox(TriangleMesh& mesh, const Eigen::Vector3d& min, const Eigen::Vector3d& max, SurfaceClass surface_class,
+            bool with_top, bool with_bottom);
+
+double TriangleArea(const TriangleMesh& mesh, std::size_t triangle);
+double TotalArea(const TriangleMesh& mesh);
+
+}  // namespace vantage::sim

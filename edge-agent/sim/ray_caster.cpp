@@ -1,0 +1,101 @@
+#include "sim/ray_caster.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace vantage::sim {
+namespace {
+
+RTCRayHit MakeRay(const Eigen::Vector3d& origin, const Eigen::Vector3f& direction, double max_distance_m) {
+  RTCRayHit ray{};
+  ray.ray.org_x = static_cast<float>(origin.x());
+  ray.ray.org_y = static_cast<float>(origin.y());
+  ray.ray.org_z = static_cast<float>(origin.z());
+  ray.ray.dir_x = direction.x();
+  ray.ray.dir_y = direction.y();
+  ray.ray.dir_z = direction.z();
+  ray.ray.tnear = 0.0f;
+  ray.ray.tfar = static_cast<float>(max_distance_m);
+  ray.ray.mask = 0xFFFFFFFFu;
+  ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return ray;
+}
+
+RayHit ToHit(const RTCRayHit& ray) {
+  RayHit hit;
+  if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.hit = true;
+  hit.distance_m = ray.ray.tfar;
+  hit.triangle = ray.hit.primID;
+  hit.normal = Eigen::Vector3d(ray.hit.Ng_x, ray.hit.Ng_y, ray.hit.Ng_z).normalized();
+  return hit;
+}
+
+}  // namespace
+
+RayCaster::RayCaster(const TriangleMesh& mesh) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("embree: cannot create a device (error " +
+                                         std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.vertices.size()));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
+  }
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) indices[3 * i + k] = mesh.triangles[i][k];
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene_);
+}
+
+RayCaster::~RayCaster() {
+  rtcReleaseScene(scene_);
+  rtcReleaseDevice(device_);
+}
+
+RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_distance_m) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit ray = MakeRay(origin, direction.normalized().cast<float>(), max_distance_m);
+  rtcIntersect1(scene_, &context, &ray);
+  return ToHit(ray);
+}
+
+std::vector<RayHit> RayCaster::CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
+                                       double max_distance_m) const {
+  std::vector<RayHit> hits(directions.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, directions.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      RTCIntersectContext context;
+                      rtcInitIntersectContext(&context);
+                      // Coherent rays (neighbours in the sweep) traced as 16-wide packets.
+                      constexpr std::size_t kPacket = 16;
+                      for (std::size_t begin = range.begin(); begin < range.end(); begin += kPacket) {
+                        const std::size_t count = std::min(kPacket, range.end() - begin);
+                        RTCRayHit rays[kPacket];
+                        for (std::size_t k = 0; k < count; ++k) {
+                          rays[k] = MakeRay(origin, directions[begin + k], max_distance_m);
+                        }
+                        rtcIntersect1M(scene_, &context, rays, static_cast<unsigned>(count), sizeof(RTCRayHit));
+                        for (std::size_t k = 0; k < count; ++k) hits[begin + k] = ToHit(rays[k]);
+                      }
+                    });
+  return hits;
+}
+
+}  // namespace vantage::sim

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/mesh.hpp"
+
+// Embree's handles, forward-declared so users of the ray caster do not include Embree.
+typedef struct RTCDeviceTy* RTCDevice;
+typedef struct RTCSceneTy* RTCScene;
+
+namespace vantage::sim {
+
+struct RayHit {
+  bool hit = false;
+  double distance_m = 0.0;
+  std::uint32_t triangle = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of the triangle hit
+};
+
+// Embree 3 scene over a world's mesh, built once; casting is thread-safe.
+class RayCaster {
+ public:
+  explicit RayCaster(const TriangleMesh& mesh);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  RayHit Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_distance_m) const;
+  // Casts one ray per direction (unit vectors) from a common origin, in parallel.
+  std::vector<RayHit> CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
+                              double max_distance_m) const;
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+}  // namespace vantage::sim

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "drivers/base.hpp"
+#include "sim/world.hpp"
+
+namespace vantage::sim {
+
+// How wrong the odometry is at the end of each Drive (one leg between two scan positions): BIMBot reports 20–40 cm
+// and a few degrees.
+struct SimBaseSettings {
+  Footprint footprint;
+  double leg_error_min_m = 0.20;
+  double leg_error_max_m = 0.40;
+  double leg_yaw_error_min_deg = 1.0;
+  double leg_yaw_error_max_deg = 3.0;
+  double still_leg_m = 0.01;  // a leg shorter than this is no motion and gets no error
+};
+
+// A differential-drive base in a simulated world. Odometry reports exactly the commanded poses; the true pose gets a
+// seeded error per leg, shrunk when the erroneous pose would collide with the world.
+class SimBase : public drivers::Base {
+ public:
+  // The odometry frame starts at the base's start pose (odometry pose = identity there).
+  SimBase(const World& world, const drivers::Waypoint& true_start, std::uint64_t seed, SimBaseSettings settings = {});
+
+  drivers::DriveResult Drive(const std::vector<drivers::Waypoint>& path_in_odom) override;
+  Eigen::Isometry3d OdometryPose() const override;
+  Eigen::Isometry3d TruePose() const;
+
+  // The planar state, so a restarted simulator carries on where the robot really is.
+  struct State {
+    drivers::Waypoint odometry;
+    drivers::Waypoint truth;
+  };
+  State GetState() const { return state_; }
+  void SetState(const State& state) { state_ = state; }
+
+ private:
+  const World& world_;
+  std::mt19937_64 rng_;
+  SimBaseSettings settings_;
+  State state_;
+};
+
+}  // namespace vantage::sim

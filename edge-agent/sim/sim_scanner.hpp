@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <random>
+
+#include "drivers/scanner.hpp"
+#include "sim/ray_caster.hpp"
+
+namespace vantage::sim {
+
+struct SimScannerSettings {
+  double range_noise_sigma_m = 0.001;  // FARO Focus-class ranging noise
+  double intensity_falloff_m = 30.0;   // range at which the returned intensity halves
+};
+
+// A ray-cast terrestrial laser scanner. The scan pose comes from the base's true pose (through `true_base_pose`)
+// and the mast height of the scan settings.
+class SimScanner : public drivers::Scanner {
+ public:
+  SimScanner(const RayCaster& caster, std::function<Eigen::Isometry3d()> true_base_pose, std::uint64_t seed,
+             SimScannerSettings settings = {});
+
+  drivers::Scan Capture(const drivers::ScanSettings& settings) override;
+  // Scans from a given scanner pose in the world frame.
+  drivers::Scan CaptureAt(const Eigen::Isometry3d& scanner_pose_world, const drivers::ScanSettings& settings);
+
+ private:
+  const RayCaster& caster_;
+  std::function<Eigen::Isometry3d()> true_base_pose_;
+  std::mt19937_64 rng_;
+  SimScannerSettings settings_;
+};
+
+// The sweep's ray directions in the scanner frame: azimuth-major (one vertical profile after another), elevation
+// from fov_min to fov_max within each profile.
+std::vector<Eigen::Vector3f> SweepDirections(const drivers::ScanSettings& settings);
+
+}  // namespace vantage::sim
