@@ -1,0 +1,58 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "vantage/common/point_cloud.hpp"
+#include "vantage/registration/normals.hpp"
+
+namespace vantage::registration {
+
+struct CombinedMapSettings {
+  double voxel_m = 0.02;  // map point spacing; ICP looks this far beyond its radius (see IcpTarget)
+  NormalSettings normals;
+};
+
+// Map points near the robot, as ICP wants them.
+struct MapCrop {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> normals;
+};
+
+// A mission's combined map, kept per scan (mission-frame, voxel-downsampled points and their normals) so a scan can
+// be replaced when it is re-registered and the map is just the scans a caller names.
+class CombinedMap {
+ public:
+  explicit CombinedMap(CombinedMapSettings settings = {}) : settings_(settings) {}
+
+  // Adds or replaces a scan: `scanner_points` in its scanner frame, placed at `scanner_pose` (mission frame).
+  // Normals are estimated in the scan itself, once, so registrations only build a kd-tree.
+  void Put(const std::string& scan_id, const PointCloud& scanner_points, const Eigen::Isometry3d& scanner_pose);
+  void Remove(const std::string& scan_id) { scans_.erase(scan_id); }
+  bool Has(const std::string& scan_id) const { return scans_.count(scan_id) != 0; }
+  std::vector<std::string> ScanIds() const;
+  std::size_t size() const { return scans_.size(); }
+  std::size_t PointCount() const;
+
+  // BIMBot 3.2.4: "a specific volume centered at the robot's current position" — a vertical cylinder of
+  // `radius_m` around `center` (all heights), over the named scans (all when `scan_ids` is empty), one point per
+  // map voxel where scans overlap, so the crop's size does not grow with the number of scans.
+  MapCrop Crop(const Eigen::Vector3d& center, double radius_m, const std::vector<std::string>& scan_ids = {}) const;
+
+  const CombinedMapSettings& settings() const { return settings_; }
+
+ private:
+  struct Scan {
+    std::vector<Eigen::Vector3d> points;  // mission frame
+    std::vector<Eigen::Vector3d> normals;
+    Eigen::Isometry3d pose;
+  };
+  CombinedMapSettings settings_;
+  std::map<std::string, Scan> scans_;
+  std::vector<std::string> order_;  // insertion order, so overlaps resolve the same way every time
+};
+
+}  // namespace vantage::registration

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vantage/registration/kdtree.hpp"
+#include "vantage/registration/normals.hpp"
+
+namespace vantage::registration {
+
+enum class IcpMetric { kPointToPlane, kPointToPoint };
+
+// BIMBot Algorithm 1: ICP five times with a shrinking correspondence radius, each stage seeded by the previous.
+struct IcpSettings {
+  std::vector<double> radii_m = {0.3, 0.1, 0.05, 0.02, 0.01};
+  std::vector<int> max_iterations = {80, 50, 40, 40, 30};
+  // Source voxel per stage: coarse stages need few points to find the basin, fine ones many to average the noise.
+  std::vector<double> source_voxel_m = {0.10, 0.05, 0.03, 0.02, 0.02};
+  IcpMetric metric = IcpMetric::kPointToPlane;
+  // Geman–McClure scale as a share of the stage radius: residuals well inside the radius keep full weight.
+  double kernel_scale_of_radius = 1.0 / 3.0;
+  // A stage ends when one update moves less than this.
+  double converged_translation_m = 1e-5;
+  double converged_rotation_rad = 1e-6;
+  std::size_t min_correspondences = 30;
+};
+
+// The map side of a registration: points, normals and the kd-tree, built once and shared by all stages (and by the
+// quality figures). `point_spacing_m` is the map's voxel size: the nearest map sample of a surface point can lie that
+// far along the surface, so the correspondence search looks that much beyond the stage radius.
+class IcpTarget {
+ public:
+  // Empty `normals`: estimated here by PCA.
+  IcpTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, double point_spacing_m,
+            const NormalSettings& normal_settings = {});
+
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
+  const PointKdTree& tree() const { return *tree_; }
+  double point_spacing_m() const { return point_spacing_m_; }
+  bool empty() const { return points_.empty(); }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<Eigen::Vector3d> normals_;
+  std::unique_ptr<PointKdTree> tree_;
+  double point_spacing_m_;
+};
+
+// Gauss–Newton normal equations of one ICP iteration, in the left-perturbation [rotation, translation] order.
+struct NormalEquations {
+  Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+  double weighted_squared_residuals = 0.0;
+  double weight_sum = 0.0;
+  std::size_t correspondences = 0;
+
+  NormalEquations& operator+=(const NormalEquations& other);
+};
+
+// One linearization of `source` (scanner frame) placed at `pose` against the target, within `radius_m`. The serial
+// loop is the reference; the parallel one (TBB) is what registration uses, and a test checks they agree.
+NormalEquations LinearizeSerial(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
+                                const Eigen::Isometry3d& pose, double radius_m, const IcpSettings& settings);
+NormalEquations LinearizeParallel(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
+                                  const Eigen::Isometry3d& pose, double radius_m, const IcpSettings& settings);
+
+struct IcpStageReport {
+  double radius_m = 0.0;
+  int iterations = 0;
+  std::size_t source_points = 0;
+  std::size_t correspondences = 0;
+  bool converged = false;
+};
+
+struct IcpResult {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // maps source points into the target frame
+  int iterations = 0;
+  std::vector<IcpStageReport> stages;
+  bool ok = true;  // false when a stage ran out of correspondences (the pose is then the last good one)
+};
+
+// One ICP stage at a fixed radius.
+IcpStageReport AlignStage(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target, double radius_m,
+                          int max_iterations, const IcpSettings& settings, Eigen::Isometry3d& pose);
+
+// All stages of `settings`, from `initial`; `source` is in its own (scanner) frame.
+IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
+                            const Eigen::Isometry3d& initial, const IcpSettings& settings = {});
+
+}  // namespace vantage::registration

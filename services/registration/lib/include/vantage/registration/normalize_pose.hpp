@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "vantage/common/point_cloud.hpp"
+
+namespace vantage::registration {
+
+// BIMBot 3.2.3 pose normalization of a mission's first scan.
+struct NormalizePoseSettings {
+  // Floor candidates: within this band of z = -scanner height, and within this horizontal distance (a tilt of a few
+  // degrees moves far floor points out of any narrow band; the refit below then collects them all).
+  double floor_band_m = 0.25;
+  double floor_search_radius_m = 6.0;
+  double floor_inlier_m = 0.03;
+  int floor_refits = 3;
+  // RANSAC for vertical planes.
+  double wall_voxel_m = 0.05;
+  int ransac_iterations = 800;
+  double wall_inlier_m = 0.02;
+  double max_wall_normal_z = 0.1;    // |normal·Z|: vertical within ≈ 6°
+  double min_wall_z_extent_m = 0.7;  // the paper's threshold
+  std::size_t min_wall_inliers = 200;
+  std::uint64_t seed = 1;
+};
+
+struct NormalizedPose {
+  // Maps scanner-frame points into the mission frame: floor normal on +Z, floor at z = 0 (the scanner then sits at
+  // z ≈ its height), dominant wall normal on the X axis, scanner at x = y = 0.
+  Eigen::Isometry3d scanner_pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d floor_normal = Eigen::Vector3d::UnitZ();  // in the scanner frame
+  Eigen::Vector3d wall_normal = Eigen::Vector3d::UnitX();   // in the levelled frame
+  std::size_t floor_points = 0;
+  std::size_t wall_points = 0;
+  bool ok = false;
+  std::string reason;  // what was not found, when !ok
+};
+
+// Least-squares (total) plane fit: unit normal and a point on the plane.
+bool FitPlane(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& normal, Eigen::Vector3d& centroid);
+
+NormalizedPose NormalizePose(const PointCloud& scan, double scanner_height_m,
+                             const NormalizePoseSettings& settings = {});
+
+}  // namespace vantage::registration

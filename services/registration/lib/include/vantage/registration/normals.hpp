@@ -1,0 +1,23 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vantage/registration/kdtree.hpp"
+
+namespace vantage::registration {
+
+struct NormalSettings {
+  int neighbours = 10;
+  // A neighbourhood whose smallest PCA eigenvalue is above this share of the total is not a surface (a corner, a
+  // cluster of noise): its normal is left zero and ICP skips it.
+  double max_curvature = 0.15;
+};
+
+// Surface normals by PCA of each point's k nearest neighbours (unit length, or zero where there is no surface).
+// Parallel over points; `tree` must index `points`.
+std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points, const PointKdTree& tree,
+                                             const NormalSettings& settings = {});
+
+}  // namespace vantage::registration

@@ -1,0 +1,25 @@
+#pragma once
+
+#include "vantage/common/point_cloud.hpp"
+
+namespace vantage::registration {
+
+// BIMBot 3.2.3 range and noise filtering, applied to every scan in its scanner frame before anything else.
+struct PreprocessSettings {
+  double min_range_m = 0.6;  // the scanner's near limit; closer returns hit the robot itself
+  double max_range_m = 70.0;
+  double voxel_m = 0.01;  // 1 cm: ten times the range noise, fine enough for the final 1 cm ICP radius
+  bool remove_statistical_outliers = true;
+  int outlier_neighbours = 8;
+  double outlier_std_ratio = 3.0;  // drop points whose mean k-NN distance is above mean + ratio · std
+};
+
+PointCloud DropNonFinite(const PointCloud& cloud);
+PointCloud RangeFilter(const PointCloud& cloud, double min_range_m, double max_range_m);
+// Statistical outlier removal: the mean distance to the k nearest neighbours, thresholded over the whole cloud.
+PointCloud RemoveStatisticalOutliers(const PointCloud& cloud, int neighbours, double std_ratio);
+
+// All of the above plus voxel downsampling, in the order that keeps the cost low (voxels before the k-NN filter).
+PointCloud Preprocess(const PointCloud& scan, const PreprocessSettings& settings = {});
+
+}  // namespace vantage::registration

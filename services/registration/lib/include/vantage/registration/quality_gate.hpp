@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "vantage/registration/icp.hpp"
+
+namespace vantage::registration {
+
+// The figures of v1::RegistrationQuality, as plain data.
+struct RegistrationQuality {
+  double fitness = 0.0;        // inlier share at the final correspondence radius
+  double inlier_rmse_m = 0.0;  // point-to-plane RMSE of those inliers
+  double overlap = 0.0;        // share of scan points with a map neighbour within the first radius
+  int iterations = 0;
+  double time_s = 0.0;
+  bool passed = false;
+  std::string reason;  // why the gate failed; empty when passed
+  // Smallest eigenvalue of the point-to-plane Hessian per inlier: near zero when some motion is unobservable
+  // (a featureless corridor along its axis).
+  double min_hessian_eigenvalue = 0.0;
+};
+
+struct QualityGateSettings {
+  double min_fitness = 0.3;
+  double max_inlier_rmse_m = 0.006;
+  double min_overlap = 0.3;
+  double min_hessian_eigenvalue = 0.01;
+};
+
+// Measures fitness, RMSE, overlap and the Hessian's smallest eigenvalue of `source` (scanner frame) at `pose`.
+RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
+                                   const Eigen::Isometry3d& pose, double final_radius_m, double first_radius_m);
+
+// Sets `passed` and `reason` from the thresholds (every failed test is named, separated by "; ").
+void ApplyGate(const QualityGateSettings& settings, RegistrationQuality& quality);
+
+}  // namespace vantage::registration

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "vantage/common/point_cloud.hpp"
+#include "vantage/registration/combined_map.hpp"
+#include "vantage/registration/icp.hpp"
+#include "vantage/registration/normalize_pose.hpp"
+#include "vantage/registration/preprocess.hpp"
+#include "vantage/registration/quality_gate.hpp"
+
+namespace vantage::registration {
+
+struct RegistrationSettings {
+  PreprocessSettings preprocess;
+  NormalizePoseSettings normalize;
+  IcpSettings icp;
+  QualityGateSettings gate;
+  double crop_radius_m = 20.0;  // map volume around the robot; scan points beyond it are not matched either
+};
+
+struct ScanToRegister {
+  const PointCloud& points;  // scanner frame, raw
+  bool first_scan = false;
+  Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();  // mission frame; ignored for the first scan
+  double scanner_height_m = 1.4;
+};
+
+struct RegistrationResult {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // scanner pose in the mission frame
+  RegistrationQuality quality;
+  PointCloud preprocessed;  // scanner frame: what the combined map takes once the caller commits the scan
+};
+
+// BIMBot 3.2.3–3.2.4 and Algorithm 1 for one scan; `map_scan_ids` names the map scans to register against (all
+// when empty). Never throws for bad geometry: a scan that cannot be registered comes back with `passed == false`.
+RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& map,
+                                const std::vector<std::string>& map_scan_ids,
+                                const RegistrationSettings& settings = {});
+
+}  // namespace vantage::registration

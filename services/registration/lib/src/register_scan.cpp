@@ -1,0 +1,78 @@
+#include "vantage/registration/register_scan.hpp"
+
+#include <chrono>
+
+#include "vantage/common/point_cloud_ops.hpp"
+
+namespace vantage::registration {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<Eigen::Vector3d> WithinHorizontalRange(const PointCloud& cloud, double radius_m) {
+  std::vector<Eigen::Vector3d> near;
+  near.reserve(cloud.size());
+  for (const Eigen::Vector3d& p : cloud.points) {
+    if (p.head<2>().squaredNorm() <= radius_m * radius_m) near.push_back(p);
+  }
+  return near;
+}
+
+}  // namespace
+
+RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& map,
+                                const std::vector<std::string>& map_scan_ids, const RegistrationSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  RegistrationResult result;
+  // 3.2.3: range and noise filtering in the scanner frame.
+  result.preprocessed = Preprocess(scan.points, settings.preprocess);
+
+  if (scan.first_scan) {
+    // 3.2.3: the first scan is pose-normalized (T_pose = T_perpendicular · T_level) and becomes the reference.
+    const NormalizedPose normalized = NormalizePose(result.preprocessed, scan.scanner_height_m, settings.normalize);
+    result.pose = normalized.scanner_pose;
+    result.quality.fitness = normalized.ok ? 1.0 : 0.0;
+    result.quality.overlap = normalized.ok ? 1.0 : 0.0;
+    result.quality.passed = normalized.ok;
+    result.quality.reason = normalized.reason;
+    result.quality.time_s = SecondsSince(start);
+    return result;
+  }
+
+  // Algorithm 1, line 2: T_current = T_coarse, the odometry prior.
+  result.pose = scan.prior;
+  // Line 3: crop the combined map around the robot's position.
+  MapCrop crop = map.Crop(scan.prior.translation(), settings.crop_radius_m, map_scan_ids);
+  if (crop.points.empty()) {
+    result.quality.reason = "the combined map has no points around the prior";
+    result.quality.time_s = SecondsSince(start);
+    return result;
+  }
+  const IcpTarget target(std::move(crop.points), std::move(crop.normals), map.settings().voxel_m);
+  const std::vector<Eigen::Vector3d> source = WithinHorizontalRange(result.preprocessed, settings.crop_radius_m);
+
+  // Lines 4–7: ICP at radii [0.3, 0.1, 0.05, 0.02, 0.01] m, each stage seeded by the previous.
+  const IcpResult icp = AlignCoarseToFine(source, target, scan.prior, settings.icp);
+  result.pose = icp.pose;
+
+  // Quality figures at the final pose, on the final stage's source sampling; then the gate.
+  PointCloud final_source;
+  final_source.points = source;
+  if (!settings.icp.source_voxel_m.empty())
+    final_source = VoxelDownsample(final_source, settings.icp.source_voxel_m.back());
+  result.quality = MeasureQuality(final_source.points, target, result.pose, settings.icp.radii_m.back(),
+                                  settings.icp.radii_m.front());
+  result.quality.iterations = icp.iterations;
+  ApplyGate(settings.gate, result.quality);
+  if (!icp.ok) {
+    result.quality.passed = false;
+    result.quality.reason = "ICP ran out of correspondences" +
+                            (result.quality.reason.empty() ? std::string() : "; " + result.quality.reason);
+  }
+  result.quality.time_s = SecondsSince(start);
+  return result;
+}
+
+}  // namespace vantage::registration

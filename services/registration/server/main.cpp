@@ -1,0 +1,236 @@
+// vantage-registration: binds services/registration/lib to vantage.v1.Registration, with a per-mission cache of the
+// combined map (rebuilt by callers through PutScan after a restart; the service itself stores nothing durable).
+
+#include <deque>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "vantage/common/codec.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/common/logging.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/registration/register_scan.hpp"
+#include "vantage/v1/registration.grpc.pb.h"
+
+namespace vantage {
+namespace {
+
+constexpr char kMissionFrame[] = "mission";
+
+struct ServiceLimits {
+  std::size_t max_missions = 16;
+  std::size_t max_pending_scans = 4;  // per mission: registered, not yet committed by PutScan
+  std::uint64_t max_points_per_scan = 1u << 24;
+  double default_scanner_height_m = 1.4;
+};
+
+// The last RegisterScan of a scan id, kept so PutScan can commit it without the points being sent again.
+struct PendingScan {
+  PointCloud preprocessed;
+  Eigen::Isometry3d pose;
+};
+
+struct MissionCache {
+  explicit MissionCache(const registration::CombinedMapSettings& settings) : map(settings) {}
+  std::mutex mutex;  // one registration or update of a mission at a time; missions run in parallel
+  registration::CombinedMap map;
+  std::map<std::string, PendingScan> pending;
+  std::deque<std::string> pending_order;
+};
+
+// Least-recently-used set of mission caches; an evicted mission is rebuilt by its caller's PutScan calls.
+class MissionCaches {
+ public:
+  MissionCaches(std::size_t max_missions, registration::CombinedMapSettings map_settings)
+      : max_missions_(max_missions), map_settings_(map_settings) {}
+
+  std::shared_ptr<MissionCache> Get(const std::string& mission_id) {
+    const std::lock_guard lock(mutex_);
+    auto found = caches_.find(mission_id);
+    if (found != caches_.end()) {
+      recency_.remove(mission_id);
+      recency_.push_front(mission_id);
+      return found->second;
+    }
+    while (caches_.size() >= max_missions_ && !recency_.empty()) {
+      spdlog::info("event=cache_evicted mission={}", recency_.back());
+      caches_.erase(recency_.back());
+      recency_.pop_back();
+    }
+    auto cache = std::make_shared<MissionCache>(map_settings_);
+    caches_[mission_id] = cache;
+    recency_.push_front(mission_id);
+    return cache;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t max_missions_;
+  registration::CombinedMapSettings map_settings_;
+  std::map<std::string, std::shared_ptr<MissionCache>> caches_;
+  std::list<std::string> recency_;
+};
+
+// Synchronous service: each call is seconds of CPU work, which would stall the callback API's shared executor.
+class RegistrationService final : public v1::Registration::Service {
+ public:
+  RegistrationService(registration::RegistrationSettings settings, ServiceLimits limits)
+      : settings_(std::move(settings)),
+        limits_(limits),
+        caches_(limits.max_missions, registration::CombinedMapSettings{}) {}
+
+  grpc::Status PutScan(grpc::ServerContext*, const v1::PutScanRequest* request,
+                       v1::PutScanResponse* response) override {
+    if (request->mission_id().empty() || request->scan_id().empty()) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
+    }
+    PointCloud preprocessed;
+    const bool sent_points = request->chunks_size() > 0;
+    if (sent_points) {
+      try {
+        preprocessed = registration::Preprocess(UnpackChunks(request->chunks(), limits_.max_points_per_scan),
+                                                settings_.preprocess);
+      } catch (const CodecError& error) {
+        return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+      }
+    }
+    const Eigen::Isometry3d pose = ToIsometry(request->pose());
+    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const std::lock_guard lock(cache->mutex);
+    if (!sent_points) {
+      const auto found = cache->pending.find(request->scan_id());
+      if (found == cache->pending.end()) {
+        return {grpc::StatusCode::FAILED_PRECONDITION,
+                fmt::format("scan {} has no pending registration in the cache; send its points", request->scan_id())};
+      }
+      preprocessed = std::move(found->second.preprocessed);
+      cache->pending.erase(found);
+    }
+    cache->map.Put(request->scan_id(), preprocessed, pose);
+    response->set_scans_in_map(static_cast<std::uint32_t>(cache->map.size()));
+    spdlog::info("event=scan_put mission={} scan={} points={} resent={} scans_in_map={}", request->mission_id(),
+                 request->scan_id(), preprocessed.size(), sent_points, cache->map.size());
+    return grpc::Status::OK;
+  }
+
+  grpc::Status RegisterScan(grpc::ServerContext*, const v1::RegisterScanRequest* request,
+                            v1::RegisterScanResponse* response) override {
+    if (request->mission_id().empty() || request->scan_id().empty()) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
+    }
+    if (request->chunks_size() == 0) return {grpc::StatusCode::INVALID_ARGUMENT, "the scan has no chunks"};
+    PointCloud points;
+    try {
+      points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
+    } catch (const CodecError& error) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+    }
+    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const std::lock_guard lock(cache->mutex);
+    const std::vector<std::string> map_scan_ids(request->map_scan_ids().begin(), request->map_scan_ids().end());
+    if (!request->first_scan()) {
+      std::vector<std::string> missing;
+      for (const std::string& id : map_scan_ids) {
+        if (!cache->map.Has(id)) missing.push_back(id);
+      }
+      if (!missing.empty()) {
+        for (const std::string& id : missing) response->add_missing_scan_ids(id);
+        // A non-OK status carries no response body, so the ids are in the message and, as a serialized
+        // RegisterScanResponse, in the status details.
+        return {grpc::StatusCode::FAILED_PRECONDITION,
+                fmt::format("the combined map lacks scans: {}", fmt::join(missing, ",")),
+                response->SerializeAsString()};
+      }
+    }
+    const double height_m =
+        request->scanner_height_m() > 0.0 ? request->scanner_height_m() : limits_.default_scanner_height_m;
+    const registration::ScanToRegister scan{points, request->first_scan(), ToIsometry(request->prior()), height_m};
+    registration::RegistrationResult result = registration::RegisterScan(scan, cache->map, map_scan_ids, settings_);
+    if (result.preprocessed.empty()) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "no scan points left after range and outlier filtering"};
+    }
+
+    *response->mutable_pose() = ToProto(result.pose, kMissionFrame);
+    const registration::RegistrationQuality& q = result.quality;
+    v1::RegistrationQuality* quality = response->mutable_quality();
+    quality->set_fitness(q.fitness);
+    quality->set_inlier_rmse_m(q.inlier_rmse_m);
+    quality->set_overlap(q.overlap);
+    quality->set_iterations(static_cast<std::uint32_t>(q.iterations));
+    quality->set_time_s(q.time_s);
+    quality->set_passed(q.passed);
+    quality->set_reason(q.reason);
+    quality->set_min_hessian_eigenvalue(q.min_hessian_eigenvalue);
+    spdlog::info(
+        "event=registered mission={} scan={} first={} passed={} fitness={:.3f} inlier_rmse_m={:.4f} overlap={:.3f} "
+        "iterations={} time_s={:.3f} min_hessian_eigenvalue={:.3g} points={} map_scans={} x={:.3f} y={:.3f} z={:.3f} "
+        "yaw_deg={:.2f} reason=\"{}\"",
+        request->mission_id(), request->scan_id(), request->first_scan(), q.passed, q.fitness, q.inlier_rmse_m,
+        q.overlap, q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
+        result.pose.translation().x(), result.pose.translation().y(), result.pose.translation().z(),
+        YawOf(result.pose) * 180.0 / M_PI, q.reason);
+
+    Remember(*cache, request->scan_id(), PendingScan{std::move(result.preprocessed), result.pose});
+    return grpc::Status::OK;
+  }
+
+ private:
+  void Remember(MissionCache& cache, const std::string& scan_id, PendingScan pending) {
+    // Forget order entries of scans already committed, then bound what stays.
+    std::erase_if(cache.pending_order, [&](const std::string& id) { return !cache.pending.count(id); });
+    if (!cache.pending.count(scan_id)) cache.pending_order.push_back(scan_id);
+    cache.pending[scan_id] = std::move(pending);
+    while (cache.pending_order.size() > limits_.max_pending_scans) {
+      cache.pending.erase(cache.pending_order.front());
+      cache.pending_order.pop_front();
+    }
+  }
+
+  registration::RegistrationSettings settings_;
+  ServiceLimits limits_;
+  MissionCaches caches_;
+};
+
+}  // namespace
+}  // namespace vantage
+
+int main(int argc, char** argv) {
+  using vantage::FlagSpec;
+  const vantage::Flags flags(
+      argc, argv, "vantage-registration: scan registration (pose normalization, coarse-to-fine ICP, quality gate)",
+      {
+          FlagSpec{"listen", "127.0.0.1:50061", "address to listen on", "VANTAGE_REGISTRATION_LISTEN"},
+          FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+          FlagSpec{"max-missions", "16", "mission caches kept in memory (least recently used evicted)",
+                   "VANTAGE_REGISTRATION_MAX_MISSIONS"},
+          FlagSpec{"max-pending-scans", "4", "registered but uncommitted scans kept per mission", ""},
+          FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_REGISTRATION_MAX_POINTS"},
+          FlagSpec{"crop-radius-m", "20", "combined map crop around the robot", ""},
+      });
+  vantage::SetupLogging("registration", flags.Get("log-level"));
+
+  vantage::registration::RegistrationSettings settings;
+  settings.crop_radius_m = flags.GetDouble("crop-radius-m");
+  vantage::ServiceLimits limits;
+  limits.max_missions = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-missions")));
+  limits.max_pending_scans = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-pending-scans")));
+  limits.max_points_per_scan = static_cast<std::uint64_t>(std::max(1L, flags.GetInt("max-points")));
+
+  vantage::RegistrationService service(settings, limits);
+  vantage::GrpcServerSettings server_settings;
+  server_settings.listen_address = flags.Get("listen");
+  try {
+    vantage::RunGrpcServer(server_settings, {&service});
+  } catch (const std::exception& error) {
+    spdlog::error("event=fatal error=\"{}\"", error.what());
+    return 1;
+  }
+  return 0;
+}

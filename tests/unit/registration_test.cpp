@@ -1,0 +1,313 @@
+// Registration library against ground truth: synthetic ray-cast rooms (exact poses known) and a real KITTI pair.
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/registration/combined_map.hpp"
+#include "vantage/registration/icp.hpp"
+#include "vantage/registration/normalize_pose.hpp"
+#include "vantage/registration/ply_io.hpp"
+#include "vantage/registration/preprocess.hpp"
+#include "vantage/registration/quality_gate.hpp"
+#include "vantage/registration/register_scan.hpp"
+
+namespace vantage::registration {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Box {
+  Eigen::Vector3d min, max;
+};
+
+// An axis-aligned world: the room's interior (rays exit it) and solid boxes inside it (rays enter them).
+struct World {
+  Box room;
+  std::vector<Box> solids;
+};
+
+// Slab intersection: entry and exit distances along the ray, false when it misses.
+bool Slabs(const Box& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& enter,
+           double& exit) {
+  enter = -1e9;
+  exit = 1e9;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::abs(direction[axis]) < 1e-12) {
+      if (origin[axis] < box.min[axis] || origin[axis] > box.max[axis]) return false;
+      continue;
+    }
+    double t1 = (box.min[axis] - origin[axis]) / direction[axis];
+    double t2 = (box.max[axis] - origin[axis]) / direction[axis];
+    if (t1 > t2) std::swap(t1, t2);
+    enter = std::max(enter, t1);
+    exit = std::min(exit, t2);
+  }
+  return enter <= exit;
+}
+
+World LabRoom() {
+  World world;
+  world.room = {{0, 0, 0}, {8, 6, 3}};
+  world.solids = {
+      {{1.0, 1.0, 0.0}, {1.4, 1.4, 3.0}},   // column
+      {{5.5, 4.2, 0.0}, {5.9, 4.6, 3.0}},   // column
+      {{6.0, 0.3, 0.0}, {7.2, 1.2, 0.8}},   // cabinet
+      {{3.0, 4.3, 0.0}, {4.6, 5.2, 0.75}},  // table
+      {{0.0, 2.0, 2.5}, {8.0, 2.3, 3.0}},   // beam under the ceiling
+  };
+  return world;
+}
+
+// A corridor far longer than the scanner's range: nothing constrains motion along X.
+World Corridor() {
+  World world;
+  world.room = {{-200, -1.0, 0}, {200, 1.0, 3}};
+  return world;
+}
+
+// TLS scan of `world` from `pose` (scanner frame out): 360° × (−60…90°), `step_deg` steps, 1 mm range noise.
+PointCloud ScanWorld(const World& world, const Eigen::Isometry3d& pose, double step_deg, double max_range_m = 70.0,
+                     std::uint64_t seed = 7) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  PointCloud scan;
+  const Eigen::Vector3d origin = pose.translation();
+  for (double elevation = -60.0; elevation <= 90.0; elevation += step_deg) {
+    for (double azimuth = 0.0; azimuth < 360.0; azimuth += step_deg) {
+      const Eigen::Vector3d local(std::cos(elevation * kDeg) * std::cos(azimuth * kDeg),
+                                  std::cos(elevation * kDeg) * std::sin(azimuth * kDeg), std::sin(elevation * kDeg));
+      const Eigen::Vector3d direction = pose.linear() * local;
+      double enter, exit;
+      if (!Slabs(world.room, origin, direction, enter, exit)) continue;
+      double range = exit;
+      for (const Box& solid : world.solids) {
+        if (Slabs(solid, origin, direction, enter, exit) && enter > 0.0) range = std::min(range, enter);
+      }
+      if (range > max_range_m) continue;
+      scan.points.push_back(local * (range + noise(random)));
+    }
+  }
+  return scan;
+}
+
+Eigen::Isometry3d Perturbed(const Eigen::Isometry3d& pose, const Eigen::Vector3d& offset_m, double yaw_deg) {
+  Eigen::Isometry3d perturbed = pose;
+  perturbed.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) * pose.linear();
+  perturbed.translation() += offset_m;
+  return perturbed;
+}
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+class RoomRegistration : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = new World(LabRoom());
+    pose_a_ = PlanarPose(2.2, 2.8, 0.0, 1.4);
+    pose_b_ = PlanarPose(5.0, 3.3, 20.0 * kDeg, 1.4);
+    // 0.3° steps: ≈ 500k points, the size the live loop sees.
+    scan_a_ = new PointCloud(ScanWorld(*world_, pose_a_, 0.3));
+    scan_b_ = new PointCloud(ScanWorld(*world_, pose_b_, 0.3, 70.0, 11));
+    map_ = new CombinedMap();
+    map_->Put("a", Preprocess(*scan_a_), pose_a_);
+  }
+  static void TearDownTestSuite() {
+    delete world_;
+    delete scan_a_;
+    delete scan_b_;
+    delete map_;
+  }
+  static World* world_;
+  static Eigen::Isometry3d pose_a_, pose_b_;
+  static PointCloud *scan_a_, *scan_b_;
+  static CombinedMap* map_;
+};
+World* RoomRegistration::world_ = nullptr;
+Eigen::Isometry3d RoomRegistration::pose_a_, RoomRegistration::pose_b_;
+PointCloud* RoomRegistration::scan_a_ = nullptr;
+PointCloud* RoomRegistration::scan_b_ = nullptr;
+CombinedMap* RoomRegistration::map_ = nullptr;
+
+TEST_F(RoomRegistration, RefinesAPerturbedPriorToMillimetres) {
+  const Eigen::Isometry3d prior = Perturbed(pose_b_, {0.3, -0.25, 0.05}, 5.0);
+  const auto start = std::chrono::steady_clock::now();
+  const RegistrationResult result = RegisterScan({*scan_b_, false, prior, 1.4}, *map_, {"a"});
+  const double seconds = Seconds(start);
+  const double error_m = TranslationDistance(result.pose, pose_b_);
+  const double error_deg = RotationAngleDeg(result.pose, pose_b_);
+  std::printf(
+      "room: %zu points, error %.2f mm %.4f deg, %d iterations, %.2f s, fitness %.3f rmse %.2f mm "
+      "overlap %.3f min_eig %.3g\n",
+      scan_b_->size(), error_m * 1000, error_deg, result.quality.iterations, seconds, result.quality.fitness,
+      result.quality.inlier_rmse_m * 1000, result.quality.overlap, result.quality.min_hessian_eigenvalue);
+  EXPECT_LE(error_m, 0.005);
+  EXPECT_LE(error_deg, 0.05);
+  EXPECT_TRUE(result.quality.passed) << result.quality.reason;
+  EXPECT_GT(result.quality.iterations, 0);
+}
+
+TEST_F(RoomRegistration, PointToPointPolicyAlsoConverges) {
+  RegistrationSettings settings;
+  settings.icp.metric = IcpMetric::kPointToPoint;
+  const Eigen::Isometry3d prior = Perturbed(pose_b_, {-0.2, 0.2, 0.0}, -3.0);
+  const RegistrationResult result = RegisterScan({*scan_b_, false, prior, 1.4}, *map_, {"a"}, settings);
+  std::printf("point-to-point: error %.2f mm %.4f deg\n", TranslationDistance(result.pose, pose_b_) * 1000,
+              RotationAngleDeg(result.pose, pose_b_));
+  EXPECT_LE(TranslationDistance(result.pose, pose_b_), 0.02);
+  EXPECT_LE(RotationAngleDeg(result.pose, pose_b_), 0.2);
+}
+
+TEST_F(RoomRegistration, ParallelNormalEquationsMatchSerial) {
+  const MapCrop crop = map_->Crop(pose_b_.translation(), 20.0);
+  const IcpTarget target(crop.points, crop.normals, map_->settings().voxel_m);
+  const PointCloud source = VoxelDownsample(Preprocess(*scan_b_), 0.05);
+  const Eigen::Isometry3d pose = Perturbed(pose_b_, {0.05, 0.02, 0.0}, 1.0);
+  for (IcpMetric metric : {IcpMetric::kPointToPlane, IcpMetric::kPointToPoint}) {
+    IcpSettings settings;
+    settings.metric = metric;
+    const NormalEquations serial = LinearizeSerial(source.points, target, pose, 0.1, settings);
+    const NormalEquations parallel = LinearizeParallel(source.points, target, pose, 0.1, settings);
+    ASSERT_GT(serial.correspondences, 1000u);
+    EXPECT_EQ(serial.correspondences, parallel.correspondences);
+    EXPECT_LE((serial.hessian - parallel.hessian).norm(), 1e-9 * serial.hessian.norm());
+    EXPECT_LE((serial.gradient - parallel.gradient).norm(), 1e-9 * serial.gradient.norm() + 1e-12);
+  }
+}
+
+TEST_F(RoomRegistration, NinetyPercentOutliersFailTheGate) {
+  PointCloud noisy;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> x(-6, 6), y(-5, 5), z(-1.4, 1.6);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const Eigen::Vector3d& p : scan_b_->points) {
+    noisy.points.push_back(unit(random) < 0.9 ? Eigen::Vector3d(x(random), y(random), z(random)) : p);
+  }
+  const RegistrationResult result = RegisterScan({noisy, false, pose_b_, 1.4}, *map_, {"a"});
+  std::printf("outliers: fitness %.3f overlap %.3f rmse %.2f mm reason: %s\n", result.quality.fitness,
+              result.quality.overlap, result.quality.inlier_rmse_m * 1000, result.quality.reason.c_str());
+  EXPECT_FALSE(result.quality.passed);
+  EXPECT_FALSE(result.quality.reason.empty());
+}
+
+TEST_F(RoomRegistration, CropIsBoundedAndFollowsTheNamedScans) {
+  CombinedMap map;
+  map.Put("a", Preprocess(*scan_a_), pose_a_);
+  const std::size_t one = map.Crop(pose_a_.translation(), 20.0).points.size();
+  map.Put("a-again", Preprocess(*scan_a_), pose_a_);  // the same surfaces twice: the crop must not double
+  const std::size_t twice = map.Crop(pose_a_.translation(), 20.0).points.size();
+  EXPECT_LE(twice, one + one / 50);
+  EXPECT_LT(map.Crop(pose_a_.translation(), 2.0).points.size(), one / 2);
+  EXPECT_TRUE(map.Crop(pose_a_.translation(), 20.0, {"missing"}).points.empty());
+  map.Remove("a-again");
+  EXPECT_EQ(map.ScanIds(), std::vector<std::string>{"a"});
+}
+
+TEST(NormalizePose, LevelsTheFloorAndSquaresTheDominantWall) {
+  // Scanner tilted 2° (about a horizontal axis) and turned 30° in the room.
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.linear() = (Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(2 * kDeg, Eigen::Vector3d(1, 1, 0).normalized()))
+                       .toRotationMatrix();
+  truth.translation() = Eigen::Vector3d(3.0, 2.5, 1.4);
+  const PointCloud scan = ScanWorld(LabRoom(), truth, 0.4);
+  const auto start = std::chrono::steady_clock::now();
+  const NormalizedPose normalized = NormalizePose(Preprocess(scan), 1.4);
+  std::printf("normalize: %.2f s, floor %zu points, wall %zu points\n", Seconds(start), normalized.floor_points,
+              normalized.wall_points);
+  ASSERT_TRUE(normalized.ok) << normalized.reason;
+  // World → mission rotation: must be a pure turn about Z by a multiple of 90°.
+  const Eigen::Matrix3d world_to_mission = normalized.scanner_pose.linear() * truth.linear().transpose();
+  const double tilt_deg = std::acos(std::min(1.0, (world_to_mission * Eigen::Vector3d::UnitZ()).z())) / kDeg;
+  const double yaw_deg = std::atan2(world_to_mission(1, 0), world_to_mission(0, 0)) / kDeg;
+  const double yaw_off_axis_deg = std::abs(std::remainder(yaw_deg, 90.0));
+  std::printf("normalize: tilt %.4f deg, wall off-axis %.4f deg, scanner z %.4f m\n", tilt_deg, yaw_off_axis_deg,
+              normalized.scanner_pose.translation().z());
+  EXPECT_LE(tilt_deg, 0.05);
+  EXPECT_LE(yaw_off_axis_deg, 0.2);
+  EXPECT_NEAR(normalized.scanner_pose.translation().z(), 1.4, 0.005);
+  EXPECT_NEAR(normalized.scanner_pose.translation().head<2>().norm(), 0.0, 1e-9);
+}
+
+TEST(NormalizePose, FirstScanThroughRegisterScan) {
+  const PointCloud scan = ScanWorld(LabRoom(), PlanarPose(3.0, 2.5, 10 * kDeg, 1.4), 0.5);
+  const RegistrationResult result = RegisterScan({scan, true, Eigen::Isometry3d::Identity(), 1.4}, CombinedMap(), {});
+  EXPECT_TRUE(result.quality.passed) << result.quality.reason;
+  EXPECT_NEAR(result.pose.translation().z(), 1.4, 0.005);
+  EXPECT_NEAR(std::abs(std::remainder(YawOf(result.pose) / kDeg + 10.0, 90.0)), 0.0, 0.2);
+}
+
+TEST(Registration, FeaturelessCorridorFailsTheGate) {
+  const World corridor = Corridor();
+  const Eigen::Isometry3d pose_a = PlanarPose(0.0, 0.0, 0.0, 1.4);
+  const Eigen::Isometry3d pose_b = PlanarPose(3.0, 0.1, 2 * kDeg, 1.4);
+  CombinedMap map;
+  map.Put("a", Preprocess(ScanWorld(corridor, pose_a, 0.5, 25.0)), pose_a);
+  const PointCloud scan_b = ScanWorld(corridor, pose_b, 0.5, 25.0, 5);
+  const RegistrationResult result = RegisterScan({scan_b, false, Perturbed(pose_b, {0.3, 0.1, 0}, 3), 1.4}, map, {});
+  std::printf("corridor: min_eig %.3g fitness %.3f reason: %s\n", result.quality.min_hessian_eigenvalue,
+              result.quality.fitness, result.quality.reason.c_str());
+  EXPECT_FALSE(result.quality.passed);
+  EXPECT_NE(result.quality.reason.find("degenerate"), std::string::npos);
+}
+
+TEST(Preprocess, DropsNonFiniteOutOfRangeAndIsolatedPoints) {
+  PointCloud cloud;
+  std::mt19937_64 random(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 20000; ++i) cloud.points.emplace_back(2.0 + u(random), u(random), 0.001 * u(random));
+  cloud.points.emplace_back(std::nan(""), 0, 0);
+  cloud.points.emplace_back(INFINITY, 0, 0);
+  cloud.points.emplace_back(0.1, 0, 0);      // closer than the near limit
+  cloud.points.emplace_back(100.0, 0, 0);    // beyond the far limit
+  cloud.points.emplace_back(2.0, 0.0, 0.8);  // isolated above the plane
+  PreprocessSettings settings;
+  settings.voxel_m = 0.0;
+  const PointCloud out = Preprocess(cloud, settings);
+  EXPECT_EQ(out.size(), 20000u);
+  for (const Eigen::Vector3d& p : out.points) EXPECT_LT(std::abs(p.z()), 0.01);
+}
+
+Eigen::Isometry3d ReadMatrix(const std::string& path) {
+  std::ifstream in(path);
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) in >> m(r, c);
+  }
+  Eigen::Isometry3d transform;
+  transform.matrix() = m;
+  return transform;
+}
+
+TEST(Registration, KittiPairFromAPerturbedGuess) {
+  const std::string dir = "../shared/data/kitti_pair/";
+  const PointCloud source = ReadPly(dir + "source.ply");
+  const PointCloud target_cloud = ReadPly(dir + "target.ply");
+  const Eigen::Isometry3d truth = ReadMatrix(dir + "T_target_source.txt");
+  ASSERT_GT(source.size(), 10000u);
+  ASSERT_EQ(source.intensities.size(), source.size());
+  // Outdoor lidar: sparse rings, metres between them, so larger radii and map spacing than the indoor TLS set.
+  const double map_voxel_m = 0.1;
+  const IcpTarget target(VoxelDownsample(target_cloud, map_voxel_m).points, {}, map_voxel_m, NormalSettings{15, 0.2});
+  IcpSettings settings;
+  settings.radii_m = {2.0, 1.0, 0.5, 0.25, 0.1};
+  settings.max_iterations = {80, 50, 40, 40, 30};
+  settings.source_voxel_m = {0.5, 0.3, 0.2, 0.1, 0.1};
+  const Eigen::Isometry3d guess = Perturbed(truth, {0.4, -0.3, 0.0}, 5.0);
+  const auto start = std::chrono::steady_clock::now();
+  const IcpResult result = AlignCoarseToFine(source.points, target, guess, settings);
+  std::printf("kitti: error %.2f mm %.4f deg, %d iterations, %.2f s\n", TranslationDistance(result.pose, truth) * 1000,
+              RotationAngleDeg(result.pose, truth), result.iterations, Seconds(start));
+  EXPECT_LE(TranslationDistance(result.pose, truth), 0.02);
+  EXPECT_LE(RotationAngleDeg(result.pose, truth), 0.1);
+}
+
+}  // namespace
+}  // namespace vantage::registration
