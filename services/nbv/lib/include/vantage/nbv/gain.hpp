@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vantage/nbv/voxel_grid.hpp"
+
+namespace vantage::nbv {
+
+struct GainSettings {
+  double fov_min_deg = -60.0;
+  double fov_max_deg = 90.0;
+  double min_range_m = 0.6;
+  double max_range_m = 70.0;
+  // Angular spacing of the rays. 0 picks resolution / 8 m (in radians): rays then lie about a voxel apart at the
+  // 8 m a room's far wall typically is, enough to touch every voxel of a room at that distance.
+  double ray_step_deg = 0.0;
+};
+
+// Unit ray directions covering 360 deg of azimuth and the vertical field of view, azimuth spacing widened by
+// 1 / cos(elevation) so rays are evenly spread over the sphere.
+std::vector<Eigen::Vector3f> RayDirections(const GainSettings& settings, double resolution_m);
+
+// Per-thread scratch for counting distinct voxels: a stamp per voxel, so no set is cleared between candidates.
+struct GainScratch {
+  std::vector<std::uint32_t> stamps;
+  std::uint32_t current = 0;
+};
+
+// The information gain of a scan from `origin` (BIMBot's unknown_estimator): the number of DISTINCT unknown voxels
+// of the grid that the rays reach before an occupied voxel, between min and max range. Rays may pass unknown voxels
+// (the scan may well see through them); counting per ray instead would count each voxel about ten times over.
+// The grid is the region of interest, so unknown space outside the building never counts.
+std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& origin,
+                                  const std::vector<Eigen::Vector3f>& directions, const GainSettings& settings,
+                                  GainScratch& scratch);
+
+// The gain of every origin: the serial loop, and the parallel one (TBB, one scratch per thread) beside it.
+std::vector<std::uint32_t> EvaluateGains(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                         const GainSettings& settings);
+std::vector<std::uint32_t> EvaluateGainsParallel(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                                 const GainSettings& settings);
+
+}  // namespace vantage::nbv

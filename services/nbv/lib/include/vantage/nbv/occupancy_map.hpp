@@ -1,0 +1,81 @@
+#pragma once
+
+#include <memory>
+#include <unordered_set>
+#include <vector>
+
+#include <octomap/OcTree.h>
+#include <Eigen/Core>
+
+#include "vantage/common/point_cloud.hpp"
+#include "vantage/nbv/voxel_grid.hpp"
+
+namespace vantage::nbv {
+
+struct OccupancyMapSettings {
+  double resolution_m = 0.4;
+  // Each scan is kept, downsampled to this voxel, so the octree can be rebuilt at a finer resolution (MEP phase);
+  // it must stay below the finest resolution used.
+  double stored_point_voxel_m = 0.05;
+  // Obstacles for the down-projection are kept at this 2D cell size from the points themselves: a 0.4 m voxel
+  // would close a 1 m door to a 0.32 m-radius robot.
+  double obstacle_cell_m = 0.1;
+  double obstacle_min_z_m = 0.1;     // a little above the floor (z = 0), so floor points are no obstacle
+  double obstacle_max_z_m = 1.5;     // robot height
+  double roi_trim_fraction = 0.001;  // occupied voxels ignored per side when bounding the ROI (stray returns)
+};
+
+struct Hash2i {
+  std::size_t operator()(const Eigen::Vector2i& cell) const {
+    return static_cast<std::size_t>(cell.x()) * 73856093u ^ static_cast<std::size_t>(cell.y()) * 19349669u;
+  }
+};
+
+// Axis-aligned region of interest: where unknown space can be inside the building.
+struct RegionOfInterest {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  bool empty() const { return (max.array() <= min.array()).any(); }
+};
+
+// The mission's occupancy map (BIMBot Algorithm 2, lines 1-4): an OctoMap OcTree fed with every registered scan from
+// its scanner origin. Unknown = `search()` returns null. Keeps the scans so it can be rebuilt at another resolution.
+class OccupancyMap {
+ public:
+  explicit OccupancyMap(OccupancyMapSettings settings = {});
+
+  // Inserts mission-frame points measured from `origin` (the scanner centre, mission frame). Rays longer than
+  // `max_range_m` only clear space up to that range.
+  void InsertScan(const PointCloud& mission_points, const Eigen::Vector3d& origin, double max_range_m);
+  // Rebuilds the octree from the stored scans when the resolution changes (structural -> MEP phase).
+  void SetResolution(double resolution_m);
+
+  const octomap::OcTree& tree() const { return *tree_; }
+  double resolution_m() const { return settings_.resolution_m; }
+  std::size_t scan_count() const { return scans_.size(); }
+  const OccupancyMapSettings& settings() const { return settings_; }
+  // 2D cells (edge `obstacle_cell_m`, cell = floor(xy / edge)) holding a measured point within the robot's height band.
+  const std::unordered_set<Eigen::Vector2i, Hash2i>& obstacle_cells() const { return obstacle_cells_; }
+
+  // The region grown from sensed space: the bounding box of the occupied voxels (trimmed of stray returns), which
+  // for a building runs from the floor layer to the ceiling layer and wall to wall. Unknown space outside it cannot
+  // be inside the building as sensed so far; it grows as scans see further.
+  RegionOfInterest ComputeRegionOfInterest() const;
+  // Dense snapshot of the octree over the ROI (voxel-aligned with the octree).
+  VoxelGrid Snapshot(const RegionOfInterest& roi) const;
+
+ private:
+  struct StoredScan {
+    octomap::Pointcloud points;
+    octomap::point3d origin;
+    double max_range_m;
+  };
+  void Insert(const StoredScan& scan);
+
+  OccupancyMapSettings settings_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  std::vector<StoredScan> scans_;
+  std::unordered_set<Eigen::Vector2i, Hash2i> obstacle_cells_;
+};
+
+}  // namespace vantage::nbv

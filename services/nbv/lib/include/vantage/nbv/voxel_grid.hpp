@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vantage::nbv {
+
+enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+// A dense, read-only snapshot of the occupancy octree over the region of interest, so candidates can be ray-cast
+// in parallel with array lookups instead of octree searches. Voxel (i, j, k) spans
+// [min_corner + (i, j, k) * resolution, min_corner + (i + 1, j + 1, k + 1) * resolution).
+struct VoxelGrid {
+  Eigen::Vector3d min_corner = Eigen::Vector3d::Zero();
+  double resolution_m = 0.4;
+  Eigen::Vector3i size = Eigen::Vector3i::Zero();
+  std::vector<VoxelState> states;  // x fastest, then y, then z
+
+  bool Contains(const Eigen::Vector3i& voxel) const {
+    return (voxel.array() >= 0).all() && (voxel.array() < size.array()).all();
+  }
+  std::size_t Index(const Eigen::Vector3i& voxel) const {
+    return static_cast<std::size_t>(voxel.x()) +
+           static_cast<std::size_t>(size.x()) *
+               (static_cast<std::size_t>(voxel.y()) + static_cast<std::size_t>(size.y()) * voxel.z());
+  }
+  VoxelState At(const Eigen::Vector3i& voxel) const { return states[Index(voxel)]; }
+  Eigen::Vector3i VoxelAt(const Eigen::Vector3d& point) const {
+    return ((point - min_corner) / resolution_m).array().floor().cast<int>();
+  }
+  Eigen::Vector3d CentreOf(const Eigen::Vector3i& voxel) const {
+    return min_corner + (voxel.cast<double>().array() + 0.5).matrix() * resolution_m;
+  }
+  Eigen::Vector3d MaxCorner() const { return min_corner + size.cast<double>() * resolution_m; }
+  std::size_t CountState(VoxelState state) const;
+};
+
+}  // namespace vantage::nbv

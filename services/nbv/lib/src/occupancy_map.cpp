@@ -1,0 +1,113 @@
+#include "vantage/nbv/occupancy_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "vantage/common/point_cloud_ops.hpp"
+
+namespace vantage::nbv {
+
+std::size_t VoxelGrid::CountState(VoxelState state) const {
+  return static_cast<std::size_t>(std::count(states.begin(), states.end(), state));
+}
+
+OccupancyMap::OccupancyMap(OccupancyMapSettings settings)
+    : settings_(settings), tree_(std::make_unique<octomap::OcTree>(settings.resolution_m)) {
+  if (settings_.resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+}
+
+void OccupancyMap::InsertScan(const PointCloud& mission_points, const Eigen::Vector3d& origin, double max_range_m) {
+  StoredScan scan;
+  const PointCloud kept = VoxelDownsample(mission_points, settings_.stored_point_voxel_m);
+  scan.points.reserve(kept.size());
+  for (const Eigen::Vector3d& point : kept.points) {
+    scan.points.push_back(static_cast<float>(point.x()), static_cast<float>(point.y()), static_cast<float>(point.z()));
+    if (point.z() >= settings_.obstacle_min_z_m && point.z() <= settings_.obstacle_max_z_m) {
+      obstacle_cells_.insert((point.head<2>() / settings_.obstacle_cell_m).array().floor().cast<int>().matrix());
+    }
+  }
+  scan.origin =
+      octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()), static_cast<float>(origin.z()));
+  scan.max_range_m = max_range_m > 0.0 ? max_range_m : -1.0;
+  Insert(scan);
+  scans_.push_back(std::move(scan));
+}
+
+void OccupancyMap::Insert(const StoredScan& scan) {
+  // discretize = true ray-casts once per end voxel, not once per point; no bounding-box limit (broken in 1.9.7).
+  tree_->insertPointCloud(scan.points, scan.origin, scan.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
+}
+
+void OccupancyMap::SetResolution(double resolution_m) {
+  if (resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+  if (resolution_m == settings_.resolution_m) return;
+  settings_.resolution_m = resolution_m;
+  tree_ = std::make_unique<octomap::OcTree>(resolution_m);
+  for (const StoredScan& scan : scans_) Insert(scan);
+}
+
+RegionOfInterest OccupancyMap::ComputeRegionOfInterest() const {
+  std::vector<double> xs, ys, zs;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    const octomap::point3d centre = it.getCoordinate();
+    xs.push_back(centre.x());
+    ys.push_back(centre.y());
+    zs.push_back(centre.z());
+  }
+  RegionOfInterest roi;
+  if (xs.empty()) return roi;
+  const std::size_t trim = static_cast<std::size_t>(static_cast<double>(xs.size()) * settings_.roi_trim_fraction);
+  const auto bounds = [trim](std::vector<double>& values) {
+    std::nth_element(values.begin(), values.begin() + static_cast<long>(trim), values.end());
+    const double low = values[trim];
+    std::nth_element(values.begin(), values.end() - 1 - static_cast<long>(trim), values.end());
+    return std::pair{low, values[values.size() - 1 - trim]};
+  };
+  const double half = 0.5 * settings_.resolution_m;
+  const auto [x0, x1] = bounds(xs);
+  const auto [y0, y1] = bounds(ys);
+  const auto [z0, z1] = bounds(zs);
+  roi.min = Eigen::Vector3d(x0 - half, y0 - half, z0 - half);
+  roi.max = Eigen::Vector3d(x1 + half, y1 + half, z1 + half);
+  return roi;
+}
+
+VoxelGrid OccupancyMap::Snapshot(const RegionOfInterest& roi) const {
+  VoxelGrid grid;
+  grid.resolution_m = settings_.resolution_m;
+  if (roi.empty()) return grid;
+  const double resolution = settings_.resolution_m;
+  const double half = 0.5 * resolution;
+  // Align the grid with the octree's voxels: its corners are voxel corners.
+  const octomap::OcTreeKey min_key =
+      tree_->coordToKey(octomap::point3d(static_cast<float>(roi.min.x() + half), static_cast<float>(roi.min.y() + half),
+                                         static_cast<float>(roi.min.z() + half)));
+  const octomap::OcTreeKey max_key =
+      tree_->coordToKey(octomap::point3d(static_cast<float>(roi.max.x() - half), static_cast<float>(roi.max.y() - half),
+                                         static_cast<float>(roi.max.z() - half)));
+  const octomap::point3d min_centre = tree_->keyToCoord(min_key);
+  grid.min_corner = Eigen::Vector3d(min_centre.x() - half, min_centre.y() - half, min_centre.z() - half);
+  grid.size = Eigen::Vector3i(max_key[0] - min_key[0] + 1, max_key[1] - min_key[1] + 1, max_key[2] - min_key[2] + 1);
+  grid.states.assign(static_cast<std::size_t>(grid.size.prod()), VoxelState::kUnknown);
+
+  for (auto it = tree_->begin_leafs_bbx(min_key, max_key), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    const VoxelState state = tree_->isNodeOccupied(*it) ? VoxelState::kOccupied : VoxelState::kFree;
+    // A pruned leaf covers several voxels: fill all of them that lie in the grid.
+    const octomap::point3d centre = it.getCoordinate();
+    const double leaf_half = 0.5 * it.getSize();
+    const Eigen::Vector3d low(centre.x() - leaf_half + half, centre.y() - leaf_half + half,
+                              centre.z() - leaf_half + half);
+    const Eigen::Vector3d high(centre.x() + leaf_half - half, centre.y() + leaf_half - half,
+                               centre.z() + leaf_half - half);
+    const Eigen::Vector3i first = grid.VoxelAt(low).cwiseMax(0);
+    const Eigen::Vector3i last = grid.VoxelAt(high).cwiseMin(grid.size - Eigen::Vector3i::Ones());
+    for (int z = first.z(); z <= last.z(); ++z)
+      for (int y = first.y(); y <= last.y(); ++y)
+        for (int x = first.x(); x <= last.x(); ++x) grid.states[grid.Index({x, y, z})] = state;
+  }
+  return grid;
+}
+
+}  // namespace vantage::nbv

@@ -1,0 +1,90 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "vantage/nbv/connectivity.hpp"
+#include "vantage/nbv/down_projection.hpp"
+#include "vantage/nbv/path.hpp"
+
+namespace vantage::nbv {
+namespace {
+
+Grid2D OpenGrid(int width, int height, double cell_m = 1.0) {
+  Grid2D grid;
+  grid.cell_m = cell_m;
+  grid.size = Eigen::Vector2i(width, height);
+  grid.states.assign(grid.cell_count(), CellState::kFree);
+  grid.traversable.assign(grid.cell_count(), 1);
+  return grid;
+}
+
+void Block(Grid2D& grid, const Eigen::Vector2i& cell) {
+  grid.states[grid.Index(cell)] = CellState::kOccupied;
+  grid.traversable[grid.Index(cell)] = 0;
+}
+
+TEST(NbvPath, DijkstraLengthsOnAnOpenGrid) {
+  const Grid2D grid = OpenGrid(5, 5);
+  const DistanceField field = Dijkstra(grid, {0, 0});
+  EXPECT_DOUBLE_EQ(field.distance_m[grid.Index({4, 0})], 4.0);
+  EXPECT_NEAR(field.distance_m[grid.Index({4, 4})], 4.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(field.distance_m[grid.Index({4, 2})], 2.0 + 2.0 * std::sqrt(2.0), 1e-12);
+}
+
+TEST(NbvPath, DijkstraGoesAroundAWallWithoutCuttingCorners) {
+  // Wall at x = 2 for y = 0..3; the only gap is (2, 4). Shortest: (0,0)->(1,4) = 3 + sqrt2, (1,4)->(3,4) = 2,
+  // (3,4)->(4,0) = 3 + sqrt2; the diagonals into and out of the gap would cut the wall's corner.
+  Grid2D grid = OpenGrid(5, 5);
+  for (int y = 0; y <= 3; ++y) Block(grid, {2, y});
+  const DistanceField field = Dijkstra(grid, {0, 0});
+  EXPECT_NEAR(field.distance_m[grid.Index({4, 0})], 8.0 + 2.0 * std::sqrt(2.0), 1e-12);
+
+  const std::vector<Eigen::Vector2d> path = TracePath(grid, field, {4, 0});
+  ASSERT_FALSE(path.empty());
+  EXPECT_TRUE(path.front().isApprox(grid.CentreOf({0, 0})));
+  EXPECT_TRUE(path.back().isApprox(grid.CentreOf({4, 0})));
+  EXPECT_NEAR(PathLength(path), 8.0 + 2.0 * std::sqrt(2.0), 1e-12);
+  for (const Eigen::Vector2d& waypoint : path) EXPECT_TRUE(grid.IsTraversable(grid.CellAt(waypoint)));
+
+  const std::vector<Eigen::Vector2d> corners = SimplifyPath(grid, path);
+  EXPECT_LT(corners.size(), path.size());
+  EXPECT_LE(PathLength(corners), PathLength(path) + 1e-9);
+  EXPECT_TRUE(corners.back().isApprox(path.back()));
+  for (std::size_t i = 1; i < corners.size(); ++i) EXPECT_TRUE(SegmentTraversable(grid, corners[i - 1], corners[i]));
+}
+
+TEST(NbvConnectivity, OnlyTheConnectedRegionIsReachable) {
+  Grid2D grid = OpenGrid(7, 3);
+  for (int y = 0; y < 3; ++y) Block(grid, {3, y});
+  EXPECT_EQ(ReachableCells(grid, {0, 0}).size(), 9u);
+  EXPECT_EQ(Dijkstra(grid, {0, 0}).distance_m[grid.Index({5, 1})], DistanceField::kUnreachable);
+  // A start inside an obstacle snaps to the nearest traversable cell.
+  const std::optional<Eigen::Vector2i> start = StartCell(grid, grid.CentreOf({3, 1}), 1.0);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_EQ(std::abs(start->x() - 3), 1);
+  EXPECT_FALSE(StartCell(grid, grid.CentreOf({3, 1}), 0.5).has_value());
+}
+
+TEST(NbvDownProjection, InflatesObstaclesByTheFootprint) {
+  VoxelGrid voxels;
+  voxels.resolution_m = 0.4;
+  voxels.min_corner = Eigen::Vector3d(0.0, 0.0, 0.0);
+  voxels.size = Eigen::Vector3i(10, 10, 5);
+  voxels.states.assign(500, VoxelState::kFree);
+  // An unknown column: the 2D cells under it are unknown.
+  for (int z = 0; z < 5; ++z) voxels.states[voxels.Index({0, 0, z})] = VoxelState::kUnknown;
+  std::unordered_set<Eigen::Vector2i, Hash2i> obstacles{{20, 20}};  // 0.1 m cell at (2.0..2.1, 2.0..2.1)
+  const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37});
+  EXPECT_EQ(grid.size, Eigen::Vector2i(40, 40));
+  EXPECT_EQ(grid.states[grid.Index({20, 20})], CellState::kOccupied);
+  EXPECT_EQ(grid.states[grid.Index({0, 0})], CellState::kUnknown);
+  EXPECT_FALSE(grid.IsTraversable({0, 0}));
+  // Centres within 0.37 m + half a cell of the obstacle's centre are blocked; farther ones are free.
+  EXPECT_FALSE(grid.IsTraversable({24, 20}));
+  EXPECT_TRUE(grid.IsTraversable({25, 20}));
+  EXPECT_FALSE(grid.IsTraversable({23, 22}));  // 0.36 m
+  EXPECT_TRUE(grid.IsTraversable({23, 23}));   // 0.42+ m
+}
+
+}  // namespace
+}  // namespace vantage::nbv

@@ -1,0 +1,143 @@
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "two_room_world.hpp"
+#include "vantage/nbv/plan_next_view.hpp"
+
+namespace vantage::nbv {
+namespace {
+
+constexpr double kScannerHeight = 1.5;
+constexpr double kMaxRange = 30.0;
+
+void ScanAt(const testing::TwoRoomWorld& world, OccupancyMap& map, const Eigen::Vector2d& xy,
+            const NbvSettings& settings) {
+  const Eigen::Vector3d origin(xy.x(), xy.y(), kScannerHeight);
+  map.InsertScan(world.Scan(origin, 0.5, settings.fov_min_deg, settings.fov_max_deg), origin, kMaxRange);
+}
+
+NbvSettings Structural() {
+  NbvSettings settings;
+  settings.max_range_m = kMaxRange;
+  settings.scanner_height_m = kScannerHeight;
+  return settings;
+}
+
+// Every point of the path, sampled every 2 cm, keeps the robot's footprint radius off the true solids.
+void ExpectCollisionFree(const testing::TwoRoomWorld& world, const NbvPlan& plan, const NbvSettings& settings) {
+  for (std::size_t i = 1; i < plan.path.size(); ++i) {
+    const Eigen::Vector2d from = plan.path[i - 1], to = plan.path[i];
+    const int steps = std::max(1, static_cast<int>((to - from).norm() / 0.02));
+    for (int step = 0; step <= steps; ++step) {
+      const Eigen::Vector2d point = from + (to - from) * (static_cast<double>(step) / steps);
+      EXPECT_TRUE(plan.grid.IsTraversable(plan.grid.CellAt(point))) << point.transpose();
+      EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(point)) << point.transpose();
+      EXPECT_GE(world.ClearanceInBand(point), settings.robot_radius_m) << point.transpose();
+    }
+  }
+}
+
+TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
+  const testing::TwoRoomWorld world;
+  const NbvSettings settings = Structural();
+  OccupancyMap map;
+  ScanAt(world, map, {2.0, 2.5}, settings);
+  const NbvPlan plan = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+  std::printf("first plan: next (%.2f, %.2f) yaw %.2f gain %u unknown %lu candidates %zu reachable %zu time %.3f s\n",
+              plan.next_pose.x, plan.next_pose.y, plan.next_pose.yaw_rad, plan.gain,
+              static_cast<unsigned long>(plan.unknown_voxels), plan.candidates_evaluated, plan.reachable_cells,
+              plan.planning_time_s);
+
+  ASSERT_FALSE(plan.stop) << plan.stop_reason;
+  const Eigen::Vector2d next(plan.next_pose.x, plan.next_pose.y);
+  EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(next));
+  EXPECT_GE(world.ClearanceInBand(next), settings.robot_radius_m);
+  // Room B is what the first scan could not see: the best view is at the door or beyond it.
+  EXPECT_GT(plan.next_pose.x, 7.0);
+  EXPECT_GE(plan.gain, settings.stop_unknown_voxels);
+  ASSERT_GE(plan.path.size(), 2u);
+  EXPECT_LT((plan.path.front() - Eigen::Vector2d(2.0, 2.5)).norm(), 0.1);
+  EXPECT_TRUE(plan.path.back().isApprox(next));
+  EXPECT_GE(plan.path_length_m, (next - Eigen::Vector2d(2.0, 2.5)).norm() - 0.1);
+  ExpectCollisionFree(world, plan, settings);
+
+  ASSERT_FALSE(plan.top_candidates.empty());
+  EXPECT_LE(plan.top_candidates.size(), 20u);
+  for (std::size_t i = 0; i < plan.top_candidates.size(); ++i) {
+    const ScoredCandidate& candidate = plan.top_candidates[i];
+    EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(candidate.xy)) << candidate.xy.transpose();
+    EXPECT_NEAR(candidate.score, candidate.gain * std::exp(-settings.lambda_per_m * candidate.path_length_m), 1e-9);
+    if (i > 0) {
+      EXPECT_LE(candidate.score, plan.top_candidates[i - 1].score);
+    }
+  }
+  // No cell a robot may stand on lies outside the building.
+  for (std::size_t cell = 0; cell < plan.grid.cell_count(); ++cell) {
+    if (!plan.grid.traversable[cell]) continue;
+    const Eigen::Vector2d centre = plan.grid.CentreOf(plan.grid.CellOf(cell));
+    EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(centre)) << centre.transpose();
+  }
+}
+
+TEST(NbvPlan, StopsWithAReasonOnceTheBuildingIsCovered) {
+  const testing::TwoRoomWorld world;
+  const NbvSettings settings = Structural();
+  OccupancyMap map;
+  Eigen::Vector2d position(2.0, 2.5);
+  ScanAt(world, map, position, settings);
+  NbvPlan plan;
+  double slowest_s = 0.0;
+  for (int scan = 1; scan <= 12; ++scan) {
+    plan = PlanNextView(map, {position.x(), position.y(), 0.0}, settings);
+    slowest_s = std::max(slowest_s, plan.planning_time_s);
+    std::printf("after scan %d: stop %d (%s) next (%.2f, %.2f) gain %u unknown %lu time %.3f s\n", scan, plan.stop,
+                plan.stop_reason.c_str(), plan.next_pose.x, plan.next_pose.y, plan.gain,
+                static_cast<unsigned long>(plan.unknown_voxels), plan.planning_time_s);
+    if (plan.stop) break;
+    ExpectCollisionFree(world, plan, settings);
+    position = {plan.next_pose.x, plan.next_pose.y};
+    ScanAt(world, map, position, settings);
+  }
+  std::printf("structural 0.4 m: %zu scans, slowest plan %.3f s\n", map.scan_count(), slowest_s);
+  ASSERT_TRUE(plan.stop);
+  EXPECT_NE(plan.stop_reason.find("below stop_unknown_voxels"), std::string::npos) << plan.stop_reason;
+  EXPECT_LE(map.scan_count(), 8u);
+  // Both rooms were scanned from inside.
+  EXPECT_GE(map.scan_count(), 2u);
+}
+
+TEST(NbvPlan, MepPhaseRebuildsAtTenCentimetresAndLooksUp) {
+  const testing::TwoRoomWorld world;
+  NbvSettings settings = Structural();
+  OccupancyMap map;
+  ScanAt(world, map, {2.0, 2.5}, settings);
+  ScanAt(world, map, {11.0, 2.5}, settings);
+  settings.resolution_m = 0.1;
+  settings.fov_min_deg = 30.0;
+  settings.fov_max_deg = 90.0;
+  map.SetResolution(settings.resolution_m);
+  const NbvPlan plan = PlanNextView(map, {11.0, 2.5, 0.0}, settings);
+  std::printf("MEP 0.1 m: stop %d (%s) next (%.2f, %.2f) gain %u unknown %lu candidates %zu time %.3f s\n", plan.stop,
+              plan.stop_reason.c_str(), plan.next_pose.x, plan.next_pose.y, plan.gain,
+              static_cast<unsigned long>(plan.unknown_voxels), plan.candidates_evaluated, plan.planning_time_s);
+  EXPECT_GT(plan.candidates_evaluated, 0u);
+  if (!plan.stop) {
+    EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding({plan.next_pose.x, plan.next_pose.y}));
+    ExpectCollisionFree(world, plan, settings);
+  }
+}
+
+TEST(NbvPlan, MaxScansStops) {
+  const testing::TwoRoomWorld world;
+  NbvSettings settings = Structural();
+  settings.max_scans = 1;
+  OccupancyMap map;
+  ScanAt(world, map, {2.0, 2.5}, settings);
+  const NbvPlan plan = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+  EXPECT_TRUE(plan.stop);
+  EXPECT_NE(plan.stop_reason.find("max scans"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vantage::nbv
