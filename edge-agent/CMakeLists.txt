@@ -10,3 +10,16 @@ vantage_unit_test(sim_world_test vantage_sim)
 vantage_unit_test(sim_ray_caster_test vantage_sim)
 vantage_unit_test(sim_scanner_test vantage_sim)
 vantage_unit_test(sim_base_test vantage_sim)
+
+add_library(vantage_eval STATIC eval/coverage.cpp eval/errors.cpp eval/ply.cpp eval/report.cpp)
+target_include_directories(vantage_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb)
+vantage_warnings(vantage_eval)
+
+add_executable(vantage-eval tools/eval_main.cpp)
+target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_common vantage_proto)
+vantage_warnings(vantage-eval)
+
+vantage_unit_test(eval_coverage_test vantage_eval)
+vantage_unit_test(eval_errors_test vantage_eval)
+vantage_unit_test(eval_ply_test vantage_eval)

@@ -21,7 +21,7 @@ void AddBox(TriangleMesh& mesh, const Eigen::Vector3d& min, const Eigen::Vector3
             bool with_top, bool with_bottom) {
   const Eigen::Vector3d size = max - min;
   const Eigen::Vector3d dx(size.x(), 0, 0), dy(0, size.y(), 0), dz(0, 0, size.z());
-  AddQuad(mesh, min, dx, dz, surface_class);                             // y = min, normal -y
+  AddQuad(mesh, min, dx, dz, surface_class);                                          // y = min, normal -y
   AddQuad(mesh, Eigen::Vector3d(max.x(), max.y(), min.z()), -dx, dz, surface_class);  // y = max, normal +y
   AddQuad(mesh, Eigen::Vector3d(min.x(), max.y(), min.z()), -dy, dz, surface_class);  // x = min, normal -x
   AddQuad(mesh, Eigen::Vector3d(max.x(), min.y(), min.z()), dy, dz, surface_class);   // x = max, normal +x

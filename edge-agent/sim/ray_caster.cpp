@@ -41,8 +41,9 @@ RayHit ToHit(const RTCRayHit& ray) {
 
 RayCaster::RayCaster(const TriangleMesh& mesh) {
   device_ = rtcNewDevice(nullptr);
-  if (!device_) throw std::runtime_error("embree: cannot create a device (error " +
-                                         std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_)
+    throw std::runtime_error("embree: cannot create a device (error " +
+                             std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
   scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);

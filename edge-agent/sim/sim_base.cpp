@@ -40,8 +40,8 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     const double magnitude =
         settings_.leg_error_min_m + unit(rng_) * (settings_.leg_error_max_m - settings_.leg_error_min_m);
     const double direction = 2 * std::numbers::pi * unit(rng_);
-    const double yaw_deg =
-        settings_.leg_yaw_error_min_deg + unit(rng_) * (settings_.leg_yaw_error_max_deg - settings_.leg_yaw_error_min_deg);
+    const double yaw_deg = settings_.leg_yaw_error_min_deg +
+                           unit(rng_) * (settings_.leg_yaw_error_max_deg - settings_.leg_yaw_error_min_deg);
     const double yaw_sign = unit(rng_) < 0.5 ? -1.0 : 1.0;
     error = PlanarPose(magnitude * std::cos(direction), magnitude * std::sin(direction),
                        yaw_sign * yaw_deg * std::numbers::pi / 180.0);
@@ -51,8 +51,8 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
   const Eigen::Vector3d error_translation = error.translation();
   const double error_yaw = YawOf(error);
   for (double scale : {1.0, 0.8, 0.6, 0.4, 0.2, 0.0}) {
-    const Eigen::Isometry3d scaled = PlanarPose(scale * error_translation.x(), scale * error_translation.y(),
-                                                scale * error_yaw);
+    const Eigen::Isometry3d scaled =
+        PlanarPose(scale * error_translation.x(), scale * error_translation.y(), scale * error_yaw);
     const drivers::Waypoint truth = ToWaypoint(true_start * motion * scaled);
     if (FootprintFree(world_, truth.x, truth.y, truth.yaw_rad, settings_.footprint)) {
       state_.truth = truth;

@@ -16,7 +16,8 @@ std::vector<Eigen::Vector3f> SweepDirections(const drivers::ScanSettings& settin
   }
   const int azimuths = static_cast<int>(std::lround(360.0 / settings.horizontal_step_deg));
   const int elevations =
-      static_cast<int>(std::floor((settings.fov_max_deg - settings.fov_min_deg) / settings.vertical_step_deg + 1e-9)) + 1;
+      static_cast<int>(std::floor((settings.fov_max_deg - settings.fov_min_deg) / settings.vertical_step_deg + 1e-9)) +
+      1;
   constexpr double kRad = std::numbers::pi / 180.0;
   std::vector<double> cos_el(elevations), sin_el(elevations);
   for (int e = 0; e < elevations; ++e) {
@@ -45,7 +46,8 @@ drivers::Scan SimScanner::Capture(const drivers::ScanSettings& settings) {
   return CaptureAt(drivers::ScannerPoseOnBase(true_base_pose_(), settings.scanner_height_m), settings);
 }
 
-drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world, const drivers::ScanSettings& settings) {
+drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
+                                    const drivers::ScanSettings& settings) {
   const std::vector<Eigen::Vector3f> local = SweepDirections(settings);
   const Eigen::Matrix3f rotation = scanner_pose_world.rotation().cast<float>();
   std::vector<Eigen::Vector3f> world(local.size());

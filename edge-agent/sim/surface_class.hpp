@@ -7,7 +7,18 @@
 namespace vantage::sim {
 
 // What a ground-truth surface is; every triangle of a world carries one.
-enum class SurfaceClass : std::uint8_t { kWall, kFloor, kCeiling, kColumn, kBeam, kDoor, kWindow, kDuct, kPipe, kFurniture };
+enum class SurfaceClass : std::uint8_t {
+  kWall,
+  kFloor,
+  kCeiling,
+  kColumn,
+  kBeam,
+  kDoor,
+  kWindow,
+  kDuct,
+  kPipe,
+  kFurniture
+};
 inline constexpr int kSurfaceClassCount = 10;
 
 // The groups coverage is reported for: BIMBot's structural phase, its MEP phase, and the rest.

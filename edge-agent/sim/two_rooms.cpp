@@ -48,12 +48,14 @@ void AddWallWithDoor(TriangleMesh& mesh, double x, int facing, double y_max, dou
 
 // A horizontal rectangle at height z minus axis-aligned holes (what stands on it or meets it), split along the
 // holes' edges into quads, facing up or down.
-void AddHorizontalWithHoles(TriangleMesh& mesh, const Rect& area, double z, bool facing_up, const std::vector<Rect>& holes,
-                            SurfaceClass surface_class) {
+void AddHorizontalWithHoles(TriangleMesh& mesh, const Rect& area, double z, bool facing_up,
+                            const std::vector<Rect>& holes, SurfaceClass surface_class) {
   std::vector<double> xs = {area.min_x, area.max_x}, ys = {area.min_y, area.max_y};
   for (const Rect& hole : holes) {
-    xs.insert(xs.end(), {std::clamp(hole.min_x, area.min_x, area.max_x), std::clamp(hole.max_x, area.min_x, area.max_x)});
-    ys.insert(ys.end(), {std::clamp(hole.min_y, area.min_y, area.max_y), std::clamp(hole.max_y, area.min_y, area.max_y)});
+    xs.insert(xs.end(),
+              {std::clamp(hole.min_x, area.min_x, area.max_x), std::clamp(hole.max_x, area.min_x, area.max_x)});
+    ys.insert(ys.end(),
+              {std::clamp(hole.min_y, area.min_y, area.max_y), std::clamp(hole.max_y, area.min_y, area.max_y)});
   }
   std::sort(xs.begin(), xs.end());
   std::sort(ys.begin(), ys.end());
@@ -85,7 +87,7 @@ void AddRoom(TriangleMesh& mesh, double x0, double x1, double width, double heig
   AddHorizontalWithHoles(mesh, {x0, 0, x1, width}, 0.0, true, on_floor, SurfaceClass::kFloor);
   AddHorizontalWithHoles(mesh, {x0, 0, x1, width}, height, false, at_ceiling, SurfaceClass::kCeiling);
   AddQuad(mesh, V(x1, 0, 0), V(-length, 0, 0), V(0, 0, height), SurfaceClass::kWall);     // y = 0, faces +y
-  AddQuad(mesh, V(x0, width, 0), V(length, 0, 0), V(0, 0, height), SurfaceClass::kWall);    // y = width, faces -y
+  AddQuad(mesh, V(x0, width, 0), V(length, 0, 0), V(0, 0, height), SurfaceClass::kWall);  // y = width, faces -y
   if (door_side_x != x0) AddQuad(mesh, V(x0, 0, 0), V(0, width, 0), V(0, 0, height), SurfaceClass::kWall);
   if (door_side_x != x1) AddQuad(mesh, V(x1, width, 0), V(0, -width, 0), V(0, 0, height), SurfaceClass::kWall);
 }

@@ -30,8 +30,8 @@ TEST(RayCaster, HitsAKnownWallAtTheAnalyticDistance) {
   EXPECT_NEAR(down.distance_m, 1.5, 1e-6);
   EXPECT_EQ(mesh.classes[down.triangle], SurfaceClass::kFloor);
 
-  EXPECT_FALSE(caster.Cast({0, 0, 1.5}, {-1, 0, 0}, 100).hit);   // nothing behind
-  EXPECT_FALSE(caster.Cast({0, 0, 1.5}, {1, 0, 0}, 3.9).hit);    // beyond the maximum range
+  EXPECT_FALSE(caster.Cast({0, 0, 1.5}, {-1, 0, 0}, 100).hit);  // nothing behind
+  EXPECT_FALSE(caster.Cast({0, 0, 1.5}, {1, 0, 0}, 3.9).hit);   // beyond the maximum range
 }
 
 TEST(RayCaster, FanAgreesWithSingleRays) {

@@ -19,8 +19,12 @@ TEST(SimScanner, SameSeedAndPoseGiveIdenticalScans) {
   const World world = MakeTwoRooms(4);
   const RayCaster caster(world.mesh);
   const Eigen::Isometry3d base = PlanarPose(2.0, 2.5, 0.3);
-  SimScanner first(caster, [&] { return base; }, 42), second(caster, [&] { return base; }, 42);
-  SimScanner other(caster, [&] { return base; }, 43);
+  SimScanner first(
+      caster, [&] { return base; }, 42),
+      second(
+          caster, [&] { return base; }, 42);
+  SimScanner other(
+      caster, [&] { return base; }, 43);
   const auto a = first.Capture(CoarseSettings()), b = second.Capture(CoarseSettings());
   const auto c = other.Capture(CoarseSettings());
   ASSERT_EQ(a.points.size(), b.points.size());
@@ -34,7 +38,8 @@ TEST(SimScanner, SameSeedAndPoseGiveIdenticalScans) {
 TEST(SimScanner, PointsLieOnTheWorldWithMillimetreNoise) {
   const World world = MakeTwoRooms(4);
   const RayCaster caster(world.mesh);
-  SimScanner scanner(caster, [] { return PlanarPose(3.0, 2.0, 0.0); }, 1);
+  SimScanner scanner(
+      caster, [] { return PlanarPose(3.0, 2.0, 0.0); }, 1);
   const auto scan = scanner.Capture(CoarseSettings());
   // 360 azimuths × 151 elevations, all inside the closed rooms and beyond the minimum range.
   EXPECT_EQ(scan.points.size(), 360u * 151u);
@@ -60,7 +65,8 @@ TEST(SimScanner, PointsLieOnTheWorldWithMillimetreNoise) {
 TEST(SimScanner, NarrowFieldOfViewLooksUpOnly) {
   const World world = MakeTwoRooms(4);
   const RayCaster caster(world.mesh);
-  SimScanner scanner(caster, [] { return PlanarPose(3.0, 2.0, 0.0); }, 1);
+  SimScanner scanner(
+      caster, [] { return PlanarPose(3.0, 2.0, 0.0); }, 1);
   drivers::ScanSettings settings = CoarseSettings();
   settings.fov_min_deg = 30;
   const auto scan = scanner.Capture(settings);

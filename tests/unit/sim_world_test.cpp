@@ -55,8 +55,8 @@ TEST(TwoRooms, FootprintQueries) {
   const auto& start = world.default_start;
   EXPECT_TRUE(FootprintFree(world, start.x, start.y, start.yaw_rad));
   EXPECT_TRUE(IsFreeInterior(world, 10.0, 0.5));
-  EXPECT_FALSE(IsFreeInterior(world, 7.1, 0.5));     // inside the dividing wall
-  EXPECT_FALSE(IsFreeInterior(world, -0.1, 2.0));    // outside
+  EXPECT_FALSE(IsFreeInterior(world, 7.1, 0.5));      // inside the dividing wall
+  EXPECT_FALSE(IsFreeInterior(world, -0.1, 2.0));     // outside
   EXPECT_FALSE(FootprintFree(world, 0.2, 2.5, 0.0));  // overlaps the outer wall
   EXPECT_TRUE(FootprintFree(world, 0.3, 2.5, 0.0));
   EXPECT_FALSE(FootprintFree(world, 0.3, 2.5, M_PI / 4));  // the same spot turned: the corners reach the wall

@@ -1,0 +1,58 @@
+#include "eval/coverage.hpp"
+
+#include <cstdint>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <nanoflann.hpp>
+
+namespace vantage::eval {
+namespace {
+
+struct PointsAdaptor {
+  const std::vector<Eigen::Vector3d>& points;
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t index, std::size_t dimension) const { return points[index][dimension]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor,
+                                                   3, std::size_t>;
+
+}  // namespace
+
+CoverageResult Coverage(const std::vector<sim::SurfaceSample>& samples,
+                        const std::vector<Eigen::Vector3d>& points_world, double distance_m) {
+  std::vector<std::uint8_t> covered(samples.size(), 0);
+  if (!points_world.empty()) {
+    const PointsAdaptor adaptor{points_world};
+    const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    const double limit_squared = distance_m * distance_m;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                          std::size_t nearest = 0;
+                          double distance_squared = 0.0;
+                          if (tree.knnSearch(samples[i].point.data(), 1, &nearest, &distance_squared) == 1) {
+                            covered[i] = distance_squared <= limit_squared ? 1 : 0;
+                          }
+                        }
+                      });
+  }
+  CoverageResult result;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const sim::SurfaceSample& sample = samples[i];
+    const double covered_m2 = covered[i] ? sample.area_m2 : 0.0;
+    for (AreaShare* share : {&result.overall, &result.by_group[static_cast<int>(sim::GroupOf(sample.surface_class))],
+                             &result.by_class[static_cast<int>(sample.surface_class)]}) {
+      share->total_m2 += sample.area_m2;
+      share->covered_m2 += covered_m2;
+    }
+  }
+  return result;
+}
+
+}  // namespace vantage::eval

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "eval/coverage.hpp"
+#include "eval/errors.hpp"
+
+namespace vantage::eval {
+
+struct ScanRow {
+  std::uint32_t sequence = 0;
+  bool registered = false;
+  Eigen::Isometry3d estimated_mission = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d true_world = Eigen::Isometry3d::Identity();
+  std::uint64_t point_count = 0;
+  double registration_time_s = 0.0;
+  double fitness = 0.0;
+  double inlier_rmse_m = 0.0;
+  bool quality_passed = false;
+};
+
+struct PlanRow {
+  std::uint32_t after_scan = 0;
+  double planning_time_s = 0.0;
+  bool stop = false;
+  std::string stop_reason;
+};
+
+struct EvalReport {
+  std::string mission_id;
+  std::string world;
+  std::uint64_t seed = 0;
+  std::string state;
+  std::uint64_t cloud_points = 0;
+  double coverage_distance_m = 0.02;
+  CoverageResult coverage;
+  RegistrationErrors errors;
+  std::vector<ScanRow> scans;
+  std::vector<PlanRow> plans;
+};
+
+std::string SummaryJson(const EvalReport& report);
+// One row per scan; estimated columns are empty for a scan that is not registered.
+std::string ScansCsv(const std::vector<ScanRow>& scans);
+// A human-readable table of the same figures.
+std::string SummaryTable(const EvalReport& report);
+
+}  // namespace vantage::eval

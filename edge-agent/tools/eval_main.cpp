@@ -1,0 +1,168 @@
+// vantage-eval: measures a finished (or running) mission against the simulator's ground truth — coverage of the
+// world's surface by the registered cloud, registration error per scan, per-step timings.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <grpcpp/grpcpp.h>
+
+#include "eval/coverage.hpp"
+#include "eval/errors.hpp"
+#include "eval/ply.hpp"
+#include "eval/report.hpp"
+#include "sim/surface_sampling.hpp"
+#include "sim/world.hpp"
+#include "vantage/common/codec.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/v1/fleet.grpc.pb.h"
+
+namespace {
+
+using vantage::eval::EvalReport;
+
+std::unique_ptr<grpc::ClientContext> ContextWithDeadline(double seconds) {
+  auto context = std::make_unique<grpc::ClientContext>();
+  context->set_deadline(std::chrono::system_clock::now() +
+                        std::chrono::milliseconds(static_cast<long>(seconds * 1000)));
+  return context;
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+int Fail(const std::string& message) {
+  std::cerr << "vantage-eval: " << message << "\n";
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const vantage::Flags flags(
+      argc, argv, "vantage-eval: coverage and registration error of a mission against the simulated world's truth",
+      {{"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
+       {"mission", "", "mission id", ""},
+       {"world", "two_rooms", "simulated world the mission ran in", ""},
+       {"seed", "1", "seed of the world", ""},
+       {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
+       {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
+       {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
+       {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
+       {"timeout-s", "120", "deadline of each call to the fleet service", ""},
+       {"require-coverage", "-1", "exit 1 when overall coverage (0..1) is below this; negative: no check", ""},
+       {"max-error-m", "-1", "exit 1 when a scan's registration error exceeds this (m); negative: no check", ""},
+       {"max-error-deg", "-1", "exit 1 when a scan's rotation error exceeds this (deg); negative: no check", ""}});
+  if (flags.Get("mission").empty()) return Fail("--mission is required");
+  const double timeout_s = flags.GetDouble("timeout-s");
+  auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
+
+  EvalReport report;
+  report.mission_id = flags.Get("mission");
+  report.world = flags.Get("world");
+  report.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  report.coverage_distance_m = flags.GetDouble("coverage-distance-m");
+
+  vantage::v1::GetMissionRequest mission_request;
+  mission_request.set_mission_id(report.mission_id);
+  vantage::v1::Mission mission;
+  if (auto status = fleet->GetMission(ContextWithDeadline(timeout_s).get(), mission_request, &mission); !status.ok()) {
+    return Fail("GetMission failed: " + status.error_message());
+  }
+  report.state = vantage::v1::MissionState_Name(mission.state());
+
+  vantage::v1::ListScansResponse scans;
+  if (auto status = fleet->ListScans(ContextWithDeadline(timeout_s).get(), mission_request, &scans); !status.ok()) {
+    return Fail("ListScans failed: " + status.error_message());
+  }
+  std::vector<vantage::eval::ScanPoses> poses;
+  for (const auto& record : scans.scans()) {
+    vantage::eval::ScanRow row;
+    row.sequence = record.header().sequence();
+    row.registered = record.registered() && record.has_estimated_pose();
+    row.estimated_mission = vantage::ToIsometry(record.estimated_pose());
+    row.true_world = vantage::ToIsometry(record.header().true_pose());
+    row.point_count = record.header().point_count();
+    row.registration_time_s = record.quality().time_s();
+    row.fitness = record.quality().fitness();
+    row.inlier_rmse_m = record.quality().inlier_rmse_m();
+    row.quality_passed = record.quality().passed();
+    if (row.registered && record.header().has_true_pose()) {
+      poses.push_back({row.sequence, row.estimated_mission, row.true_world});
+    }
+    report.scans.push_back(row);
+  }
+  std::sort(report.scans.begin(), report.scans.end(),
+            [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
+  report.errors = vantage::eval::ComputeRegistrationErrors(poses);
+
+  vantage::v1::ListPlansResponse plans;
+  if (auto status = fleet->ListPlans(ContextWithDeadline(timeout_s).get(), mission_request, &plans); !status.ok()) {
+    return Fail("ListPlans failed: " + status.error_message());
+  }
+  for (const auto& plan : plans.plans()) {
+    report.plans.push_back({plan.after_scan(), plan.planning_time_s(), plan.stop(), plan.stop_reason()});
+  }
+
+  vantage::v1::ExportCloudRequest export_request;
+  export_request.set_mission_id(report.mission_id);
+  export_request.set_voxel_m(flags.GetDouble("voxel-m"));
+  auto export_context = ContextWithDeadline(timeout_s);
+  auto reader = fleet->ExportCloud(export_context.get(), export_request);
+  vantage::PointCloud cloud_mission;
+  vantage::v1::PackedCloud chunk;
+  try {
+    while (reader->Read(&chunk)) vantage::Append(cloud_mission, vantage::UnpackCloud(chunk, 1u << 26));
+  } catch (const vantage::CodecError& error) {
+    return Fail(std::string("ExportCloud sent a bad chunk: ") + error.what());
+  }
+  if (auto status = reader->Finish(); !status.ok()) return Fail("ExportCloud failed: " + status.error_message());
+  report.cloud_points = cloud_mission.size();
+
+  const vantage::sim::World world = vantage::sim::MakeWorld(report.world, report.seed);
+  const auto samples = vantage::sim::SampleSurface(world.mesh, flags.GetDouble("sample-spacing-m"));
+  std::vector<Eigen::Vector3d> points_world;
+  points_world.reserve(cloud_mission.size());
+  for (const Eigen::Vector3d& point : cloud_mission.points)
+    points_world.push_back(report.errors.world_from_mission * point);
+  report.coverage = vantage::eval::Coverage(samples, points_world, report.coverage_distance_m);
+
+  const std::filesystem::path out_dir = flags.Get("out");
+  std::filesystem::create_directories(out_dir);
+  WriteFile(out_dir / "summary.json", vantage::eval::SummaryJson(report));
+  WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
+  vantage::eval::WritePly((out_dir / "combined.ply").string(), cloud_mission.points);
+  std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
+
+  int failures = 0;
+  auto check = [&](bool ok, const std::string& message) {
+    if (!ok) {
+      std::cerr << "vantage-eval: FAILED: " << message << "\n";
+      ++failures;
+    }
+  };
+  if (const double required = flags.GetDouble("require-coverage"); required >= 0) {
+    check(report.coverage.overall.share() >= required, "coverage " + std::to_string(report.coverage.overall.share()) +
+                                                           " is below the required " + std::to_string(required));
+  }
+  if (const double limit = flags.GetDouble("max-error-m"); limit >= 0) {
+    check(!poses.empty() && report.errors.max_translation_m <= limit,
+          poses.empty() ? "no registered scan with a true pose"
+                        : "registration error " + std::to_string(report.errors.max_translation_m) +
+                              " m exceeds the limit of " + std::to_string(limit) + " m");
+  }
+  if (const double limit = flags.GetDouble("max-error-deg"); limit >= 0) {
+    check(!poses.empty() && report.errors.max_rotation_deg <= limit,
+          poses.empty() ? "no registered scan with a true pose"
+                        : "rotation error " + std::to_string(report.errors.max_rotation_deg) +
+                              " deg exceeds the limit of " + std::to_string(limit) + " deg");
+  }
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include "eval/coverage.hpp"
+#include "sim/mesh.hpp"
+
+namespace vantage::eval {
+namespace {
+
+// A 4 × 3 m wall in the plane x = 0 (y ∈ [0, 4], z ∈ [0, 3]), facing +x.
+sim::TriangleMesh SingleWall() {
+  sim::TriangleMesh mesh;
+  sim::AddQuad(mesh, {0, 0, 0}, {0, 4, 0}, {0, 0, 3}, sim::SurfaceClass::kWall);
+  return mesh;
+}
+
+// Points on a 1 cm grid over y ∈ [y0, y1], z ∈ [0, 3], `offset` off the wall.
+std::vector<Eigen::Vector3d> GridPoints(double y0, double y1, double offset) {
+  std::vector<Eigen::Vector3d> points;
+  for (double y = y0; y <= y1 + 1e-9; y += 0.01) {
+    for (double z = 0; z <= 3.0 + 1e-9; z += 0.01) points.emplace_back(offset, y, z);
+  }
+  return points;
+}
+
+TEST(Coverage, HalfAWallIsFiftyPercent) {
+  const auto samples = sim::SampleSurface(SingleWall(), 0.02);
+  const CoverageResult result = Coverage(samples, GridPoints(0.0, 2.0, 0.0), 0.02);
+  EXPECT_NEAR(result.overall.share(), 0.5, 0.01);
+  EXPECT_NEAR(result.overall.total_m2, 12.0, 1e-9);
+  EXPECT_NEAR(result.by_group[static_cast<int>(sim::ClassGroup::kStructural)].share(), 0.5, 0.01);
+  EXPECT_EQ(result.by_group[static_cast<int>(sim::ClassGroup::kMep)].total_m2, 0.0);
+}
+
+TEST(Coverage, PointsFartherThanTheDistanceCoverNothing) {
+  const auto samples = sim::SampleSurface(SingleWall(), 0.02);
+  EXPECT_NEAR(Coverage(samples, GridPoints(0.0, 4.0, 0.03), 0.02).overall.share(), 0.0, 1e-12);
+  EXPECT_NEAR(Coverage(samples, GridPoints(0.0, 4.0, 0.015), 0.02).overall.share(), 1.0, 1e-12);
+  EXPECT_EQ(Coverage(samples, {}, 0.02).overall.share(), 0.0);
+}
+
+TEST(Coverage, ClassesAreReportedSeparately) {
+  sim::TriangleMesh mesh = SingleWall();
+  sim::AddQuad(mesh, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}, sim::SurfaceClass::kFurniture);  // 1 m² table top at z = 0
+  const auto samples = sim::SampleSurface(mesh, 0.02);
+  const CoverageResult result = Coverage(samples, GridPoints(0.0, 4.0, 0.0), 0.02);
+  EXPECT_NEAR(result.by_class[static_cast<int>(sim::SurfaceClass::kWall)].share(), 1.0, 1e-12);
+  EXPECT_NEAR(result.by_group[static_cast<int>(sim::ClassGroup::kFurniture)].share(), 0.0, 1e-12);
+  EXPECT_NEAR(result.overall.share(), 12.0 / 13.0, 0.005);
+}
+
+}  // namespace
+}  // namespace vantage::eval
