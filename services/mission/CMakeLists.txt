@@ -1,1 +1,35 @@
-# filled in by its module
+# The mission service: the PostgreSQL store (the only SQL in the project), the mission state machine, the robot
+# gateway and fleet gRPC APIs, and the orchestrator that drives registration and planning.
+add_library(vantage_mission_store STATIC
+  state_machine.cpp
+  store/connection_pool.cpp
+  store/migrations.cpp
+  store/proto_json.cpp
+  store/store.cpp)
+target_include_directories(vantage_mission_store PUBLIC ${PROJECT_SOURCE_DIR}/services)
+target_link_libraries(vantage_mission_store PUBLIC vantage_proto PkgConfig::PQXX spdlog::spdlog)
+vantage_warnings(vantage_mission_store)
+
+add_library(vantage_mission_service STATIC
+  mission_settings.cpp
+  task_pose.cpp
+  service_calls.cpp
+  change_notifier.cpp
+  robot_gateway.cpp
+  fleet_service.cpp
+  orchestrator.cpp)
+target_link_libraries(vantage_mission_service PUBLIC vantage_mission_store vantage_common Threads::Threads)
+vantage_warnings(vantage_mission_service)
+
+add_executable(vantage-mission main.cpp)
+target_link_libraries(vantage-mission PRIVATE vantage_mission_service)
+vantage_warnings(vantage-mission)
+
+# A throwaway PostgreSQL for the tests (scripts/pg-start.sh) unless VANTAGE_TEST_DATABASE_URL names one.
+add_library(vantage_mission_testing STATIC testing/test_database.cpp)
+target_link_libraries(vantage_mission_testing PUBLIC vantage_mission_store GTest::gtest)
+vantage_warnings(vantage_mission_testing)
+
+vantage_unit_test(mission_state_machine_test vantage_mission_store)
+vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
+vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)

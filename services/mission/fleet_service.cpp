@@ -1,0 +1,153 @@
+#include "mission/fleet_service.hpp"
+
+#include <unordered_set>
+
+#include <spdlog/spdlog.h>
+
+#include "mission/state_machine.hpp"
+#include "vantage/common/codec.hpp"
+#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/common/pose.hpp"
+
+namespace vantage::mission {
+namespace {
+
+grpc::Status MissionNotFound(const std::string& mission_id) {
+  return grpc::Status(grpc::StatusCode::NOT_FOUND, "mission '" + mission_id + "' does not exist");
+}
+
+}  // namespace
+
+FleetService::FleetService(Store& store, ChangeNotifier& notifier, FleetSettings settings)
+    : store_(store), notifier_(notifier), settings_(std::move(settings)) {}
+
+grpc::Status FleetService::ListRobots(grpc::ServerContext*, const v1::ListRobotsRequest*,
+                                      v1::ListRobotsResponse* response) {
+  for (v1::Robot& robot : store_.ListRobots()) *response->add_robots() = std::move(robot);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::GetRobot(grpc::ServerContext*, const v1::GetRobotRequest* request, v1::Robot* response) {
+  std::optional<v1::Robot> robot = store_.GetRobot(request->robot_id());
+  if (!robot) return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' does not exist");
+  *response = std::move(*robot);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateMissionRequest* request,
+                                         v1::Mission* response) {
+  if (!store_.GetRobot(request->robot_id())) {
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' does not exist");
+  }
+  const v1::MissionSettings settings = WithDefaults(request->settings(), settings_.defaults);
+  if (settings.planner().fov_min_deg() >= settings.planner().fov_max_deg() || settings.planner().resolution_m() < 0 ||
+      settings.scanner_height_m() < 0 || settings.horizontal_step_deg() < 0 || settings.vertical_step_deg() < 0) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        "mission settings are invalid: field of view min must be below max, sizes positive");
+  }
+  *response = store_.CreateMission(request->robot_id(), request->name(), settings);
+  notifier_.Notify();
+  spdlog::info("event=mission_created mission={} robot={} name=\"{}\"", response->mission_id(), response->robot_id(),
+               response->name());
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::GetMission(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                      v1::Mission* response) {
+  std::optional<v1::Mission> mission = store_.GetMission(request->mission_id());
+  if (!mission) return MissionNotFound(request->mission_id());
+  *response = std::move(*mission);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::ListMissions(grpc::ServerContext*, const v1::ListMissionsRequest* request,
+                                        v1::ListMissionsResponse* response) {
+  for (v1::Mission& mission : store_.ListMissions(request->robot_id())) *response->add_missions() = std::move(mission);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::AbortMission(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                        v1::Mission* response) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  try {
+    *response = store_.TransitionMission(request->mission_id(), v1::MISSION_STATE_ABORTED, "aborted by an operator");
+  } catch (const TransitionError& error) {
+    return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  }
+  notifier_.Notify();
+  spdlog::info("event=mission_aborted mission={}", request->mission_id());
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::ListScans(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                     v1::ListScansResponse* response) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  for (v1::ScanRecord& scan : store_.ListScans(request->mission_id())) *response->add_scans() = std::move(scan);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::ListPlans(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                     v1::ListPlansResponse* response) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  for (v1::Plan& plan : store_.ListPlans(request->mission_id())) *response->add_plans() = std::move(plan);
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::WatchMission(grpc::ServerContext* context, const v1::WatchMissionRequest* request,
+                                        grpc::ServerWriter<v1::MissionEvent>* writer) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  std::int64_t after = request->after_event_id();
+  while (!context->IsCancelled()) {
+    const std::uint64_t seen = notifier_.Version();
+    // The state is read before the events: a terminal state's last event is committed with it, so once the state
+    // is terminal and no event is left, the stream is complete.
+    const std::optional<v1::Mission> mission = store_.GetMission(request->mission_id());
+    const std::vector<v1::MissionEvent> events = store_.ListEvents(request->mission_id(), after);
+    for (const v1::MissionEvent& event : events) {
+      if (!writer->Write(event)) return grpc::Status::OK;  // the client went away
+      after = event.event_id();
+    }
+    if (events.empty() && (!mission || IsTerminal(mission->state()))) return grpc::Status::OK;
+    if (events.empty()) notifier_.WaitForChange(seen, settings_.watch_poll_interval);
+  }
+  return grpc::Status(grpc::StatusCode::CANCELLED, "watch cancelled by the client");
+}
+
+grpc::Status FleetService::ExportCloud(grpc::ServerContext* context, const v1::ExportCloudRequest* request,
+                                       grpc::ServerWriter<v1::PackedCloud>* writer) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  if (request->voxel_m() < 0.0 || !std::isfinite(request->voxel_m())) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "voxel_m must be positive (or 0 for the default)");
+  }
+  const double voxel_m = request->voxel_m() > 0.0 ? request->voxel_m() : settings_.export_voxel_m;
+  // One point per voxel over all scans in sequence order, the first one seen (like VoxelDownsample over the
+  // concatenation), without holding every scan's full cloud at once.
+  std::unordered_set<Eigen::Vector3i, VoxelHash> occupied;
+  PointCloud combined;
+  bool all_have_intensity = true;
+  for (const RegisteredScan& scan : store_.RegisteredScans(request->mission_id())) {
+    if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "export cancelled");
+    google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
+    for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id)) *chunks.Add() = std::move(chunk);
+    const PointCloud cloud = Transformed(UnpackChunks(chunks), ToIsometry(scan.estimated_pose));
+    all_have_intensity = all_have_intensity && cloud.has_intensity();
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!occupied.insert(VoxelOf(cloud.points[i], voxel_m)).second) continue;
+      combined.points.push_back(cloud.points[i]);
+      combined.intensities.push_back(cloud.has_intensity() ? cloud.intensities[i] : 0.0f);
+    }
+  }
+  if (!all_have_intensity) combined.intensities.clear();
+  CodecSettings codec;
+  codec.max_points_per_chunk = settings_.export_points_per_chunk;
+  std::size_t chunks_sent = 0;
+  for (const v1::PackedCloud& chunk : PackChunks(combined, codec)) {
+    if (!writer->Write(chunk)) return grpc::Status::OK;
+    ++chunks_sent;
+  }
+  spdlog::info("event=cloud_exported mission={} voxel_m={} points={} chunks={}", request->mission_id(), voxel_m,
+               combined.size(), chunks_sent);
+  return grpc::Status::OK;
+}
+
+}  // namespace vantage::mission

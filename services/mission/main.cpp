@@ -1,0 +1,73 @@
+// vantage-mission: the robot gateway and fleet gRPC APIs over PostgreSQL, and the orchestrator that drives each
+// mission's scan → register → plan → move loop through the registration and planner services.
+#include <spdlog/spdlog.h>
+
+#include "mission/change_notifier.hpp"
+#include "mission/fleet_service.hpp"
+#include "mission/orchestrator.hpp"
+#include "mission/robot_gateway.hpp"
+#include "mission/store/store.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/common/logging.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vantage;
+  const Flags flags(
+      argc, argv, "vantage-mission: robot gateway, fleet API and mission orchestrator",
+      {
+          {"listen", "127.0.0.1:50060", "address to serve RobotGateway and Fleet on", "VANTAGE_MISSION_LISTEN"},
+          {"database-url", "", "PostgreSQL connection URL", "VANTAGE_DATABASE_URL"},
+          {"registration", "127.0.0.1:50061", "address of the registration service", "VANTAGE_REGISTRATION"},
+          {"planner", "127.0.0.1:50062", "address of the planner (nbv) service", "VANTAGE_PLANNER"},
+          {"max-points-per-chunk", "1048576", "upload limit: points in one chunk", ""},
+          {"max-chunks-per-scan", "4096", "upload limit: chunks in one scan", ""},
+          {"max-points-per-scan", "33554432", "upload limit: points in one scan", ""},
+          {"max-long-poll-s", "10", "longest a NextTask call waits for a task", ""},
+          {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
+          {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
+          {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
+          {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+      });
+  SetupLogging("mission", flags.Get("log-level"));
+  if (flags.Get("database-url").empty()) {
+    spdlog::critical("event=config_error reason=\"--database-url (or VANTAGE_DATABASE_URL) is required\"");
+    return 2;
+  }
+  try {
+    mission::ConnectionPool pool({.database_url = flags.Get("database-url")});
+    mission::Store store(pool);
+    const int applied = store.Migrate();
+    spdlog::info("event=database_ready migrations_applied={}", applied);
+    mission::ChangeNotifier notifier;
+
+    mission::RobotGatewaySettings gateway_settings;
+    gateway_settings.limits.max_points_per_chunk = static_cast<std::uint32_t>(flags.GetInt("max-points-per-chunk"));
+    gateway_settings.limits.max_chunks_per_scan = static_cast<std::uint32_t>(flags.GetInt("max-chunks-per-scan"));
+    gateway_settings.limits.max_points_per_scan = static_cast<std::uint64_t>(flags.GetInt("max-points-per-scan"));
+    gateway_settings.max_long_poll =
+        std::chrono::milliseconds(static_cast<long>(flags.GetDouble("max-long-poll-s") * 1000));
+    mission::RobotGateway gateway(store, notifier, gateway_settings);
+    mission::FleetService fleet(store, notifier);
+
+    mission::OrchestratorSettings orchestrator_settings;
+    orchestrator_settings.registration_deadline =
+        std::chrono::milliseconds(static_cast<long>(flags.GetDouble("registration-deadline-s") * 1000));
+    orchestrator_settings.planner_deadline =
+        std::chrono::milliseconds(static_cast<long>(flags.GetDouble("planner-deadline-s") * 1000));
+    orchestrator_settings.mep_phase = flags.GetBool("mep-phase");
+    mission::Orchestrator orchestrator(store, notifier,
+                                       v1::Registration::NewStub(MakeChannel(flags.Get("registration"))),
+                                       v1::Planner::NewStub(MakeChannel(flags.Get("planner"))), orchestrator_settings);
+    orchestrator.Start();
+
+    GrpcServerSettings server_settings;
+    server_settings.listen_address = flags.Get("listen");
+    RunGrpcServer(server_settings, {&gateway, &fleet});
+    orchestrator.Stop();
+  } catch (const std::exception& error) {
+    spdlog::critical("event=fatal reason=\"{}\"", error.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,353 @@
+#include "mission/orchestrator.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "mission/state_machine.hpp"
+#include "mission/store/proto_json.hpp"
+#include "mission/task_pose.hpp"
+#include "vantage/common/pose.hpp"
+
+namespace vantage::mission {
+namespace {
+
+// A call that failed for a reason retrying cannot fix: the mission fails with the message.
+struct StepFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void CheckOk(const grpc::Status& status, const std::string& what) {
+  if (!status.ok()) throw StepFailed(what + " failed: " + status.error_message());
+}
+
+std::vector<std::string> ScanIds(const std::vector<RegisteredScan>& scans) {
+  std::vector<std::string> ids;
+  for (const RegisteredScan& scan : scans) ids.push_back(scan.scan_id);
+  return ids;
+}
+
+const RegisteredScan* FindRegistered(const std::vector<RegisteredScan>& scans, const std::string& id) {
+  for (const RegisteredScan& scan : scans) {
+    if (scan.scan_id == id) return &scan;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+Orchestrator::Orchestrator(Store& store, ChangeNotifier& notifier,
+                           std::unique_ptr<v1::Registration::StubInterface> registration,
+                           std::unique_ptr<v1::Planner::StubInterface> planner, OrchestratorSettings settings)
+    : store_(store),
+      notifier_(notifier),
+      registration_(std::move(registration)),
+      planner_(std::move(planner)),
+      settings_(std::move(settings)) {}
+
+Orchestrator::~Orchestrator() { Stop(); }
+
+void Orchestrator::Start() {
+  stop_.store(false);
+  worker_ = std::thread([this] {
+    spdlog::info("event=orchestrator_started");
+    while (!stop_.load()) {
+      const std::uint64_t seen = notifier_.Version();
+      bool worked = false;
+      try {
+        worked = RunOnce();
+      } catch (const std::exception& error) {
+        spdlog::error("event=orchestrator_pass_failed reason=\"{}\"", error.what());
+      }
+      if (!worked && !stop_.load()) notifier_.WaitForChange(seen, settings_.idle_poll);
+    }
+    spdlog::info("event=orchestrator_stopped");
+  });
+}
+
+void Orchestrator::Stop() {
+  stop_.store(true);
+  notifier_.Notify();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool Orchestrator::RunOnce() {
+  bool worked = false;
+  for (const std::string& mission_id : store_.ActiveMissionIds()) {
+    if (stop_.load()) break;
+    try {
+      // Keep stepping a mission while it has work, so one scan goes registration → plan in one pass.
+      while (!stop_.load() && Step(mission_id)) worked = true;
+    } catch (const ServiceUnavailable& error) {
+      spdlog::warn("event=step_postponed mission={} reason=\"{}\"", mission_id, error.what());
+    } catch (const StepFailed& error) {
+      Fail(mission_id, error.what());
+      worked = true;
+    } catch (const TransitionError& error) {
+      // Someone else moved the mission on (an operator aborted it, say): nothing to do for this step.
+      spdlog::info("event=step_skipped mission={} reason=\"{}\"", mission_id, error.what());
+    } catch (const StoreConflict& error) {
+      spdlog::info("event=step_skipped mission={} reason=\"{}\"", mission_id, error.what());
+    }
+  }
+  return worked;
+}
+
+bool Orchestrator::Step(const std::string& mission_id) {
+  std::optional<v1::Mission> mission = store_.GetMission(mission_id);
+  if (!mission || IsTerminal(mission->state()) || mission->state() == v1::MISSION_STATE_PAUSED) return false;
+  const std::unique_ptr<MissionLease> lease = store_.TryLeaseMission(mission_id);
+  if (!lease) return false;
+  // Re-read under the lease: another worker may have taken a step in between.
+  mission = store_.GetMission(mission_id);
+  if (!mission || IsTerminal(mission->state()) || mission->state() == v1::MISSION_STATE_PAUSED) return false;
+
+  if (const std::optional<v1::ScanHeader> scan = store_.NextUnregisteredScan(mission_id)) {
+    Register(*mission, *scan);
+    return true;
+  }
+  const std::optional<LastRegistration> last = store_.LastRegistered(mission_id);
+  if (!last) return false;  // waiting for the first scan
+  const std::optional<StoredPlan> plan = store_.FindPlan(mission_id, last->header.sequence(), mission->phase());
+  const bool deciding =
+      mission->state() == v1::MISSION_STATE_REGISTERING || mission->state() == v1::MISSION_STATE_PLANNING;
+  if (!plan) {
+    // A plan exists for every registered scan once it has been followed; none yet means this step is due.
+    if (!deciding) return false;
+    if (last->passed) {
+      Plan(*mission, *last);
+    } else {
+      Rescan(*mission, *last);
+    }
+    return true;
+  }
+  if (deciding) {
+    // The plan was stored but the process stopped before the mission followed it.
+    if (plan->kind == "rescan") {
+      store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING, "rescan after a failed registration");
+    } else {
+      ApplyPlan(*mission, plan->plan);
+    }
+    notifier_.Notify();
+    return true;
+  }
+  return false;
+}
+
+void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& scan) {
+  const std::string& mission_id = mission.mission_id();
+  store_.TransitionMission(mission_id, v1::MISSION_STATE_REGISTERING,
+                           "registering scan " + std::to_string(scan.sequence()));
+  notifier_.Notify();
+  const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
+  v1::RegisterScanRequest request;
+  request.set_mission_id(mission_id);
+  request.set_scan_id(scan.scan_id());
+  request.set_first_scan(registered.empty());
+  request.set_scanner_height_m(scan.scanner().scanner_height_m() > 0 ? scan.scanner().scanner_height_m()
+                                                                     : mission.settings().scanner_height_m());
+  for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id())) *request.add_chunks() = std::move(chunk);
+  if (!registered.empty()) {
+    *request.mutable_prior() = ToProto(PriorFromOdometry(registered.back(), scan.odometry_pose()), "mission");
+    for (const RegisteredScan& map_scan : registered) request.add_map_scan_ids(map_scan.scan_id);
+  }
+  spdlog::info("mission={} scan={} event=registering sequence={} first_scan={} map_scans={}", mission_id,
+               scan.scan_id(), scan.sequence(), request.first_scan(), registered.size());
+
+  v1::RegisterScanResponse response;
+  for (int round = 0;; ++round) {
+    response.Clear();
+    const grpc::Status status = CallWithRetry(
+        "Registration.RegisterScan", settings_.registration_deadline, settings_.retry, stop_,
+        [&](grpc::ClientContext& context) { return registration_->RegisterScan(&context, request, &response); });
+    if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
+      const std::vector<std::string> missing = MissingScanIds(
+          status, {response.missing_scan_ids().begin(), response.missing_scan_ids().end()}, ScanIds(registered));
+      spdlog::info("mission={} scan={} event=registration_resync missing={}", mission_id, scan.scan_id(),
+                   missing.empty() ? registered.size() : missing.size());
+      for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {
+        PutIntoRegistrationMap(mission_id, id, FindRegistered(registered, id)->estimated_pose, true);
+      }
+      continue;
+    }
+    CheckOk(status, "Registration.RegisterScan of scan " + scan.scan_id());
+    break;
+  }
+
+  v1::Pose pose = response.pose();
+  pose.set_frame("mission");
+  store_.SaveRegistration(mission_id, scan.scan_id(), pose, response.quality());
+  const v1::RegistrationQuality& quality = response.quality();
+  spdlog::info(
+      "mission={} scan={} event=registered passed={} fitness={:.4f} rmse_m={:.5f} overlap={:.3f} time_s={:.3f} "
+      "reason=\"{}\"",
+      mission_id, scan.scan_id(), quality.passed(), quality.fitness(), quality.inlier_rmse_m(), quality.overlap(),
+      quality.time_s(), quality.reason());
+  if (quality.passed()) {
+    // Commit the registered points into the registration map (the cache holds them from RegisterScan).
+    PutIntoRegistrationMap(mission_id, scan.scan_id(), pose, false);
+    store_.TransitionMission(mission_id, v1::MISSION_STATE_PLANNING,
+                             "scan " + std::to_string(scan.sequence()) + " registered");
+  }
+  notifier_.Notify();
+}
+
+void Orchestrator::PutIntoRegistrationMap(const std::string& mission_id, const std::string& scan_id,
+                                          const v1::Pose& pose, bool with_points) {
+  v1::PutScanRequest request;
+  request.set_mission_id(mission_id);
+  request.set_scan_id(scan_id);
+  *request.mutable_pose() = pose;
+  if (with_points) {
+    for (v1::PackedCloud& chunk : store_.LoadChunks(scan_id)) *request.add_chunks() = std::move(chunk);
+  }
+  v1::PutScanResponse response;
+  grpc::Status status =
+      CallWithRetry("Registration.PutScan", settings_.map_update_deadline, settings_.retry, stop_,
+                    [&](grpc::ClientContext& context) { return registration_->PutScan(&context, request, &response); });
+  if (!with_points && status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) {
+    // The service restarted since RegisterScan and lost the points: send them.
+    return PutIntoRegistrationMap(mission_id, scan_id, pose, true);
+  }
+  CheckOk(status, "Registration.PutScan of scan " + scan_id);
+}
+
+void Orchestrator::InsertIntoPlannerMap(const v1::Mission& mission, const std::string& scan_id, const v1::Pose& pose,
+                                        double max_range_m) {
+  v1::InsertScanRequest request;
+  request.set_mission_id(mission.mission_id());
+  request.set_scan_id(scan_id);
+  *request.mutable_pose() = pose;
+  request.set_max_range_m(max_range_m);
+  for (v1::PackedCloud& chunk : store_.LoadChunks(scan_id)) *request.add_chunks() = std::move(chunk);
+  v1::InsertScanResponse response;
+  CheckOk(
+      CallWithRetry("Planner.InsertScan", settings_.map_update_deadline, settings_.retry, stop_,
+                    [&](grpc::ClientContext& context) { return planner_->InsertScan(&context, request, &response); }),
+      "Planner.InsertScan of scan " + scan_id);
+}
+
+void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last) {
+  const std::string& mission_id = mission.mission_id();
+  const std::string& scan_id = last.header.scan_id();
+  store_.TransitionMission(mission_id, v1::MISSION_STATE_PLANNING,
+                           "planning after scan " + std::to_string(last.header.sequence()));
+  notifier_.Notify();
+  const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
+  const double max_range_m =
+      last.header.scanner().max_range_m() > 0 ? last.header.scanner().max_range_m() : settings_.defaults.max_range_m;
+  v1::Plan plan;
+  if (registered.size() >= mission.settings().planner().max_scans()) {
+    plan.set_after_scan(last.header.sequence());
+    plan.set_phase(mission.phase());
+    plan.set_stop(true);
+    plan.set_stop_reason("the mission's cap of " + std::to_string(mission.settings().planner().max_scans()) +
+                         " registered scans is reached");
+  } else {
+    // The phase's map may not hold this scan yet; inserting twice is harmless (the planner keys scans by id).
+    InsertIntoPlannerMap(mission, scan_id, last.estimated_pose, max_range_m);
+    v1::PlanRequest request;
+    request.set_mission_id(mission_id);
+    for (const RegisteredScan& scan : registered) request.add_map_scan_ids(scan.scan_id);
+    *request.mutable_robot_pose() = last.estimated_pose;
+    request.set_phase(mission.phase());
+    *request.mutable_settings() = PlannerSettingsFor(mission.settings(), mission.phase(), settings_.defaults);
+    request.set_scanner_height_m(mission.settings().scanner_height_m());
+    request.set_max_range_m(max_range_m);
+    request.set_after_scan(last.header.sequence());
+    v1::PlanResponse response;
+    for (int round = 0;; ++round) {
+      response.Clear();
+      const grpc::Status status = CallWithRetry(
+          "Planner.PlanNextView", settings_.planner_deadline, settings_.retry, stop_,
+          [&](grpc::ClientContext& context) { return planner_->PlanNextView(&context, request, &response); });
+      if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
+        const std::vector<std::string> missing = MissingScanIds(
+            status, {response.missing_scan_ids().begin(), response.missing_scan_ids().end()}, ScanIds(registered));
+        spdlog::info("mission={} scan={} event=planner_resync missing={}", mission_id, scan_id,
+                     missing.empty() ? registered.size() : missing.size());
+        for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {
+          InsertIntoPlannerMap(mission, id, FindRegistered(registered, id)->estimated_pose, max_range_m);
+        }
+        continue;
+      }
+      CheckOk(status, "Planner.PlanNextView after scan " + scan_id);
+      break;
+    }
+    plan = response.plan();
+    plan.set_after_scan(last.header.sequence());
+    plan.set_phase(mission.phase());
+  }
+  store_.SavePlan(mission_id, plan, "nbv");
+  spdlog::info(
+      "mission={} scan={} event=planned stop={} next=({:.2f},{:.2f}) gain={:.1f} unknown_voxels={} "
+      "time_s={:.3f} reason=\"{}\"",
+      mission_id, scan_id, plan.stop(), plan.next_pose().x(), plan.next_pose().y(), plan.gain(), plan.unknown_voxels(),
+      plan.planning_time_s(), plan.stop_reason());
+  ApplyPlan(mission, plan);
+  notifier_.Notify();
+}
+
+void Orchestrator::ApplyPlan(const v1::Mission& mission, const v1::Plan& plan) {
+  const std::string& mission_id = mission.mission_id();
+  if (!plan.stop()) {
+    store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING, "moving to the next view");
+    return;
+  }
+  if (settings_.mep_phase && mission.phase() == v1::PHASE_STRUCTURAL) {
+    // The structural map is complete; the next plan is made in the MEP phase from the same scans.
+    store_.TransitionMission(mission_id, v1::MISSION_STATE_PLANNING, "structural phase done: " + plan.stop_reason(),
+                             v1::PHASE_MEP);
+    return;
+  }
+  store_.TransitionMission(mission_id, v1::MISSION_STATE_COMPLETED,
+                           plan.stop_reason().empty() ? "coverage reached" : plan.stop_reason());
+  spdlog::info("mission={} event=completed reason=\"{}\"", mission_id, plan.stop_reason());
+}
+
+void Orchestrator::Rescan(const v1::Mission& mission, const LastRegistration& last) {
+  const std::string& mission_id = mission.mission_id();
+  const std::uint32_t failures = store_.ConsecutiveFailedRegistrations(mission_id);
+  if (failures > settings_.max_consecutive_failed_scans) {
+    throw StepFailed(std::to_string(failures) +
+                     " consecutive scans failed registration; last: " + last.quality.reason());
+  }
+  v1::Plan plan;
+  plan.set_after_scan(last.header.sequence());
+  plan.set_phase(mission.phase());
+  plan.set_scanner_height_m(mission.settings().scanner_height_m());
+  const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
+  if (!registered.empty()) {
+    // Step sideways from where odometry says the failed scan was (its pose estimate is not to be trusted),
+    // alternating directions so repeated failures do not walk off in one direction.
+    const Eigen::Isometry3d prior = PriorFromOdometry(registered.back(), last.header.odometry_pose());
+    const double yaw = YawOf(prior);
+    const double side = (failures % 2 == 1 ? 1.0 : -1.0) * M_PI / 2.0;
+    v1::Pose2D nudged;
+    nudged.set_x(prior.translation().x() + settings_.rescan_nudge_m * std::cos(yaw + side));
+    nudged.set_y(prior.translation().y() + settings_.rescan_nudge_m * std::sin(yaw + side));
+    nudged.set_yaw_rad(yaw);
+    *plan.mutable_next_pose() = nudged;
+    *plan.add_path() = nudged;
+    plan.set_path_length_m(settings_.rescan_nudge_m);
+  }
+  store_.SavePlan(mission_id, plan, "rescan");
+  store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING,
+                           "scan " + std::to_string(last.header.sequence()) + " failed registration (" +
+                               last.quality.reason() + "); rescanning from a nudged pose");
+  spdlog::warn("mission={} scan={} event=rescan reason=\"{}\"", mission_id, last.header.scan_id(),
+               last.quality.reason());
+  notifier_.Notify();
+}
+
+void Orchestrator::Fail(const std::string& mission_id, const std::string& reason) {
+  spdlog::error("mission={} event=failed reason=\"{}\"", mission_id, reason);
+  try {
+    store_.TransitionMission(mission_id, v1::MISSION_STATE_FAILED, reason);
+  } catch (const std::exception& error) {
+    spdlog::warn("mission={} event=fail_not_recorded reason=\"{}\"", mission_id, error.what());
+  }
+  notifier_.Notify();
+}
+
+}  // namespace vantage::mission

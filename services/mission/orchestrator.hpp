@@ -1,0 +1,69 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "mission/change_notifier.hpp"
+#include "mission/mission_settings.hpp"
+#include "mission/service_calls.hpp"
+#include "mission/store/store.hpp"
+#include "vantage/v1/planner.grpc.pb.h"
+#include "vantage/v1/registration.grpc.pb.h"
+
+namespace vantage::mission {
+
+struct OrchestratorSettings {
+  std::chrono::milliseconds registration_deadline{120000};
+  std::chrono::milliseconds planner_deadline{120000};
+  std::chrono::milliseconds map_update_deadline{60000};  // PutScan, InsertScan
+  RetrySettings retry;
+  std::chrono::milliseconds idle_poll{500};  // how often an idle worker looks at the database (other replicas)
+  int max_resync_rounds = 3;                 // FAILED_PRECONDITION → re-send missing scans → retry, this often
+  bool mep_phase = false;                    // after the structural stop, run the MEP phase (BIMBot 3.2.5)
+  std::uint32_t max_consecutive_failed_scans = 3;
+  double rescan_nudge_m = 0.3;  // how far a rescan moves away from a pose that failed registration
+  MissionDefaults defaults;
+};
+
+// Drives each mission's loop from what the database says, one step at a time: register the oldest stored scan,
+// plan after the last registered one, or send the robot to rescan. Every step is idempotent and committed before
+// the next, so a restart (of this process or of a called service) resumes where the mission was.
+class Orchestrator {
+ public:
+  Orchestrator(Store& store, ChangeNotifier& notifier, std::unique_ptr<v1::Registration::StubInterface> registration,
+               std::unique_ptr<v1::Planner::StubInterface> planner, OrchestratorSettings settings = {});
+  ~Orchestrator();
+
+  void Start();
+  void Stop();
+  // One pass over every active mission; true if any step was taken.
+  bool RunOnce();
+  // One step of one mission; true if a step was taken.
+  bool Step(const std::string& mission_id);
+
+ private:
+  void Register(const v1::Mission& mission, const v1::ScanHeader& scan);
+  void Plan(const v1::Mission& mission, const LastRegistration& last);
+  void ApplyPlan(const v1::Mission& mission, const v1::Plan& plan);
+  void Rescan(const v1::Mission& mission, const LastRegistration& last);
+  void Fail(const std::string& mission_id, const std::string& reason);
+
+  // Calls that keep the services' caches in line with the database (the cache/resync protocol).
+  void PutIntoRegistrationMap(const std::string& mission_id, const std::string& scan_id, const v1::Pose& pose,
+                              bool with_points);
+  void InsertIntoPlannerMap(const v1::Mission& mission, const std::string& scan_id, const v1::Pose& pose,
+                            double max_range_m);
+
+  Store& store_;
+  ChangeNotifier& notifier_;
+  std::unique_ptr<v1::Registration::StubInterface> registration_;
+  std::unique_ptr<v1::Planner::StubInterface> planner_;
+  OrchestratorSettings settings_;
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace vantage::mission

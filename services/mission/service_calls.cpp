@@ -1,0 +1,49 @@
+#include "mission/service_calls.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+namespace vantage::mission {
+
+bool IsRetryable(grpc::StatusCode code) {
+  return code == grpc::StatusCode::UNAVAILABLE || code == grpc::StatusCode::DEADLINE_EXCEEDED ||
+         code == grpc::StatusCode::ABORTED || code == grpc::StatusCode::RESOURCE_EXHAUSTED;
+}
+
+grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds deadline, const RetrySettings& retry,
+                           const std::atomic<bool>& stop,
+                           const std::function<grpc::Status(grpc::ClientContext&)>& call) {
+  std::chrono::milliseconds backoff = retry.initial_backoff;
+  for (int attempt = 1;; ++attempt) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + deadline);
+    const grpc::Status status = call(context);
+    if (status.ok() || !IsRetryable(status.error_code())) return status;
+    if (attempt >= retry.max_attempts || stop.load()) {
+      throw ServiceUnavailable(what + " failed after " + std::to_string(attempt) +
+                               " attempts: " + status.error_message());
+    }
+    spdlog::warn("event=call_retry call={} attempt={} code={} reason=\"{}\" backoff_ms={}", what, attempt,
+                 static_cast<int>(status.error_code()), status.error_message(), backoff.count());
+    const auto until = std::chrono::steady_clock::now() + backoff;
+    while (std::chrono::steady_clock::now() < until && !stop.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    backoff = std::min(backoff * 2, retry.max_backoff);
+  }
+}
+
+std::vector<std::string> MissingScanIds(const grpc::Status& status, const std::vector<std::string>& missing_field,
+                                        const std::vector<std::string>& candidates) {
+  std::vector<std::string> missing;
+  for (const std::string& id : candidates) {
+    const bool named = std::find(missing_field.begin(), missing_field.end(), id) != missing_field.end() ||
+                       status.error_message().find(id) != std::string::npos;
+    if (named) missing.push_back(id);
+  }
+  return missing;
+}
+
+}  // namespace vantage::mission

@@ -1,0 +1,96 @@
+#include "mission/state_machine.hpp"
+
+#include <algorithm>
+#include <initializer_list>
+
+namespace vantage::mission {
+namespace {
+
+using S = v1::MissionState;
+
+bool OneOf(S state, std::initializer_list<S> states) {
+  return std::find(states.begin(), states.end(), state) != states.end();
+}
+
+}  // namespace
+
+bool IsTerminal(S state) {
+  return OneOf(state, {v1::MISSION_STATE_COMPLETED, v1::MISSION_STATE_ABORTED, v1::MISSION_STATE_FAILED});
+}
+
+bool AcceptsUploads(S state) {
+  return OneOf(state, {v1::MISSION_STATE_CREATED, v1::MISSION_STATE_SCANNING, v1::MISSION_STATE_MOVING});
+}
+
+bool IsAllowed(S from, S to) {
+  if (from == v1::MISSION_STATE_UNSPECIFIED || to == v1::MISSION_STATE_UNSPECIFIED) return false;
+  if (from == to) return true;
+  if (IsTerminal(from)) return false;
+  // Any active mission can be stopped by an operator or fail.
+  if (OneOf(to, {v1::MISSION_STATE_ABORTED, v1::MISSION_STATE_FAILED, v1::MISSION_STATE_PAUSED})) return true;
+  switch (from) {
+    case v1::MISSION_STATE_CREATED:
+      return to == v1::MISSION_STATE_SCANNING;
+    case v1::MISSION_STATE_SCANNING:
+      return to == v1::MISSION_STATE_REGISTERING;
+    case v1::MISSION_STATE_REGISTERING:
+      // moving: the scan failed its quality gate and the robot rescans from a nudged pose.
+      return OneOf(to, {v1::MISSION_STATE_PLANNING, v1::MISSION_STATE_MOVING});
+    case v1::MISSION_STATE_PLANNING:
+      return OneOf(to, {v1::MISSION_STATE_MOVING, v1::MISSION_STATE_COMPLETED});
+    case v1::MISSION_STATE_MOVING:
+      return to == v1::MISSION_STATE_SCANNING;
+    case v1::MISSION_STATE_PAUSED:
+      // Resuming returns to any active step; the orchestrator works out which from the stored scans and plans.
+      return OneOf(to, {v1::MISSION_STATE_CREATED, v1::MISSION_STATE_SCANNING, v1::MISSION_STATE_REGISTERING,
+                        v1::MISSION_STATE_PLANNING, v1::MISSION_STATE_MOVING});
+    default:
+      return false;
+  }
+}
+
+void CheckTransition(S from, S to) {
+  if (IsAllowed(from, to)) return;
+  if (IsTerminal(from)) {
+    throw TransitionError("mission is already " + StateName(from) + "; it cannot become " + StateName(to));
+  }
+  throw TransitionError("a mission cannot go from " + StateName(from) + " to " + StateName(to));
+}
+
+std::string StateName(S state) {
+  switch (state) {
+    case v1::MISSION_STATE_CREATED:
+      return "created";
+    case v1::MISSION_STATE_SCANNING:
+      return "scanning";
+    case v1::MISSION_STATE_REGISTERING:
+      return "registering";
+    case v1::MISSION_STATE_PLANNING:
+      return "planning";
+    case v1::MISSION_STATE_MOVING:
+      return "moving";
+    case v1::MISSION_STATE_COMPLETED:
+      return "completed";
+    case v1::MISSION_STATE_ABORTED:
+      return "aborted";
+    case v1::MISSION_STATE_FAILED:
+      return "failed";
+    case v1::MISSION_STATE_PAUSED:
+      return "paused";
+    default:
+      return "unspecified";
+  }
+}
+
+std::string PhaseName(v1::Phase phase) {
+  switch (phase) {
+    case v1::PHASE_STRUCTURAL:
+      return "structural";
+    case v1::PHASE_MEP:
+      return "mep";
+    default:
+      return "unspecified";
+  }
+}
+
+}  // namespace vantage::mission

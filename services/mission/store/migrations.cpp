@@ -1,0 +1,120 @@
+#include "mission/store/migrations.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace vantage::mission {
+namespace {
+
+// Any constant shared by all replicas; "vantage-migrations" as a number.
+constexpr long long kMigrationLockKey = 0x76616e7461676531LL;
+
+const char* kInitialSchema = R"sql(
+CREATE TABLE robots (
+  robot_id     uuid PRIMARY KEY DEFAULT gen_random_uuid(),
+  name         text NOT NULL UNIQUE,
+  status       text NOT NULL DEFAULT 'registered',
+  odometry     jsonb,
+  created_at   timestamptz NOT NULL DEFAULT now(),
+  last_seen_at timestamptz NOT NULL DEFAULT now()
+);
+
+CREATE TABLE missions (
+  mission_id  uuid PRIMARY KEY DEFAULT gen_random_uuid(),
+  robot_id    uuid NOT NULL REFERENCES robots(robot_id),
+  name        text NOT NULL DEFAULT '',
+  state       integer NOT NULL,
+  phase       integer NOT NULL,
+  settings    jsonb NOT NULL,
+  stop_reason text NOT NULL DEFAULT '',
+  created_at  timestamptz NOT NULL DEFAULT now(),
+  updated_at  timestamptz NOT NULL DEFAULT now()
+);
+CREATE INDEX missions_robot ON missions(robot_id, created_at);
+
+CREATE TABLE scans (
+  scan_id       text PRIMARY KEY,
+  mission_id    uuid NOT NULL REFERENCES missions(mission_id),
+  robot_id      uuid NOT NULL REFERENCES robots(robot_id),
+  sequence      integer NOT NULL,
+  odometry_pose jsonb NOT NULL,
+  true_pose     jsonb,
+  scanner       jsonb NOT NULL,
+  chunk_count   integer NOT NULL,
+  point_count   bigint NOT NULL,
+  complete      boolean NOT NULL DEFAULT false,
+  stored_at     timestamptz
+);
+-- Only complete scans claim their place in the mission's order; an abandoned partial upload does not.
+CREATE UNIQUE INDEX scans_mission_sequence ON scans(mission_id, sequence) WHERE complete;
+
+CREATE TABLE scan_chunks (
+  scan_id     text NOT NULL REFERENCES scans(scan_id) ON DELETE CASCADE,
+  chunk_index integer NOT NULL,
+  point_count integer NOT NULL,
+  data        bytea NOT NULL,
+  PRIMARY KEY (scan_id, chunk_index)
+);
+
+CREATE TABLE registrations (
+  scan_id        text PRIMARY KEY REFERENCES scans(scan_id),
+  mission_id     uuid NOT NULL REFERENCES missions(mission_id),
+  estimated_pose jsonb NOT NULL,
+  quality        jsonb NOT NULL,
+  passed         boolean NOT NULL,
+  registered_at  timestamptz NOT NULL DEFAULT now()
+);
+
+CREATE TABLE plans (
+  plan_id    bigserial PRIMARY KEY,
+  mission_id uuid NOT NULL REFERENCES missions(mission_id),
+  after_scan integer NOT NULL,
+  phase      integer NOT NULL,
+  kind       text NOT NULL,
+  stop       boolean NOT NULL,
+  plan       jsonb NOT NULL,
+  created_at timestamptz NOT NULL DEFAULT now(),
+  UNIQUE (mission_id, after_scan, phase)
+);
+
+CREATE TABLE events (
+  event_id   bigserial PRIMARY KEY,
+  mission_id uuid NOT NULL REFERENCES missions(mission_id),
+  type       text NOT NULL,
+  payload    jsonb NOT NULL,
+  state      integer NOT NULL,
+  created_at timestamptz NOT NULL DEFAULT now()
+);
+CREATE INDEX events_mission ON events(mission_id, event_id);
+)sql";
+
+}  // namespace
+
+const std::vector<Migration>& Migrations() {
+  static const std::vector<Migration> migrations = {
+      {1, "robots, missions, scans, scan chunks, registrations, plans, events", kInitialSchema},
+      {2, "scans awaiting processing are found by mission and order",
+       "CREATE INDEX scans_mission_complete ON scans(mission_id, sequence) WHERE complete;"},
+  };
+  return migrations;
+}
+
+int ApplyMigrations(pqxx::connection& connection) {
+  int applied = 0;
+  for (const Migration& migration : Migrations()) {
+    pqxx::work tx(connection);
+    tx.exec_params("SELECT pg_advisory_xact_lock($1)", kMigrationLockKey);
+    tx.exec(
+        "CREATE TABLE IF NOT EXISTS schema_migrations (version integer PRIMARY KEY, description text NOT NULL, "
+        "applied_at timestamptz NOT NULL DEFAULT now())");
+    if (!tx.exec_params("SELECT 1 FROM schema_migrations WHERE version = $1", migration.version).empty()) continue;
+    tx.exec(migration.sql);
+    tx.exec_params("INSERT INTO schema_migrations (version, description) VALUES ($1, $2)", migration.version,
+                   migration.description);
+    tx.commit();
+    spdlog::info("event=migration_applied version={} description=\"{}\"", migration.version, migration.description);
+    ++applied;
+  }
+  return applied;
+}
+
+}  // namespace vantage::mission

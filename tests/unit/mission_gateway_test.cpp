@@ -1,0 +1,291 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <grpcpp/grpcpp.h>
+
+#include "mission/fleet_service.hpp"
+#include "mission/robot_gateway.hpp"
+#include "mission/testing/test_database.hpp"
+#include "vantage/common/codec.hpp"
+
+namespace vantage::mission {
+namespace {
+
+// The gateway and fleet services behind a real gRPC server on a loopback port, over a real database.
+class MissionGatewayTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    url_ = testing::TestDatabaseUrl();
+    testing::ResetTestDatabase(url_);
+    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
+    store_ = std::make_unique<Store>(*pool_);
+    store_->Migrate();
+    RobotGatewaySettings settings;
+    settings.limits.max_points_per_chunk = 1000;
+    settings.limits.max_chunks_per_scan = 16;
+    settings.max_long_poll = std::chrono::milliseconds(300);
+    gateway_ = std::make_unique<RobotGateway>(*store_, notifier_, settings);
+    fleet_ = std::make_unique<FleetService>(*store_, notifier_);
+    grpc::ServerBuilder builder;
+    int port = 0;
+    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+    builder.RegisterService(gateway_.get());
+    builder.RegisterService(fleet_.get());
+    server_ = builder.BuildAndStart();
+    ASSERT_NE(port, 0);
+    auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials());
+    robot_api_ = v1::RobotGateway::NewStub(channel);
+    fleet_api_ = v1::Fleet::NewStub(channel);
+
+    grpc::ClientContext context;
+    v1::RegisterRobotRequest request;
+    request.set_name("volta-1");
+    v1::RegisterRobotResponse response;
+    ASSERT_TRUE(robot_api_->RegisterRobot(&context, request, &response).ok());
+    robot_id_ = response.robot_id();
+    grpc::ClientContext create_context;
+    v1::CreateMissionRequest create;
+    create.set_robot_id(robot_id_);
+    create.set_name("lab");
+    ASSERT_TRUE(fleet_api_->CreateMission(&create_context, create, &mission_).ok());
+  }
+
+  void TearDown() override { server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1)); }
+
+  long Count(const std::string& sql) {
+    pqxx::connection connection(url_);
+    pqxx::work tx(connection);
+    return tx.exec1(sql)[0].as<long>();
+  }
+  long RowsOfScan(const std::string& scan_id) {
+    return Count("SELECT (SELECT count(*) FROM scans WHERE scan_id = '" + scan_id +
+                 "') + (SELECT count(*) FROM scan_chunks WHERE scan_id = '" + scan_id + "')");
+  }
+
+  v1::ScanHeader Header(const std::string& scan_id, std::uint32_t chunk_count, std::uint64_t points) const {
+    v1::ScanHeader header;
+    header.set_scan_id(scan_id);
+    header.set_robot_id(robot_id_);
+    header.set_mission_id(mission_.mission_id());
+    header.set_sequence(1);
+    header.set_chunk_count(chunk_count);
+    header.set_point_count(points);
+    header.mutable_odometry_pose()->set_qw(1.0);
+    return header;
+  }
+
+  static PointCloud Cloud(int points, double offset) {
+    PointCloud cloud;
+    for (int i = 0; i < points; ++i) cloud.points.emplace_back(offset + i * 0.01, 2.0, 0.5 + i * 0.001);
+    return cloud;
+  }
+
+  grpc::Status Upload(const v1::ScanHeader& header, const std::vector<v1::PackedCloud>& chunks,
+                      v1::UploadScanResponse& response) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    auto writer = robot_api_->UploadScan(&context, &response);
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      v1::UploadScanRequest message;
+      if (i == 0) *message.mutable_header() = header;
+      message.set_chunk_index(static_cast<std::uint32_t>(i));
+      *message.mutable_chunk() = chunks[i];
+      if (!writer->Write(message)) break;
+    }
+    writer->WritesDone();
+    return writer->Finish();
+  }
+
+  v1::Task NextTask() {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    v1::NextTaskRequest request;
+    request.set_robot_id(robot_id_);
+    v1::Task task;
+    EXPECT_TRUE(robot_api_->NextTask(&context, request, &task).ok());
+    return task;
+  }
+
+  std::string url_;
+  std::unique_ptr<ConnectionPool> pool_;
+  std::unique_ptr<Store> store_;
+  ChangeNotifier notifier_;
+  std::unique_ptr<RobotGateway> gateway_;
+  std::unique_ptr<FleetService> fleet_;
+  std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<v1::RobotGateway::Stub> robot_api_;
+  std::unique_ptr<v1::Fleet::Stub> fleet_api_;
+  std::string robot_id_;
+  v1::Mission mission_;
+};
+
+TEST_F(MissionGatewayTest, CreateMissionFillsTheDefaults) {
+  const v1::MissionSettings& settings = mission_.settings();
+  EXPECT_EQ(mission_.state(), v1::MISSION_STATE_CREATED);
+  EXPECT_DOUBLE_EQ(settings.planner().resolution_m(), 0.4);
+  EXPECT_DOUBLE_EQ(settings.planner().fov_min_deg(), -60.0);
+  EXPECT_DOUBLE_EQ(settings.planner().fov_max_deg(), 90.0);
+  EXPECT_DOUBLE_EQ(settings.planner().lambda_per_m(), 0.03);
+  EXPECT_EQ(settings.planner().stop_unknown_voxels(), 20u);
+  EXPECT_EQ(settings.planner().max_scans(), 30u);
+  EXPECT_DOUBLE_EQ(settings.scanner_height_m(), 1.4);
+  EXPECT_DOUBLE_EQ(settings.horizontal_step_deg(), 0.25);
+
+  grpc::ClientContext context;
+  v1::CreateMissionRequest request;
+  request.set_robot_id("00000000-0000-0000-0000-000000000000");
+  v1::Mission mission;
+  EXPECT_EQ(fleet_api_->CreateMission(&context, request, &mission).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST_F(MissionGatewayTest, RegisteringARobotIsIdempotentByName) {
+  grpc::ClientContext context;
+  v1::RegisterRobotRequest request;
+  request.set_name("volta-1");
+  v1::RegisterRobotResponse response;
+  ASSERT_TRUE(robot_api_->RegisterRobot(&context, request, &response).ok());
+  EXPECT_EQ(response.robot_id(), robot_id_);
+}
+
+TEST_F(MissionGatewayTest, AValidScanIsAcknowledgedOnceDurableAndResendingIsIdempotent) {
+  const v1::ScanHeader header = Header("scan-ok", 2, 1500);
+  const std::vector<v1::PackedCloud> chunks = {PackCloud(Cloud(800, 0.0)), PackCloud(Cloud(700, 10.0))};
+  v1::UploadScanResponse response;
+  ASSERT_TRUE(Upload(header, chunks, response).ok());
+  EXPECT_TRUE(response.complete());
+  EXPECT_EQ(response.chunks_stored(), 2u);
+  EXPECT_EQ(Count("SELECT count(*) FROM scans WHERE scan_id = 'scan-ok' AND complete"), 1);
+
+  v1::UploadScanResponse again;
+  ASSERT_TRUE(Upload(header, chunks, again).ok());
+  EXPECT_TRUE(again.complete());
+  EXPECT_EQ(again.chunks_stored(), 2u);
+  EXPECT_EQ(RowsOfScan("scan-ok"), 3);
+  EXPECT_EQ(Count("SELECT count(*) FROM events WHERE type = 'scan.stored'"), 1);
+
+  grpc::ClientContext context;
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_.mission_id());
+  v1::ListScansResponse scans;
+  ASSERT_TRUE(fleet_api_->ListScans(&context, request, &scans).ok());
+  ASSERT_EQ(scans.scans_size(), 1);
+  EXPECT_EQ(scans.scans(0).header().point_count(), 1500u);
+  EXPECT_FALSE(scans.scans(0).registered());
+}
+
+TEST_F(MissionGatewayTest, ATruncatedChunkIsRejectedAndNothingIsStored) {
+  std::vector<v1::PackedCloud> chunks = {PackCloud(Cloud(500, 0.0)), PackCloud(Cloud(500, 10.0))};
+  chunks[1].set_data(chunks[1].data().substr(0, chunks[1].data().size() / 2));
+  v1::UploadScanResponse response;
+  const grpc::Status status = Upload(Header("scan-cut", 2, 1000), chunks, response);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("chunk 1 of scan scan-cut"), std::string::npos) << status.error_message();
+  EXPECT_NE(status.error_message().find("truncated"), std::string::npos) << status.error_message();
+  EXPECT_EQ(RowsOfScan("scan-cut"), 0);
+
+  // The same cut with a matching CRC still fails, in the decompressor.
+  chunks[1].set_crc32(Crc32(chunks[1].data()));
+  const grpc::Status resealed = Upload(Header("scan-cut", 2, 1000), chunks, response);
+  EXPECT_EQ(resealed.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(resealed.error_message().find("truncated or corrupt"), std::string::npos) << resealed.error_message();
+  EXPECT_EQ(RowsOfScan("scan-cut"), 0);
+  EXPECT_EQ(Count("SELECT count(*) FROM events WHERE type = 'scan.stored'"), 0);
+}
+
+TEST_F(MissionGatewayTest, NanCoordinatesAreRejectedAndNothingIsStored) {
+  PointCloud bad = Cloud(100, 0.0);
+  bad.points[42].y() = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<v1::PackedCloud> chunks = {PackCloud(Cloud(100, 5.0)), PackCloudFloat32(bad)};
+  v1::UploadScanResponse response;
+  const grpc::Status status = Upload(Header("scan-nan", 2, 200), chunks, response);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("point 42 has a NaN or infinite coordinate"), std::string::npos)
+      << status.error_message();
+  EXPECT_EQ(RowsOfScan("scan-nan"), 0);
+}
+
+TEST_F(MissionGatewayTest, AnUnknownMissionIsNotFoundAndNothingIsStored) {
+  for (const std::string& mission_id : {std::string("6f1c3f0e-9a53-4a57-a1f5-0d9d3f0e2b11"), std::string("nope")}) {
+    v1::ScanHeader header = Header("scan-lost", 1, 100);
+    header.set_mission_id(mission_id);
+    v1::UploadScanResponse response;
+    const grpc::Status status = Upload(header, {PackCloud(Cloud(100, 0.0))}, response);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::NOT_FOUND);
+    EXPECT_EQ(status.error_message(), "mission '" + mission_id + "' does not exist");
+  }
+  EXPECT_EQ(RowsOfScan("scan-lost"), 0);
+}
+
+TEST_F(MissionGatewayTest, LimitsAndOrderAreEnforced) {
+  v1::UploadScanResponse response;
+  const grpc::Status too_big = Upload(Header("scan-big", 1, 1001), {PackCloud(Cloud(1001, 0.0))}, response);
+  EXPECT_EQ(too_big.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_NE(too_big.error_message().find("the limit is 1000"), std::string::npos) << too_big.error_message();
+
+  const grpc::Status too_many = Upload(Header("scan-many", 17, 100), {PackCloud(Cloud(100, 0.0))}, response);
+  EXPECT_EQ(too_many.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+
+  v1::ScanHeader out_of_order = Header("scan-late", 1, 100);
+  out_of_order.set_sequence(3);
+  const grpc::Status late = Upload(out_of_order, {PackCloud(Cloud(100, 0.0))}, response);
+  EXPECT_EQ(late.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(late.error_message().find("expects 1"), std::string::npos) << late.error_message();
+
+  const grpc::Status bad_index =
+      Upload(Header("scan-index", 1, 200), {PackCloud(Cloud(100, 0.0)), PackCloud(Cloud(100, 1.0))}, response);
+  EXPECT_EQ(bad_index.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(Count("SELECT count(*) FROM scans") + Count("SELECT count(*) FROM scan_chunks"), 0);
+}
+
+TEST_F(MissionGatewayTest, NextTaskFollowsTheMission) {
+  const v1::Task first = NextTask();
+  EXPECT_EQ(first.kind(), v1::Task::KIND_SCAN);
+  EXPECT_EQ(first.mission_id(), mission_.mission_id());
+  EXPECT_EQ(first.scan_sequence(), 1u);
+  EXPECT_EQ(first.path_size(), 0);
+  EXPECT_DOUBLE_EQ(first.scanner().fov_min_deg(), -60.0);
+  EXPECT_DOUBLE_EQ(first.scanner().fov_max_deg(), 90.0);
+  EXPECT_DOUBLE_EQ(first.scanner().scanner_height_m(), 1.4);
+  EXPECT_EQ(first.mission_state(), v1::MISSION_STATE_SCANNING);
+
+  v1::UploadScanResponse response;
+  ASSERT_TRUE(Upload(Header("scan-1", 1, 100), {PackCloud(Cloud(100, 0.0))}, response).ok());
+  const auto started = std::chrono::steady_clock::now();
+  const v1::Task waiting = NextTask();
+  EXPECT_EQ(waiting.kind(), v1::Task::KIND_WAIT) << "the scan is stored but not processed";
+  EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(250)) << "it long-polled";
+
+  grpc::ClientContext context;
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_.mission_id());
+  v1::Mission aborted;
+  ASSERT_TRUE(fleet_api_->AbortMission(&context, request, &aborted).ok());
+  EXPECT_EQ(aborted.state(), v1::MISSION_STATE_ABORTED);
+  const v1::Task done = NextTask();
+  EXPECT_EQ(done.kind(), v1::Task::KIND_DONE);
+  EXPECT_EQ(done.reason(), "aborted by an operator");
+
+  grpc::ClientContext again_context;
+  v1::Mission again;
+  EXPECT_TRUE(fleet_api_->AbortMission(&again_context, request, &again).ok()) << "aborting is idempotent";
+  EXPECT_EQ(again.state(), v1::MISSION_STATE_ABORTED);
+
+  // The whole history streams, then the stream ends because the mission is over.
+  grpc::ClientContext watch_context;
+  watch_context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  v1::WatchMissionRequest watch;
+  watch.set_mission_id(mission_.mission_id());
+  auto reader = fleet_api_->WatchMission(&watch_context, watch);
+  std::vector<std::string> types;
+  v1::MissionEvent event;
+  while (reader->Read(&event)) types.push_back(event.type());
+  EXPECT_TRUE(reader->Finish().ok());
+  const std::vector<std::string> expected = {"mission.created", "state.changed", "scan.stored", "state.changed",
+                                             "mission.aborted"};
+  EXPECT_EQ(types, expected);
+}
+
+}  // namespace
+}  // namespace vantage::mission
