@@ -11,8 +11,18 @@ target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS
 target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen)
 vantage_warnings(vantage_nbv)
 
+add_executable(vantage-nbv server/main.cpp)
+target_link_libraries(vantage-nbv PRIVATE vantage_nbv vantage_common vantage_proto)
+vantage_warnings(vantage-nbv)
+
 vantage_unit_test(nbv_gain_test vantage_nbv)
 vantage_unit_test(nbv_path_test vantage_nbv)
 vantage_unit_test(nbv_plan_test vantage_nbv)
 target_include_directories(nbv_gain_test PRIVATE testing)
 target_include_directories(nbv_plan_test PRIVATE testing)
+
+# The service binding, driven over loopback.
+vantage_unit_test(nbv_server_test vantage_common vantage_proto)
+target_include_directories(nbv_server_test PRIVATE testing)
+target_compile_definitions(nbv_server_test PRIVATE VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
+add_dependencies(nbv_server_test vantage-nbv)

@@ -1,0 +1,248 @@
+// vantage-nbv: binds services/nbv/lib to vantage.v1.Planner, with a per-mission occupancy map cache built from the
+// scans callers insert (after a restart the caller re-sends what PlanNextView reports missing; nothing is durable).
+
+#include <cmath>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "vantage/common/codec.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/common/logging.hpp"
+#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/nbv/plan_next_view.hpp"
+#include "vantage/v1/planner.grpc.pb.h"
+
+namespace vantage {
+namespace {
+
+struct ServiceLimits {
+  std::size_t max_missions = 16;
+  std::uint64_t max_points_per_scan = 1u << 24;
+  double default_max_range_m = 70.0;
+  double default_scanner_height_m = 1.5;
+};
+
+struct MissionMap {
+  explicit MissionMap(const nbv::OccupancyMapSettings& settings) : map(settings) {}
+  std::mutex mutex;  // one insertion or plan of a mission at a time; missions run in parallel
+  nbv::OccupancyMap map;
+  std::set<std::string> scan_ids;
+};
+
+// Least-recently-used set of mission maps; an evicted mission is rebuilt from the scans its caller re-sends.
+class MissionMaps {
+ public:
+  MissionMaps(std::size_t max_missions, nbv::OccupancyMapSettings settings)
+      : max_missions_(max_missions), settings_(settings) {}
+
+  std::shared_ptr<MissionMap> Get(const std::string& mission_id) {
+    const std::lock_guard lock(mutex_);
+    recency_.remove(mission_id);
+    recency_.push_front(mission_id);
+    auto found = maps_.find(mission_id);
+    if (found != maps_.end()) return found->second;
+    while (maps_.size() >= max_missions_ && recency_.size() > 1) {
+      spdlog::info("event=cache_evicted mission={}", recency_.back());
+      maps_.erase(recency_.back());
+      recency_.pop_back();
+    }
+    auto map = std::make_shared<MissionMap>(settings_);
+    maps_[mission_id] = map;
+    return map;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t max_missions_;
+  nbv::OccupancyMapSettings settings_;
+  std::map<std::string, std::shared_ptr<MissionMap>> maps_;
+  std::list<std::string> recency_;
+};
+
+// The phase's defaults (BIMBot: structural 0.4 m, -60..90 deg; MEP 0.1 m, 30..90 deg), overridden by every
+// non-zero field of the request.
+nbv::NbvSettings SettingsOf(const v1::PlanRequest& request, const ServiceLimits& limits) {
+  nbv::NbvSettings settings;
+  if (request.phase() == v1::PHASE_MEP) {
+    settings.resolution_m = 0.1;
+    settings.fov_min_deg = 30.0;
+    settings.fov_max_deg = 90.0;
+  }
+  const v1::PlannerSettings& given = request.settings();
+  if (given.resolution_m() > 0.0) settings.resolution_m = given.resolution_m();
+  if (given.fov_min_deg() != 0.0) settings.fov_min_deg = given.fov_min_deg();
+  if (given.fov_max_deg() != 0.0) settings.fov_max_deg = given.fov_max_deg();
+  if (given.lambda_per_m() > 0.0) settings.lambda_per_m = given.lambda_per_m();
+  if (given.stop_unknown_voxels() > 0) settings.stop_unknown_voxels = given.stop_unknown_voxels();
+  if (given.max_scans() > 0) settings.max_scans = given.max_scans();
+  settings.max_range_m = request.max_range_m() > 0.0 ? request.max_range_m() : limits.default_max_range_m;
+  settings.scanner_height_m = request.scanner_height_m() > 0.0 ? request.scanner_height_m()
+                              : request.robot_pose().z() > 0.0 ? request.robot_pose().z()
+                                                               : limits.default_scanner_height_m;
+  return settings;
+}
+
+v1::Pose2D ToPose2D(double x, double y, double yaw_rad) {
+  v1::Pose2D pose;
+  pose.set_x(x);
+  pose.set_y(y);
+  pose.set_yaw_rad(yaw_rad);
+  return pose;
+}
+
+void FillPlan(const nbv::NbvPlan& result, const v1::PlanRequest& request, v1::Plan& plan) {
+  plan.set_after_scan(request.after_scan());
+  plan.set_phase(request.phase() == v1::PHASE_UNSPECIFIED ? v1::PHASE_STRUCTURAL : request.phase());
+  plan.set_stop(result.stop);
+  plan.set_stop_reason(result.stop_reason);
+  *plan.mutable_next_pose() = ToPose2D(result.next_pose.x, result.next_pose.y, result.next_pose.yaw_rad);
+  plan.set_scanner_height_m(result.scanner_height_m);
+  // Each waypoint faces along the leg that reaches it; the first keeps the robot's heading.
+  double yaw = YawOf(ToIsometry(request.robot_pose()));
+  for (std::size_t i = 0; i < result.path.size(); ++i) {
+    if (i > 0) {
+      const Eigen::Vector2d leg = result.path[i] - result.path[i - 1];
+      yaw = std::atan2(leg.y(), leg.x());
+    }
+    *plan.add_path() = ToPose2D(result.path[i].x(), result.path[i].y(), yaw);
+  }
+  plan.set_gain(result.gain);
+  plan.set_unknown_voxels(result.unknown_voxels);
+  for (const nbv::ScoredCandidate& candidate : result.top_candidates) {
+    v1::Candidate* out = plan.add_top_candidates();
+    out->set_x(candidate.xy.x());
+    out->set_y(candidate.xy.y());
+    out->set_gain(candidate.gain);
+    out->set_score(candidate.score);
+  }
+  plan.set_planning_time_s(result.planning_time_s);
+  plan.set_path_length_m(result.path_length_m);
+}
+
+// Synchronous service: a plan is up to seconds of CPU work, which would stall the callback API's shared executor.
+class PlannerService final : public v1::Planner::Service {
+ public:
+  PlannerService(nbv::OccupancyMapSettings map_settings, ServiceLimits limits)
+      : limits_(limits), maps_(limits.max_missions, map_settings) {}
+
+  grpc::Status InsertScan(grpc::ServerContext*, const v1::InsertScanRequest* request,
+                          v1::InsertScanResponse* response) override {
+    if (request->mission_id().empty() || request->scan_id().empty()) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
+    }
+    if (request->chunks_size() == 0) return {grpc::StatusCode::INVALID_ARGUMENT, "the scan has no chunks"};
+    const std::shared_ptr<MissionMap> mission = maps_.Get(request->mission_id());
+    {
+      const std::lock_guard lock(mission->mutex);
+      if (mission->scan_ids.count(request->scan_id())) {
+        response->set_scans_in_map(static_cast<std::uint32_t>(mission->scan_ids.size()));
+        spdlog::info("event=scan_already_in_map mission={} scan={}", request->mission_id(), request->scan_id());
+        return grpc::Status::OK;
+      }
+    }
+    PointCloud scanner_points;
+    try {
+      scanner_points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
+    } catch (const CodecError& error) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
+    }
+    const Eigen::Isometry3d pose = ToIsometry(request->pose());
+    if (!pose.matrix().allFinite()) return {grpc::StatusCode::INVALID_ARGUMENT, "the scanner pose is not finite"};
+    const PointCloud mission_points = Transformed(scanner_points, pose);
+    const double max_range_m = request->max_range_m() > 0.0 ? request->max_range_m() : limits_.default_max_range_m;
+
+    const std::lock_guard lock(mission->mutex);
+    if (mission->scan_ids.insert(request->scan_id()).second) {
+      mission->map.InsertScan(mission_points, pose.translation(), max_range_m);
+    }
+    response->set_scans_in_map(static_cast<std::uint32_t>(mission->scan_ids.size()));
+    spdlog::info("event=scan_inserted mission={} scan={} points={} resolution_m={} scans_in_map={}",
+                 request->mission_id(), request->scan_id(), scanner_points.size(), mission->map.resolution_m(),
+                 mission->scan_ids.size());
+    return grpc::Status::OK;
+  }
+
+  grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
+    if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
+    const nbv::NbvSettings settings = SettingsOf(*request, limits_);
+    if (!(settings.resolution_m >= 0.02 && settings.resolution_m <= 2.0)) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "resolution_m must be within 0.02..2 m"};
+    }
+    if (!(settings.fov_min_deg < settings.fov_max_deg) || settings.fov_min_deg < -90.0 || settings.fov_max_deg > 90.0) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "the field of view must satisfy -90 <= fov_min < fov_max <= 90"};
+    }
+    const std::shared_ptr<MissionMap> mission = maps_.Get(request->mission_id());
+    const std::lock_guard lock(mission->mutex);
+    std::vector<std::string> missing;
+    for (const std::string& id : request->map_scan_ids()) {
+      if (!mission->scan_ids.count(id)) missing.push_back(id);
+    }
+    if (!missing.empty()) {
+      for (const std::string& id : missing) response->add_missing_scan_ids(id);
+      // A non-OK status carries no response body, so the ids are in the message and, as a serialized
+      // PlanResponse, in the status details.
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              fmt::format("the occupancy map lacks scans: {}", fmt::join(missing, ",")), response->SerializeAsString()};
+    }
+    if (mission->scan_ids.empty()) return {grpc::StatusCode::FAILED_PRECONDITION, "the occupancy map holds no scans"};
+
+    // The phase decides the resolution; switching phases rebuilds the octree from the stored scans.
+    mission->map.SetResolution(settings.resolution_m);
+    const Eigen::Isometry3d robot = ToIsometry(request->robot_pose());
+    const nbv::NbvPlan result =
+        nbv::PlanNextView(mission->map, {robot.translation().x(), robot.translation().y(), YawOf(robot)}, settings);
+    FillPlan(result, *request, *response->mutable_plan());
+    spdlog::info(
+        "event=planned mission={} after_scan={} phase={} resolution_m={} stop={} reason=\"{}\" next_x={:.2f} "
+        "next_y={:.2f} gain={} unknown_voxels={} candidates={} reachable_cells={} path_length_m={:.2f} "
+        "planning_time_s={:.3f}",
+        request->mission_id(), request->after_scan(), v1::Phase_Name(response->plan().phase()), settings.resolution_m,
+        result.stop, result.stop_reason, result.next_pose.x, result.next_pose.y, result.gain, result.unknown_voxels,
+        result.candidates_evaluated, result.reachable_cells, result.path_length_m, result.planning_time_s);
+    return grpc::Status::OK;
+  }
+
+ private:
+  ServiceLimits limits_;
+  MissionMaps maps_;
+};
+
+}  // namespace
+}  // namespace vantage
+
+int main(int argc, char** argv) {
+  using vantage::FlagSpec;
+  const vantage::Flags flags(
+      argc, argv, "vantage-nbv: next-best-view planning over a mission's occupancy map (BIMBot Algorithm 2)",
+      {
+          FlagSpec{"listen", "127.0.0.1:50062", "address to listen on", "VANTAGE_NBV_LISTEN"},
+          FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+          FlagSpec{"max-missions", "16", "mission maps kept in memory (least recently used evicted)",
+                   "VANTAGE_NBV_MAX_MISSIONS"},
+          FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_NBV_MAX_POINTS"},
+      });
+  vantage::SetupLogging("nbv", flags.Get("log-level"));
+
+  vantage::ServiceLimits limits;
+  limits.max_missions = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-missions")));
+  limits.max_points_per_scan = static_cast<std::uint64_t>(std::max(1L, flags.GetInt("max-points")));
+  vantage::PlannerService service(vantage::nbv::OccupancyMapSettings{}, limits);
+  vantage::GrpcServerSettings server_settings;
+  server_settings.listen_address = flags.Get("listen");
+  try {
+    vantage::RunGrpcServer(server_settings, {&service});
+  } catch (const std::exception& error) {
+    spdlog::error("event=fatal error=\"{}\"", error.what());
+    return 1;
+  }
+  return 0;
+}
