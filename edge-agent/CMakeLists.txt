@@ -23,3 +23,19 @@ vantage_warnings(vantage-eval)
 vantage_unit_test(eval_coverage_test vantage_eval)
 vantage_unit_test(eval_errors_test vantage_eval)
 vantage_unit_test(eval_ply_test vantage_eval)
+
+add_library(vantage_agent STATIC agent/agent.cpp agent/spool.cpp agent/state_file.cpp agent/uuid.cpp)
+target_include_directories(vantage_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vantage_agent PUBLIC vantage_common vantage_proto gRPC::grpc++ spdlog::spdlog)
+vantage_warnings(vantage_agent)
+
+add_executable(vantage-agent tools/agent_main.cpp)
+target_link_libraries(vantage-agent PRIVATE vantage_agent vantage_sim vantage_common)
+vantage_warnings(vantage-agent)
+
+vantage_unit_test(agent_spool_test vantage_agent)
+vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
+
+add_executable(vantage-sim-scan tools/sim_scan_main.cpp)
+target_link_libraries(vantage-sim-scan PRIVATE vantage_eval vantage_sim vantage_common)
+vantage_warnings(vantage-sim-scan)

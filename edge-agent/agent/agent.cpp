@@ -1,0 +1,316 @@
+#include "agent/agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <spdlog/spdlog.h>
+
+#include "agent/uuid.hpp"
+#include "vantage/common/codec.hpp"
+#include "vantage/common/pose.hpp"
+
+namespace vantage::agent {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::chrono::system_clock::time_point DeadlineIn(double seconds) {
+  return std::chrono::system_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
+}
+
+// Codes that mean "the cloud is restarting or busy", as opposed to "the cloud will never take this".
+bool IsTransient(grpc::StatusCode code) {
+  switch (code) {
+    case grpc::StatusCode::UNAVAILABLE:
+    case grpc::StatusCode::DEADLINE_EXCEEDED:
+    case grpc::StatusCode::ABORTED:
+    case grpc::StatusCode::INTERNAL:
+    case grpc::StatusCode::UNKNOWN:
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:
+    case grpc::StatusCode::CANCELLED:
+      return true;
+    default:
+      return false;
+  }
+}
+
+double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
+
+}  // namespace
+
+Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base,
+             drivers::Scanner& scanner, Spool& spool, StateFile& state, std::function<void()> after_drive)
+    : settings_(std::move(settings)),
+      stub_(v1::RobotGateway::NewStub(std::move(channel))),
+      base_(base),
+      scanner_(scanner),
+      spool_(spool),
+      state_(state),
+      after_drive_(std::move(after_drive)),
+      uuid_rng_(std::random_device{}()),
+      last_progress_(Clock::now()),
+      odometry_pose_(base.OdometryPose()) {}
+
+Agent::~Agent() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  stop_heartbeat_.notify_all();
+  if (heartbeat_.joinable()) heartbeat_.join();
+}
+
+int Agent::Run() {
+  if (!EnsureRegistered()) return 3;
+  heartbeat_ = std::thread([this] { HeartbeatLoop(); });
+  // Scans spooled before a restart go up first: they were taken, the cloud may be waiting for them.
+  if (!FlushSpool()) return 3;
+
+  double delay_s = settings_.backoff_initial_s;
+  while (true) {
+    if (IdleTooLong()) {
+      spdlog::error("no task for {:.0f} s, giving up", settings_.max_idle_s);
+      return 3;
+    }
+    v1::NextTaskRequest request;
+    request.set_robot_id(robot_id_);
+    request.set_last_scan_sequence(static_cast<std::uint32_t>(std::stoul(state_.Get("last_scan_sequence", "0"))));
+    grpc::ClientContext context;
+    context.set_deadline(DeadlineIn(settings_.next_task_deadline_s));
+    v1::Task task;
+    const grpc::Status status = stub_->NextTask(&context, request, &task);
+    if (!status.ok()) {
+      if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) continue;  // the long poll ran out: ask again
+      spdlog::warn("robot={} NextTask failed ({}): {}", robot_id_, static_cast<int>(status.error_code()),
+                   status.error_message());
+      if (status.error_code() == grpc::StatusCode::NOT_FOUND && state_.Has("robot_id")) {
+        // The cloud no longer knows this robot (a fresh database): register again.
+        state_.Set("robot_id", "");
+        if (!EnsureRegistered()) return 3;
+      }
+      Backoff(delay_s);
+      continue;
+    }
+    delay_s = settings_.backoff_initial_s;
+    switch (task.kind()) {
+      case v1::Task::KIND_DONE:
+        std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
+        std::fflush(stdout);
+        return 0;
+      case v1::Task::KIND_SCAN:
+        MarkProgress();
+        ExecuteScan(task);
+        break;
+      case v1::Task::KIND_WAIT:
+      case v1::Task::KIND_UNSPECIFIED:
+      default:
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        break;
+    }
+  }
+}
+
+bool Agent::EnsureRegistered() {
+  std::string stored = state_.Get("robot_id");
+  double delay_s = settings_.backoff_initial_s;
+  while (stored.empty()) {
+    if (IdleTooLong()) return false;
+    v1::RegisterRobotRequest request;
+    request.set_name(settings_.robot_name);
+    v1::RegisterRobotResponse response;
+    grpc::ClientContext context;
+    context.set_deadline(DeadlineIn(settings_.call_deadline_s));
+    const grpc::Status status = stub_->RegisterRobot(&context, request, &response);
+    if (status.ok() && !response.robot_id().empty()) {
+      stored = response.robot_id();
+      state_.Set("robot_id", stored);
+      state_.Save();
+      MarkProgress();
+      break;
+    }
+    spdlog::warn("RegisterRobot failed: {}", status.ok() ? "empty robot id" : status.error_message());
+    Backoff(delay_s);
+  }
+  std::lock_guard lock(mutex_);
+  robot_id_ = stored;
+  std::printf("robot %s (%s)\n", robot_id_.c_str(), settings_.robot_name.c_str());
+  std::fflush(stdout);
+  return true;
+}
+
+bool Agent::FlushSpool() {
+  for (const std::filesystem::path& path : spool_.Pending()) {
+    if (!UploadUntilAcknowledged(path)) return false;
+  }
+  return true;
+}
+
+void Agent::ExecuteScan(const v1::Task& task) {
+  // 1. Drive: the path is in the mission frame; the base takes odometry-frame waypoints.
+  const Eigen::Isometry3d odom_from_mission = ToIsometry(task.odom_from_mission());
+  const double yaw_offset = YawOf(odom_from_mission);
+  std::vector<drivers::Waypoint> path;
+  for (const v1::Pose2D& waypoint : task.path()) {
+    const Eigen::Vector3d odom = odom_from_mission * Eigen::Vector3d(waypoint.x(), waypoint.y(), 0.0);
+    path.push_back({odom.x(), odom.y(), waypoint.yaw_rad() + yaw_offset});
+  }
+  const auto drive_start = Clock::now();
+  const drivers::DriveResult drive = base_.Drive(path);
+  if (!drive.reached) spdlog::warn("mission={} the base stopped short of the last waypoint", task.mission_id());
+  if (after_drive_) after_drive_();
+  const double drive_s = Seconds(Clock::now() - drive_start);
+  {
+    std::lock_guard lock(mutex_);
+    odometry_pose_ = base_.OdometryPose();
+  }
+
+  // 2. Scan with the task's settings.
+  const drivers::ScanSettings scan_settings = EffectiveScanSettings(task.scanner());
+  const auto scan_start = Clock::now();
+  const drivers::Scan scan = scanner_.Capture(scan_settings);
+  const double scan_s = Seconds(Clock::now() - scan_start);
+
+  // 3. Header and chunks, spooled before the first byte goes out.
+  SpooledScan spooled;
+  spooled.chunks = PackChunks(scan.points);
+  v1::ScanHeader& header = spooled.header;
+  header.set_scan_id(RandomUuid(uuid_rng_));
+  header.set_robot_id(robot_id_);
+  header.set_mission_id(task.mission_id());
+  header.set_sequence(task.scan_sequence());
+  *header.mutable_odometry_pose() =
+      ToProto(drivers::ScannerPoseOnBase(base_.OdometryPose(), scan_settings.scanner_height_m), "odom");
+  if (scan.true_pose_world) *header.mutable_true_pose() = ToProto(*scan.true_pose_world, "world");
+  v1::ScannerSettings& scanner = *header.mutable_scanner();
+  scanner.set_horizontal_step_deg(scan_settings.horizontal_step_deg);
+  scanner.set_vertical_step_deg(scan_settings.vertical_step_deg);
+  scanner.set_fov_min_deg(scan_settings.fov_min_deg);
+  scanner.set_fov_max_deg(scan_settings.fov_max_deg);
+  scanner.set_min_range_m(scan_settings.min_range_m);
+  scanner.set_max_range_m(scan_settings.max_range_m);
+  scanner.set_scanner_height_m(scan_settings.scanner_height_m);
+  header.set_chunk_count(static_cast<std::uint32_t>(spooled.chunks.size()));
+  header.set_point_count(scan.points.size());
+  const std::filesystem::path path_on_disk = spool_.Write(spooled);
+  std::printf("scan %u: %zu points in %.2f s, drove %.2f m in %.2f s%s\n", task.scan_sequence(), scan.points.size(),
+              scan_s, drive.distance_m, drive_s, drive.reached ? "" : " (stopped short)");
+  std::fflush(stdout);
+
+  // 4. Upload until acknowledged.
+  UploadUntilAcknowledged(path_on_disk);
+}
+
+bool Agent::UploadUntilAcknowledged(const std::filesystem::path& path) {
+  SpooledScan scan;
+  try {
+    scan = spool_.Read(path);
+  } catch (const std::exception& error) {
+    spdlog::error("unreadable spool file set aside: {}", error.what());
+    spool_.Reject(path);
+    return true;
+  }
+  std::size_t bytes = 0;
+  for (const auto& chunk : scan.chunks) bytes += chunk.data().size();
+  double delay_s = settings_.backoff_initial_s;
+  int refusals = 0;
+  const auto start = Clock::now();
+  while (true) {
+    std::string error;
+    const auto attempt_start = Clock::now();
+    const UploadOutcome outcome = TryUpload(scan, error);
+    if (outcome == UploadOutcome::kComplete) {
+      spool_.Remove(path);
+      state_.Set("last_scan_sequence", std::to_string(scan.header.sequence()));
+      state_.Set("mission_id", scan.header.mission_id());
+      state_.Save();
+      MarkProgress();
+      std::printf("scan %u uploaded: %zu chunks, %.1f MB, %.2f s (%.2f s since the first attempt)\n",
+                  scan.header.sequence(), scan.chunks.size(), static_cast<double>(bytes) / 1e6,
+                  Seconds(Clock::now() - attempt_start), Seconds(Clock::now() - start));
+      std::fflush(stdout);
+      return true;
+    }
+    spdlog::warn("mission={} scan={} upload failed: {}", scan.header.mission_id(), scan.header.scan_id(), error);
+    if (outcome == UploadOutcome::kRefused && ++refusals >= settings_.permanent_failure_attempts) {
+      spdlog::error("mission={} scan={} refused {} times, set aside in {}", scan.header.mission_id(),
+                    scan.header.scan_id(), refusals, (spool_.directory() / "rejected").string());
+      spool_.Reject(path);
+      return true;
+    }
+    if (IdleTooLong()) return false;
+    Backoff(delay_s);
+  }
+}
+
+Agent::UploadOutcome Agent::TryUpload(const SpooledScan& scan, std::string& error) {
+  grpc::ClientContext context;
+  context.set_deadline(DeadlineIn(settings_.upload_deadline_s));
+  v1::UploadScanResponse response;
+  auto writer = stub_->UploadScan(&context, &response);
+  const std::size_t messages = std::max<std::size_t>(1, scan.chunks.size());
+  for (std::size_t i = 0; i < messages; ++i) {
+    v1::UploadScanRequest request;
+    if (i == 0) *request.mutable_header() = scan.header;
+    request.set_chunk_index(static_cast<std::uint32_t>(i));
+    if (i < scan.chunks.size()) *request.mutable_chunk() = scan.chunks[i];
+    if (!writer->Write(request)) break;  // the stream broke; Finish says why
+  }
+  writer->WritesDone();
+  const grpc::Status status = writer->Finish();
+  if (status.ok()) {
+    if (response.complete()) return UploadOutcome::kComplete;
+    error = "acknowledged " + std::to_string(response.chunks_stored()) + " of " +
+            std::to_string(scan.header.chunk_count()) + " chunks, not complete";
+    return UploadOutcome::kRetry;
+  }
+  error = status.error_message() + " (code " + std::to_string(static_cast<int>(status.error_code())) + ")";
+  return IsTransient(status.error_code()) ? UploadOutcome::kRetry : UploadOutcome::kRefused;
+}
+
+drivers::ScanSettings Agent::EffectiveScanSettings(const v1::ScannerSettings& requested) const {
+  drivers::ScanSettings settings = settings_.default_scan;
+  auto take = [](double value, double& into) {
+    if (value != 0.0) into = value;
+  };
+  take(requested.horizontal_step_deg(), settings.horizontal_step_deg);
+  take(requested.vertical_step_deg(), settings.vertical_step_deg);
+  take(requested.min_range_m(), settings.min_range_m);
+  take(requested.max_range_m(), settings.max_range_m);
+  take(requested.scanner_height_m(), settings.scanner_height_m);
+  // A field of view is given as a pair; 0…0 means unset, while e.g. 0…90 is a real request.
+  if (requested.fov_min_deg() != 0.0 || requested.fov_max_deg() != 0.0) {
+    settings.fov_min_deg = requested.fov_min_deg();
+    settings.fov_max_deg = requested.fov_max_deg();
+  }
+  return settings;
+}
+
+void Agent::HeartbeatLoop() {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    v1::HeartbeatRequest request;
+    request.set_robot_id(robot_id_);
+    *request.mutable_odometry_pose() = ToProto(odometry_pose_, "odom");
+    lock.unlock();
+    grpc::ClientContext context;
+    context.set_deadline(DeadlineIn(std::min(settings_.call_deadline_s, settings_.heartbeat_period_s)));
+    v1::HeartbeatResponse response;
+    const grpc::Status status = stub_->Heartbeat(&context, request, &response);
+    if (!status.ok()) spdlog::debug("heartbeat failed: {}", status.error_message());
+    lock.lock();
+    stop_heartbeat_.wait_for(lock, std::chrono::milliseconds(static_cast<long>(settings_.heartbeat_period_s * 1000)),
+                             [this] { return stopping_; });
+  }
+}
+
+void Agent::MarkProgress() { last_progress_ = Clock::now(); }
+
+bool Agent::IdleTooLong() const { return Seconds(Clock::now() - last_progress_) > settings_.max_idle_s; }
+
+void Agent::Backoff(double& delay_s) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<long>(delay_s * 1000)));
+  delay_s = std::min(settings_.backoff_max_s, delay_s * 2);
+}
+
+}  // namespace vantage::agent

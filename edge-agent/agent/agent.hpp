@@ -1,0 +1,80 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+
+#include <grpcpp/grpcpp.h>
+
+#include "agent/spool.hpp"
+#include "agent/state_file.hpp"
+#include "drivers/base.hpp"
+#include "drivers/scanner.hpp"
+#include "vantage/v1/robot_gateway.grpc.pb.h"
+
+namespace vantage::agent {
+
+struct AgentSettings {
+  std::string robot_name = "sim-1";
+  double next_task_deadline_s = 10.0;  // the long poll
+  double call_deadline_s = 10.0;
+  double upload_deadline_s = 120.0;
+  double heartbeat_period_s = 3.0;
+  double max_idle_s = 600.0;  // give up after this long without a task or an acknowledged upload
+  double backoff_initial_s = 0.2;
+  double backoff_max_s = 5.0;
+  int permanent_failure_attempts = 5;  // a scan the cloud refuses this often for a non-transient reason is set aside
+  drivers::ScanSettings default_scan;  // what a 0 in a task's scanner settings stands for
+};
+
+// The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans, spools, uploads.
+// Every call may fail while the cloud restarts; the agent retries with backoff and carries on.
+class Agent {
+ public:
+  Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base, drivers::Scanner& scanner,
+        Spool& spool, StateFile& state, std::function<void()> after_drive = {});
+  ~Agent();
+
+  // Runs until the mission is done (returns 0) or nothing happened for max_idle_s (returns 3).
+  int Run();
+
+ private:
+  enum class UploadOutcome { kComplete, kRetry, kRefused };
+
+  bool EnsureRegistered();
+  bool FlushSpool();
+  bool UploadUntilAcknowledged(const std::filesystem::path& path);
+  UploadOutcome TryUpload(const SpooledScan& scan, std::string& error);
+  void ExecuteScan(const v1::Task& task);
+  drivers::ScanSettings EffectiveScanSettings(const v1::ScannerSettings& requested) const;
+
+  void HeartbeatLoop();
+  void MarkProgress();
+  bool IdleTooLong() const;
+  void Backoff(double& delay_s);
+
+  AgentSettings settings_;
+  std::unique_ptr<v1::RobotGateway::Stub> stub_;
+  drivers::Base& base_;
+  drivers::Scanner& scanner_;
+  Spool& spool_;
+  StateFile& state_;
+  std::function<void()> after_drive_;
+  std::mt19937_64 uuid_rng_;
+
+  std::chrono::steady_clock::time_point last_progress_;
+  std::mutex mutex_;  // guards robot_id_ and odometry_pose_ for the heartbeat thread
+  std::string robot_id_;
+  Eigen::Isometry3d odometry_pose_ = Eigen::Isometry3d::Identity();
+  std::condition_variable stop_heartbeat_;
+  bool stopping_ = false;
+  std::thread heartbeat_;
+};
+
+}  // namespace vantage::agent

@@ -1,0 +1,42 @@
+// vantage-sim-scan: one simulated scan in a built-in world, timed; optionally written as PLY (scanner frame).
+#include <chrono>
+#include <cstdio>
+
+#include "eval/ply.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/sim_scanner.hpp"
+#include "sim/world.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/pose.hpp"
+
+int main(int argc, char** argv) {
+  const vantage::Flags flags(argc, argv, "vantage-sim-scan: time one simulated TLS scan",
+                             {{"world", "two_rooms", "world", ""},
+                              {"seed", "1", "seed", ""},
+                              {"step-deg", "0.25", "horizontal and vertical step", ""},
+                              {"repeat", "3", "scans to time", ""},
+                              {"out", "", "PLY file for the last scan (scanner frame); empty: none", ""}});
+  using Clock = std::chrono::steady_clock;
+  const auto build_start = Clock::now();
+  const vantage::sim::World world = vantage::sim::MakeWorld(flags.Get("world"), flags.GetInt("seed"));
+  const vantage::sim::RayCaster caster(world.mesh);
+  const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
+  const auto& start = world.default_start;
+  vantage::sim::SimScanner scanner(
+      caster, [&] { return vantage::PlanarPose(start.x, start.y, start.yaw_rad); }, flags.GetInt("seed"));
+  vantage::drivers::ScanSettings settings;
+  settings.horizontal_step_deg = settings.vertical_step_deg = flags.GetDouble("step-deg");
+  const std::size_t rays = vantage::sim::SweepDirections(settings).size();
+  std::printf("world %s: %zu triangles, scene built in %.3f s; %zu rays per scan\n", world.name.c_str(),
+              world.mesh.triangle_count(), build_s, rays);
+  vantage::drivers::Scan scan;
+  for (long i = 0; i < flags.GetInt("repeat"); ++i) {
+    const auto scan_start = Clock::now();
+    scan = scanner.Capture(settings);
+    const double scan_s = std::chrono::duration<double>(Clock::now() - scan_start).count();
+    std::printf("scan %ld: %zu points in %.3f s = %.2f M rays/s (including noise and intensity)\n", i + 1,
+                scan.points.size(), scan_s, static_cast<double>(rays) / scan_s / 1e6);
+  }
+  if (!flags.Get("out").empty()) vantage::eval::WritePly(flags.Get("out"), scan.points.points);
+  return 0;
+}

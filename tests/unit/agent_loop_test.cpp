@@ -1,0 +1,155 @@
+// The agent loop against an in-process RobotGateway that behaves like a mission service restarting: the first
+// upload attempt fails with UNAVAILABLE, the first NextTask too. The agent must retry and deliver both scans intact.
+#include <filesystem>
+#include <mutex>
+
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+
+#include "agent/agent.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/sim_base.hpp"
+#include "sim/sim_scanner.hpp"
+#include "sim/world.hpp"
+#include "vantage/common/codec.hpp"
+#include "vantage/common/pose.hpp"
+
+namespace vantage::agent {
+namespace {
+
+class FlakyGateway final : public v1::RobotGateway::Service {
+ public:
+  struct Received {
+    v1::ScanHeader header;
+    PointCloud cloud;
+  };
+
+  grpc::Status RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest* request,
+                             v1::RegisterRobotResponse* response) override {
+    std::lock_guard lock(mutex_);
+    names_.push_back(request->name());
+    response->set_robot_id("robot-1");
+    return grpc::Status::OK;
+  }
+  grpc::Status Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest*, v1::HeartbeatResponse*) override {
+    return grpc::Status::OK;
+  }
+  grpc::Status UploadScan(grpc::ServerContext*, grpc::ServerReader<v1::UploadScanRequest>* reader,
+                          v1::UploadScanResponse* response) override {
+    v1::UploadScanRequest request;
+    v1::ScanHeader header;
+    google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
+    bool first = true;
+    while (reader->Read(&request)) {
+      if (first) header = request.header();
+      first = false;
+      *chunks.Add() = request.chunk();
+    }
+    std::lock_guard lock(mutex_);
+    if (upload_attempts_++ == 0) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "restarting");
+    if (header.chunk_count() != static_cast<std::uint32_t>(chunks.size())) {
+      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "chunk count mismatch");
+    }
+    received_.push_back({header, UnpackChunks(chunks)});
+    response->set_scan_id(header.scan_id());
+    response->set_chunks_stored(header.chunk_count());
+    response->set_complete(true);
+    return grpc::Status::OK;
+  }
+  grpc::Status NextTask(grpc::ServerContext*, const v1::NextTaskRequest* request, v1::Task* task) override {
+    std::lock_guard lock(mutex_);
+    if (next_task_calls_++ == 0) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "restarting");
+    last_sequences_.push_back(request->last_scan_sequence());
+    task->set_mission_id("mission-1");
+    const std::uint32_t acknowledged = request->last_scan_sequence();
+    if (acknowledged >= 2) {
+      task->set_kind(v1::Task::KIND_DONE);
+      return grpc::Status::OK;
+    }
+    task->set_kind(v1::Task::KIND_SCAN);
+    task->set_scan_sequence(acknowledged + 1);
+    task->mutable_scanner()->set_horizontal_step_deg(2.0);
+    task->mutable_scanner()->set_vertical_step_deg(2.0);
+    // The mission frame is the odometry frame shifted by (1, 0) and turned by 90°.
+    *task->mutable_odom_from_mission() = ToProto(PlanarPose(1.0, 0.0, M_PI / 2), "odom");
+    if (acknowledged == 1) {
+      v1::Pose2D* waypoint = task->add_path();
+      waypoint->set_x(0.0);
+      waypoint->set_y(-1.0);  // in the odometry frame: (2, 0)
+      waypoint->set_yaw_rad(0.0);
+    }
+    return grpc::Status::OK;
+  }
+
+  std::mutex mutex_;
+  std::vector<std::string> names_;
+  std::vector<Received> received_;
+  std::vector<std::uint32_t> last_sequences_;
+  int upload_attempts_ = 0;
+  int next_task_calls_ = 0;
+};
+
+TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
+  FlakyGateway gateway;
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&gateway);
+  const auto server = builder.BuildAndStart();
+  ASSERT_GT(port, 0);
+
+  const sim::World world = sim::MakeTwoRooms(1);
+  const sim::RayCaster caster(world.mesh);
+  sim::SimBase base(world, world.default_start, 1);
+  sim::SimScanner scanner(
+      caster, [&] { return base.TruePose(); }, 1);
+  const auto directory = std::filesystem::temp_directory_path() / ("vantage_agent_loop_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  Spool spool(directory);
+  StateFile state(directory / "state.txt");
+  AgentSettings settings;
+  settings.backoff_initial_s = 0.01;
+  settings.max_idle_s = 20;
+  settings.heartbeat_period_s = 0.2;
+  {
+    Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
+                base, scanner, spool, state);
+    EXPECT_EQ(agent.Run(), 0);
+  }
+  server->Shutdown();
+
+  ASSERT_EQ(gateway.received_.size(), 2u);
+  EXPECT_EQ(gateway.names_, std::vector<std::string>{"sim-1"});
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    const auto& [header, cloud] = gateway.received_[i];
+    EXPECT_EQ(header.sequence(), i + 1);
+    EXPECT_EQ(header.robot_id(), "robot-1");
+    EXPECT_EQ(header.mission_id(), "mission-1");
+    EXPECT_EQ(header.point_count(), cloud.size());
+    EXPECT_EQ(cloud.size(), 180u * 76u);  // 2° steps over 360° × (−60…90°), all rays hit inside the rooms
+    EXPECT_DOUBLE_EQ(header.scanner().horizontal_step_deg(), 2.0);
+    EXPECT_DOUBLE_EQ(header.scanner().fov_min_deg(), -60.0);
+    EXPECT_DOUBLE_EQ(header.scanner().scanner_height_m(), 1.4);
+    EXPECT_EQ(header.true_pose().frame(), "world");
+    EXPECT_EQ(header.odometry_pose().frame(), "odom");
+    EXPECT_NEAR(header.odometry_pose().z(), 1.4, 1e-12);
+  }
+  EXPECT_NE(gateway.received_[0].header.scan_id(), gateway.received_[1].header.scan_id());
+  // The second scan was taken after driving to odometry (2, 0): the waypoint (0, −1) mapped through odom_from_mission.
+  EXPECT_NEAR(gateway.received_[1].header.odometry_pose().x(), 2.0, 1e-9);
+  EXPECT_NEAR(gateway.received_[1].header.odometry_pose().y(), 0.0, 1e-9);
+  // The true pose is where the base really is: the start plus 2 m forward plus the leg's 20–40 cm error.
+  const Eigen::Isometry3d truth = ToIsometry(gateway.received_[1].header.true_pose());
+  const Eigen::Isometry3d commanded = drivers::ScannerPoseOnBase(
+      PlanarPose(world.default_start.x, world.default_start.y, world.default_start.yaw_rad) * PlanarPose(2.0, 0, 0),
+      1.4);
+  EXPECT_GE(TranslationDistance(truth, commanded), 0.2 - 1e-9);
+  EXPECT_LE(TranslationDistance(truth, commanded), 0.4 + 1e-9);
+  EXPECT_EQ(gateway.last_sequences_.back(), 2u);
+  EXPECT_TRUE(spool.Pending().empty());
+  EXPECT_EQ(StateFile(directory / "state.txt").Get("robot_id"), "robot-1");
+  std::filesystem::remove_all(directory);
+}
+
+}  // namespace
+}  // namespace vantage::agent
