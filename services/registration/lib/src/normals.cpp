@@ -29,6 +29,7 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
       const Eigen::Vector3d eigenvalues = solver.eigenvalues();
       const double total = eigenvalues.sum();
       if (total <= 0.0 || eigenvalues(0) / total > settings.max_curvature) continue;
+      if (eigenvalues(1) < settings.min_middle_to_largest * eigenvalues(2)) continue;
       normals[i] = solver.eigenvectors().col(0).normalized();
     }
   });

@@ -28,6 +28,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   RegistrationResult result;
   // 3.2.3: range and noise filtering in the scanner frame.
   result.preprocessed = Preprocess(scan.points, settings.preprocess);
+  result.timings.preprocess_s = SecondsSince(start);
 
   if (scan.first_scan) {
     // 3.2.3: the first scan is pose-normalized (T_pose = T_perpendicular · T_level) and becomes the reference.
@@ -38,24 +39,32 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
     result.quality.passed = normalized.ok;
     result.quality.reason = normalized.reason;
     result.quality.time_s = SecondsSince(start);
+    result.timings.normalize_s = result.quality.time_s - result.timings.preprocess_s;
     return result;
   }
 
   // Algorithm 1, line 2: T_current = T_coarse, the odometry prior.
   result.pose = scan.prior;
   // Line 3: crop the combined map around the robot's position.
+  auto step = std::chrono::steady_clock::now();
   MapCrop crop = map.Crop(scan.prior.translation(), settings.crop_radius_m, map_scan_ids);
+  result.timings.crop_s = SecondsSince(step);
   if (crop.points.empty()) {
     result.quality.reason = "the combined map has no points around the prior";
     result.quality.time_s = SecondsSince(start);
     return result;
   }
+  step = std::chrono::steady_clock::now();
   const IcpTarget target(std::move(crop.points), std::move(crop.normals), map.settings().voxel_m);
+  result.timings.kdtree_s = SecondsSince(step);
   const std::vector<Eigen::Vector3d> source = WithinHorizontalRange(result.preprocessed, settings.crop_radius_m);
 
   // Lines 4–7: ICP at radii [0.3, 0.1, 0.05, 0.02, 0.01] m, each stage seeded by the previous.
+  step = std::chrono::steady_clock::now();
   const IcpResult icp = AlignCoarseToFine(source, target, scan.prior, settings.icp);
   result.pose = icp.pose;
+  result.timings.icp_s = SecondsSince(step);
+  step = std::chrono::steady_clock::now();
 
   // Quality figures at the final pose, on the final stage's source sampling; then the gate.
   PointCloud final_source;
@@ -66,6 +75,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
                                   settings.icp.radii_m.front());
   result.quality.iterations = icp.iterations;
   ApplyGate(settings.gate, result.quality);
+  result.timings.quality_s = SecondsSince(step);
   if (!icp.ok) {
     result.quality.passed = false;
     result.quality.reason = "ICP ran out of correspondences" +

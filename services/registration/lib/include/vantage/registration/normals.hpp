@@ -13,6 +13,9 @@ struct NormalSettings {
   // A neighbourhood whose smallest PCA eigenvalue is above this share of the total is not a surface (a corner, a
   // cluster of noise): its normal is left zero and ICP skips it.
   double max_curvature = 0.15;
+  // A neighbourhood spread along a line (one lidar ring, a cable) has no defined normal: its middle eigenvalue must
+  // be at least this share of the largest.
+  double min_middle_to_largest = 0.05;
 };
 
 // Surface normals by PCA of each point's k nearest neighbours (unit length, or zero where there is no surface).

@@ -29,9 +29,20 @@ struct ScanToRegister {
   double scanner_height_m = 1.4;
 };
 
+// Where the time of one registration went, for logs and benchmarks.
+struct RegistrationTimings {
+  double preprocess_s = 0.0;
+  double normalize_s = 0.0;
+  double crop_s = 0.0;
+  double kdtree_s = 0.0;
+  double icp_s = 0.0;
+  double quality_s = 0.0;
+};
+
 struct RegistrationResult {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // scanner pose in the mission frame
   RegistrationQuality quality;
+  RegistrationTimings timings;
   PointCloud preprocessed;  // scanner frame: what the combined map takes once the caller commits the scan
 };
 
