@@ -80,22 +80,57 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
 std::vector<RayHit> RayCaster::CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
                                        double max_distance_m) const {
   std::vector<RayHit> hits(directions.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, directions.size(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      RTCIntersectContext context;
-                      rtcInitIntersectContext(&context);
-                      // Coherent rays (neighbours in the sweep) traced as 16-wide packets.
-                      constexpr std::size_t kPacket = 16;
-                      for (std::size_t begin = range.begin(); begin < range.end(); begin += kPacket) {
-                        const std::size_t count = std::min(kPacket, range.end() - begin);
-                        RTCRayHit rays[kPacket];
-                        for (std::size_t k = 0; k < count; ++k) {
-                          rays[k] = MakeRay(origin, directions[begin + k], max_distance_m);
-                        }
-                        rtcIntersect1M(scene_, &context, rays, static_cast<unsigned>(count), sizeof(RTCRayHit));
-                        for (std::size_t k = 0; k < count; ++k) hits[begin + k] = ToHit(rays[k]);
-                      }
-                    });
+  constexpr std::size_t kPacket = 16;
+  const std::size_t packets = (directions.size() + kPacket - 1) / kPacket;
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, packets, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        // Neighbours in the sweep are coherent: trace them as 16-wide packets.
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        for (std::size_t packet = range.begin(); packet < range.end(); ++packet) {
+          const std::size_t begin = packet * kPacket;
+          const std::size_t count = std::min(kPacket, directions.size() - begin);
+          alignas(64) int valid[kPacket];
+          alignas(64) RTCRayHit16 rays;
+          for (std::size_t k = 0; k < kPacket; ++k) {
+            const bool active = k < count;
+            valid[k] = active ? -1 : 0;
+            const Eigen::Vector3f& direction = directions[active ? begin + k : begin];
+            rays.ray.org_x[k] = static_cast<float>(origin.x());
+            rays.ray.org_y[k] = static_cast<float>(origin.y());
+            rays.ray.org_z[k] = static_cast<float>(origin.z());
+            rays.ray.dir_x[k] = direction.x();
+            rays.ray.dir_y[k] = direction.y();
+            rays.ray.dir_z[k] = direction.z();
+            rays.ray.tnear[k] = 0.0f;
+            rays.ray.tfar[k] = static_cast<float>(max_distance_m);
+            rays.ray.mask[k] = 0xFFFFFFFFu;
+            rays.ray.time[k] = 0.0f;
+            rays.ray.flags[k] = 0;
+            rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rays.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+          }
+          rtcIntersect16(valid, scene_, &context, &rays);
+          for (std::size_t k = 0; k < count; ++k) {
+            RayHit& hit = hits[begin + k];
+            if (rays.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+              // The packet kernel is not watertight on shared edges (about 1 ray in 7000 slips through); the single-ray
+              // kernel with the robust scene flag is, so misses get a second look.
+              RTCIntersectContext single;
+              rtcInitIntersectContext(&single);
+              RTCRayHit ray = MakeRay(origin, directions[begin + k], max_distance_m);
+              rtcIntersect1(scene_, &single, &ray);
+              hit = ToHit(ray);
+              continue;
+            }
+            hit.hit = true;
+            hit.distance_m = rays.ray.tfar[k];
+            hit.triangle = rays.hit.primID[k];
+            hit.normal = Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized();
+          }
+        }
+      });
   return hits;
 }
 

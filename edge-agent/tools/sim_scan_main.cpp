@@ -37,6 +37,15 @@ int main(int argc, char** argv) {
     std::printf("scan %ld: %zu points in %.3f s = %.2f M rays/s (including noise and intensity)\n", i + 1,
                 scan.points.size(), scan_s, static_cast<double>(rays) / scan_s / 1e6);
   }
+  // The ray casting alone, without building the point cloud.
+  const auto directions = vantage::sim::SweepDirections(settings);
+  const auto cast_start = Clock::now();
+  const auto hits = caster.CastFan(Eigen::Vector3d(start.x, start.y, settings.scanner_height_m), directions, 70.0);
+  const double cast_s = std::chrono::duration<double>(Clock::now() - cast_start).count();
+  std::size_t hit_count = 0;
+  for (const auto& hit : hits) hit_count += hit.hit ? 1 : 0;
+  std::printf("ray casting alone: %zu of %zu rays hit in %.3f s = %.2f M rays/s\n", hit_count, hits.size(), cast_s,
+              static_cast<double>(hits.size()) / cast_s / 1e6);
   if (!flags.Get("out").empty()) vantage::eval::WritePly(flags.Get("out"), scan.points.points);
   return 0;
 }
