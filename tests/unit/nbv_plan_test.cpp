@@ -116,6 +116,7 @@ TEST(NbvPlan, MepPhaseRebuildsAtTenCentimetresAndLooksUp) {
   settings.resolution_m = 0.1;
   settings.fov_min_deg = 30.0;
   settings.fov_max_deg = 90.0;
+  settings.candidate_spacing_m = 0.8;  // as the service's MEP defaults
   map.SetResolution(settings.resolution_m);
   const NbvPlan plan = PlanNextView(map, {11.0, 2.5, 0.0}, settings);
   std::printf("MEP 0.1 m: stop %d (%s) next (%.2f, %.2f) gain %u unknown %lu candidates %zu time %.3f s\n", plan.stop,

@@ -76,6 +76,9 @@ nbv::NbvSettings SettingsOf(const v1::PlanRequest& request, const ServiceLimits&
     settings.resolution_m = 0.1;
     settings.fov_min_deg = 30.0;
     settings.fov_max_deg = 90.0;
+    // Upward rays see the same ceiling from neighbouring cells: a coarser candidate sub-grid keeps a 0.1 m step
+    // within seconds, and the refinement around the best candidates restores the fine placement.
+    settings.candidate_spacing_m = 0.8;
   }
   const v1::PlannerSettings& given = request.settings();
   if (given.resolution_m() > 0.0) settings.resolution_m = given.resolution_m();
