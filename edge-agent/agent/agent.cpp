@@ -95,7 +95,8 @@ int Agent::Run() {
     delay_s = settings_.backoff_initial_s;
     switch (task.kind()) {
       case v1::Task::KIND_DONE:
-        std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
+        spdlog::info("event=mission_done mission={} reason=\"{}\"", task.mission_id(), task.reason());
+      std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
         std::fflush(stdout);
         return 0;
       case v1::Task::KIND_SCAN:
@@ -127,6 +128,7 @@ bool Agent::EnsureRegistered() {
       state_.Set("robot_id", stored);
       state_.Save();
       MarkProgress();
+      spdlog::info("event=robot_registered robot={} name={}", stored, settings_.robot_name);
       break;
     }
     spdlog::warn("RegisterRobot failed: {}", status.ok() ? "empty robot id" : status.error_message());
@@ -193,6 +195,9 @@ void Agent::ExecuteScan(const v1::Task& task) {
   header.set_chunk_count(static_cast<std::uint32_t>(spooled.chunks.size()));
   header.set_point_count(scan.points.size());
   const std::filesystem::path path_on_disk = spool_.Write(spooled);
+  spdlog::info("event=scan_spooled scan={} mission={} sequence={} points={} drove_m={:.3f} reached={}",
+               header.scan_id(), header.mission_id(), header.sequence(), header.point_count(), drive.distance_m,
+               drive.reached);
   std::printf("scan %u: %zu points in %.2f s, drove %.2f m in %.2f s%s\n", task.scan_sequence(), scan.points.size(),
               scan_s, drive.distance_m, drive_s, drive.reached ? "" : " (stopped short)");
   std::fflush(stdout);
@@ -225,6 +230,9 @@ bool Agent::UploadUntilAcknowledged(const std::filesystem::path& path) {
       state_.Set("mission_id", scan.header.mission_id());
       state_.Save();
       MarkProgress();
+      spdlog::info("event=scan_acknowledged scan={} mission={} sequence={} chunks={} bytes={} upload_s={:.3f}",
+                   scan.header.scan_id(), scan.header.mission_id(), scan.header.sequence(), scan.chunks.size(), bytes,
+                   Seconds(Clock::now() - attempt_start));
       std::printf("scan %u uploaded: %zu chunks, %.1f MB, %.2f s (%.2f s since the first attempt)\n",
                   scan.header.sequence(), scan.chunks.size(), static_cast<double>(bytes) / 1e6,
                   Seconds(Clock::now() - attempt_start), Seconds(Clock::now() - start));
