@@ -200,7 +200,9 @@ TEST_F(RoomRegistration, NinetyPercentOutliersFailTheGate) {
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> x(-6, 6), y(-5, 5), z(-1.4, 1.6);
   std::uniform_real_distribution<double> unit(0, 1);
-  for (const Eigen::Vector3d& p : scan_b_small_->points) {
+  // Every third point is enough: the gate's job does not depend on density, and garbage never converges early.
+  for (std::size_t i = 0; i < scan_b_small_->size(); i += 3) {
+    const Eigen::Vector3d& p = scan_b_small_->points[i];
     noisy.points.push_back(unit(random) < 0.9 ? Eigen::Vector3d(x(random), y(random), z(random)) : p);
   }
   const RegistrationResult result = RegisterScan({noisy, false, pose_b_, 1.4}, *map_, {"a"});
@@ -208,6 +210,14 @@ TEST_F(RoomRegistration, NinetyPercentOutliersFailTheGate) {
               result.quality.overlap, result.quality.inlier_rmse_m * 1000, result.quality.reason.c_str());
   EXPECT_FALSE(result.quality.passed);
   EXPECT_FALSE(result.quality.reason.empty());
+}
+
+TEST_F(RoomRegistration, PlanarPriorWithoutHeightIsLiftedToTheScanner) {
+  Eigen::Isometry3d prior = Perturbed(pose_b_, {0.2, 0.2, 0.0}, 2.0);
+  prior.translation().z() = 0.0;  // a base odometry pose on the floor
+  const RegistrationResult result = RegisterScan({*scan_b_small_, false, prior, 1.4}, *map_, {"a"});
+  EXPECT_LE(TranslationDistance(result.pose, pose_b_), 0.005);
+  EXPECT_TRUE(result.quality.passed) << result.quality.reason;
 }
 
 TEST_F(RoomRegistration, CropIsBoundedAndFollowsTheNamedScans) {

@@ -1,6 +1,7 @@
 #include "vantage/registration/register_scan.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "vantage/common/point_cloud_ops.hpp"
 
@@ -45,9 +46,15 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
 
   // Algorithm 1, line 2: T_current = T_coarse, the odometry prior.
   result.pose = scan.prior;
+  // The mission frame has its floor at z = 0 (normalization), so a prior from a planar base that left z at 0 is
+  // corrected to the scanner height; ICP's first radius could not bridge that.
+  if (scan.scanner_height_m > 0.0 && !settings.icp.radii_m.empty() &&
+      std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.radii_m.front()) {
+    result.pose.translation().z() = scan.scanner_height_m;
+  }
   // Line 3: crop the combined map around the robot's position.
   auto step = std::chrono::steady_clock::now();
-  MapCrop crop = map.Crop(scan.prior.translation(), settings.crop_radius_m, map_scan_ids);
+  MapCrop crop = map.Crop(result.pose.translation(), settings.crop_radius_m, map_scan_ids);
   result.timings.crop_s = SecondsSince(step);
   if (crop.points.empty()) {
     result.quality.reason = "the combined map has no points around the prior";
@@ -61,7 +68,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
 
   // Lines 4–7: ICP at radii [0.3, 0.1, 0.05, 0.02, 0.01] m, each stage seeded by the previous.
   step = std::chrono::steady_clock::now();
-  const IcpResult icp = AlignCoarseToFine(source, target, scan.prior, settings.icp);
+  const IcpResult icp = AlignCoarseToFine(source, target, result.pose, settings.icp);
   result.pose = icp.pose;
   result.timings.icp_s = SecondsSince(step);
   step = std::chrono::steady_clock::now();

@@ -8,7 +8,8 @@ namespace vantage::registration {
 struct PreprocessSettings {
   double min_range_m = 0.6;  // the scanner's near limit; closer returns hit the robot itself
   double max_range_m = 70.0;
-  double voxel_m = 0.01;  // 1 cm: ten times the range noise, fine enough for the final 1 cm ICP radius
+  // 2 cm: the finest ICP stage and the combined map sample at 2 cm, so finer voxels here only cost time.
+  double voxel_m = 0.02;
   bool remove_statistical_outliers = true;
   int outlier_neighbours = 8;
   double outlier_std_ratio = 3.0;  // drop points whose mean k-NN distance is above mean + ratio · std
