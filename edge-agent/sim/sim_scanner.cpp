@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "drivers/base.hpp"
 
 namespace vantage::sim {
@@ -51,26 +54,41 @@ drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
   const std::vector<Eigen::Vector3f> local = SweepDirections(settings);
   const Eigen::Matrix3f rotation = scanner_pose_world.rotation().cast<float>();
   std::vector<Eigen::Vector3f> world(local.size());
-  for (std::size_t i = 0; i < local.size(); ++i) world[i] = rotation * local[i];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, local.size(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i < range.end(); ++i) world[i] = rotation * local[i];
+                    });
   const std::vector<RayHit> hits = caster_.CastFan(scanner_pose_world.translation(), world, settings.max_range_m);
 
-  // Noise is drawn serially in sweep order after the parallel cast, so a seed gives the same scan bit for bit.
+  // Noise is drawn serially in sweep order, one value per returned point, so a seed gives the same scan bit for bit;
+  // the rest of the per-point work is parallel.
+  std::vector<std::size_t> returned;
+  returned.reserve(hits.size());
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (hits[i].hit && hits[i].distance_m >= settings.min_range_m) returned.push_back(i);
+  }
   std::normal_distribution<double> noise(0.0, settings_.range_noise_sigma_m);
+  std::vector<double> range_noise(returned.size());
+  for (double& value : range_noise) value = noise(rng_);
+
   drivers::Scan scan;
   scan.true_pose_world = scanner_pose_world;
-  scan.points.points.reserve(hits.size());
-  scan.points.intensities.reserve(hits.size());
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    const RayHit& hit = hits[i];
-    if (!hit.hit || hit.distance_m < settings.min_range_m) continue;
-    const double range = hit.distance_m + noise(rng_);
-    const Eigen::Vector3d direction = local[i].cast<double>().normalized();
-    scan.points.points.push_back(direction * range);
-    // Lambertian return, weaker with distance.
-    const double incidence_cos = std::abs(hit.normal.dot(world[i].cast<double>().normalized()));
-    const double falloff = 1.0 / (1.0 + std::pow(hit.distance_m / settings_.intensity_falloff_m, 2));
-    scan.points.intensities.push_back(static_cast<float>(std::clamp(incidence_cos * falloff, 0.0, 1.0)));
-  }
+  scan.points.points.resize(returned.size());
+  scan.points.intensities.resize(returned.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, returned.size(), 8192),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t j = range.begin(); j < range.end(); ++j) {
+                        const std::size_t i = returned[j];
+                        const RayHit& hit = hits[i];
+                        const Eigen::Vector3d direction = local[i].cast<double>().normalized();
+                        scan.points.points[j] = direction * (hit.distance_m + range_noise[j]);
+                        // Lambertian return, weaker with distance.
+                        const double incidence_cos = std::abs(hit.normal.dot(world[i].cast<double>().normalized()));
+                        const double relative_range = hit.distance_m / settings_.intensity_falloff_m;
+                        const double falloff = 1.0 / (1.0 + relative_range * relative_range);
+                        scan.points.intensities[j] = static_cast<float>(std::clamp(incidence_cos * falloff, 0.0, 1.0));
+                      }
+                    });
   return scan;
 }
 
