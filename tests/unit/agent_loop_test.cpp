@@ -151,5 +151,57 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   std::filesystem::remove_all(directory);
 }
 
+TEST(AgentLoop, RestartUploadsTheSpooledScanFirstAndKeepsTheRobotId) {
+  FlakyGateway gateway;
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&gateway);
+  const auto server = builder.BuildAndStart();
+
+  const auto directory =
+      std::filesystem::temp_directory_path() / ("vantage_agent_restart_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  Spool spool(directory);
+  // What the previous run left: its robot id, and scan 1 taken but never acknowledged.
+  StateFile state(directory / "state.txt");
+  state.Set("robot_id", "robot-1");
+  state.Save();
+  PointCloud cloud;
+  for (int i = 0; i < 500; ++i) cloud.points.emplace_back(1.0 + i * 0.001, 2.0, 0.5);
+  SpooledScan pending;
+  pending.chunks = PackChunks(cloud);
+  pending.header.set_scan_id("spooled-before-the-restart");
+  pending.header.set_robot_id("robot-1");
+  pending.header.set_mission_id("mission-1");
+  pending.header.set_sequence(1);
+  pending.header.set_chunk_count(static_cast<std::uint32_t>(pending.chunks.size()));
+  pending.header.set_point_count(cloud.size());
+  spool.Write(pending);
+
+  const sim::World world = sim::MakeTwoRooms(1);
+  const sim::RayCaster caster(world.mesh);
+  sim::SimBase base(world, world.default_start, 1);
+  sim::SimScanner scanner(
+      caster, [&] { return base.TruePose(); }, 1);
+  AgentSettings settings;
+  settings.backoff_initial_s = 0.01;
+  settings.max_idle_s = 20;
+  {
+    Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
+                base, scanner, spool, state);
+    EXPECT_EQ(agent.Run(), 0);
+  }
+  server->Shutdown();
+
+  EXPECT_TRUE(gateway.names_.empty());  // the stored robot id was kept, no second registration
+  ASSERT_EQ(gateway.received_.size(), 2u);
+  EXPECT_EQ(gateway.received_[0].header.scan_id(), "spooled-before-the-restart");
+  EXPECT_EQ(gateway.received_[0].cloud.size(), 500u);
+  EXPECT_EQ(gateway.received_[1].header.sequence(), 2u);
+  EXPECT_TRUE(spool.Pending().empty());
+  std::filesystem::remove_all(directory);
+}
+
 }  // namespace
 }  // namespace vantage::agent
