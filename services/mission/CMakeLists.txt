@@ -33,3 +33,8 @@ vantage_warnings(vantage_mission_testing)
 vantage_unit_test(mission_state_machine_test vantage_mission_store)
 vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
 vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)
+vantage_unit_test(mission_orchestration_test vantage_mission_service)
+
+add_executable(vantage-fleet tools/fleet_cli.cpp)
+target_link_libraries(vantage-fleet PRIVATE vantage_common vantage_proto)
+vantage_warnings(vantage-fleet)

@@ -121,32 +121,38 @@ grpc::Status FleetService::ExportCloud(grpc::ServerContext* context, const v1::E
   }
   const double voxel_m = request->voxel_m() > 0.0 ? request->voxel_m() : settings_.export_voxel_m;
   // One point per voxel over all scans in sequence order, the first one seen (like VoxelDownsample over the
-  // concatenation), without holding every scan's full cloud at once.
+  // concatenation), streamed chunk by chunk so the combined cloud is never held whole.
+  CodecSettings codec;
+  codec.max_points_per_chunk = settings_.export_points_per_chunk;
   std::unordered_set<Eigen::Vector3i, VoxelHash> occupied;
-  PointCloud combined;
-  bool all_have_intensity = true;
+  PointCloud pending;
+  std::optional<bool> with_intensity;  // decided by the first scan, so every chunk has the same layout
+  std::size_t points_sent = 0;
+  std::size_t chunks_sent = 0;
+  const auto flush = [&]() {
+    if (pending.empty()) return true;
+    const bool written = writer->Write(PackCloud(pending, codec));
+    points_sent += pending.size();
+    ++chunks_sent;
+    pending = PointCloud{};
+    return written;
+  };
   for (const RegisteredScan& scan : store_.RegisteredScans(request->mission_id())) {
     if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "export cancelled");
     google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
     for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id)) *chunks.Add() = std::move(chunk);
     const PointCloud cloud = Transformed(UnpackChunks(chunks), ToIsometry(scan.estimated_pose));
-    all_have_intensity = all_have_intensity && cloud.has_intensity();
+    if (!with_intensity) with_intensity = cloud.has_intensity();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       if (!occupied.insert(VoxelOf(cloud.points[i], voxel_m)).second) continue;
-      combined.points.push_back(cloud.points[i]);
-      combined.intensities.push_back(cloud.has_intensity() ? cloud.intensities[i] : 0.0f);
+      pending.points.push_back(cloud.points[i]);
+      if (*with_intensity) pending.intensities.push_back(cloud.has_intensity() ? cloud.intensities[i] : 0.0f);
+      if (pending.size() >= codec.max_points_per_chunk && !flush()) return grpc::Status::OK;  // the client left
     }
   }
-  if (!all_have_intensity) combined.intensities.clear();
-  CodecSettings codec;
-  codec.max_points_per_chunk = settings_.export_points_per_chunk;
-  std::size_t chunks_sent = 0;
-  for (const v1::PackedCloud& chunk : PackChunks(combined, codec)) {
-    if (!writer->Write(chunk)) return grpc::Status::OK;
-    ++chunks_sent;
-  }
+  if (!flush()) return grpc::Status::OK;
   spdlog::info("event=cloud_exported mission={} voxel_m={} points={} chunks={}", request->mission_id(), voxel_m,
-               combined.size(), chunks_sent);
+               points_sent, chunks_sent);
   return grpc::Status::OK;
 }
 

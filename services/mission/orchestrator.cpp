@@ -96,6 +96,11 @@ bool Orchestrator::RunOnce() {
 bool Orchestrator::Step(const std::string& mission_id) {
   std::optional<v1::Mission> mission = store_.GetMission(mission_id);
   if (!mission || IsTerminal(mission->state()) || mission->state() == v1::MISSION_STATE_PAUSED) return false;
+  // Created and moving missions wait for the robot; only take the lease (a connection) when there may be work.
+  const bool may_have_work =
+      mission->state() == v1::MISSION_STATE_REGISTERING || mission->state() == v1::MISSION_STATE_PLANNING ||
+      (mission->state() == v1::MISSION_STATE_SCANNING && store_.NextUnregisteredScan(mission_id));
+  if (!may_have_work) return false;
   const std::unique_ptr<MissionLease> lease = store_.TryLeaseMission(mission_id);
   if (!lease) return false;
   // Re-read under the lease: another worker may have taken a step in between.
@@ -161,8 +166,11 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
         "Registration.RegisterScan", settings_.registration_deadline, settings_.retry, stop_,
         [&](grpc::ClientContext& context) { return registration_->RegisterScan(&context, request, &response); });
     if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
+      // The ids travel in the message and, as a serialized response, in the status details.
+      v1::RegisterScanResponse details;
+      details.ParseFromString(status.error_details());
       const std::vector<std::string> missing = MissingScanIds(
-          status, {response.missing_scan_ids().begin(), response.missing_scan_ids().end()}, ScanIds(registered));
+          status, {details.missing_scan_ids().begin(), details.missing_scan_ids().end()}, ScanIds(registered));
       spdlog::info("mission={} scan={} event=registration_resync missing={}", mission_id, scan.scan_id(),
                    missing.empty() ? registered.size() : missing.size());
       for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {
@@ -262,8 +270,10 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
           "Planner.PlanNextView", settings_.planner_deadline, settings_.retry, stop_,
           [&](grpc::ClientContext& context) { return planner_->PlanNextView(&context, request, &response); });
       if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
+        v1::PlanResponse details;
+        details.ParseFromString(status.error_details());
         const std::vector<std::string> missing = MissingScanIds(
-            status, {response.missing_scan_ids().begin(), response.missing_scan_ids().end()}, ScanIds(registered));
+            status, {details.missing_scan_ids().begin(), details.missing_scan_ids().end()}, ScanIds(registered));
         spdlog::info("mission={} scan={} event=planner_resync missing={}", mission_id, scan_id,
                      missing.empty() ? registered.size() : missing.size());
         for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {

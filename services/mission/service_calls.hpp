@@ -33,8 +33,8 @@ grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds de
                            const std::atomic<bool>& stop,
                            const std::function<grpc::Status(grpc::ClientContext&)>& call);
 
-// The scan ids among `candidates` that a FAILED_PRECONDITION answer names as missing (in `missing_field` when the
-// service filled it, else in the status message). Empty when it names none.
+// The scan ids among `candidates` that a FAILED_PRECONDITION answer names as missing: those in `missing_field` (the
+// response the service serialized into the status details) and those named whole in the status message.
 std::vector<std::string> MissingScanIds(const grpc::Status& status, const std::vector<std::string>& missing_field,
                                         const std::vector<std::string>& candidates);
 

@@ -9,6 +9,7 @@
 #include "mission/robot_gateway.hpp"
 #include "mission/testing/test_database.hpp"
 #include "vantage/common/codec.hpp"
+#include "vantage/common/pose.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -285,6 +286,38 @@ TEST_F(MissionGatewayTest, NextTaskFollowsTheMission) {
   const std::vector<std::string> expected = {"mission.created", "state.changed", "scan.stored", "state.changed",
                                              "mission.aborted"};
   EXPECT_EQ(types, expected);
+}
+
+TEST_F(MissionGatewayTest, ExportCloudTransformsEachScanByItsPoseAndDownsamples) {
+  // Two points 4 mm apart share a 1 cm voxel; the third is alone.
+  PointCloud cloud;
+  cloud.points = {{1.0005, 2.0005, 0.5005}, {1.0045, 2.0045, 0.5045}, {3.0005, 2.0005, 0.5005}};
+  v1::UploadScanResponse response;
+  ASSERT_TRUE(Upload(Header("scan-1", 1, 3), {PackCloud(cloud)}, response).ok());
+  const Eigen::Isometry3d pose = PlanarPose(10.0, -5.0, M_PI / 2.0, 1.4);
+  v1::RegistrationQuality quality;
+  quality.set_passed(true);
+  ASSERT_TRUE(store_->SaveRegistration(mission_.mission_id(), "scan-1", ToProto(pose, "mission"), quality));
+
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  v1::ExportCloudRequest request;
+  request.set_mission_id(mission_.mission_id());
+  auto reader = fleet_api_->ExportCloud(&context, request);
+  PointCloud exported;
+  v1::PackedCloud chunk;
+  while (reader->Read(&chunk)) Append(exported, UnpackCloud(chunk));
+  ASSERT_TRUE(reader->Finish().ok());
+  ASSERT_EQ(exported.size(), 2u);
+  EXPECT_LT((exported.points[0] - pose * cloud.points[0]).norm(), 2e-4);
+  EXPECT_LT((exported.points[1] - pose * cloud.points[2]).norm(), 2e-4);
+
+  grpc::ClientContext unknown_context;
+  request.set_mission_id("6f1c3f0e-9a53-4a57-a1f5-0d9d3f0e2b11");
+  auto unknown = fleet_api_->ExportCloud(&unknown_context, request);
+  while (unknown->Read(&chunk)) {
+  }
+  EXPECT_EQ(unknown->Finish().error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
 }  // namespace

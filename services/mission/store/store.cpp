@@ -73,8 +73,6 @@ void InsertEvent(pqxx::work& tx, const std::string& mission_id, const std::strin
       "INSERT INTO events (mission_id, type, payload, state) "
       "SELECT $1::uuid, $2, $3::jsonb, state FROM missions WHERE mission_id = $1::uuid",
       mission_id, type, json);
-  // Wakes WatchMission streams of every replica that listens; polling covers those that do not.
-  tx.exec("NOTIFY vantage_events");
 }
 
 struct LockedMission {

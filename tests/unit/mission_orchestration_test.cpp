@@ -1,0 +1,139 @@
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include <grpcpp/grpcpp.h>
+
+#include "mission/mission_settings.hpp"
+#include "mission/service_calls.hpp"
+#include "mission/task_pose.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/v1/registration.grpc.pb.h"
+
+namespace vantage::mission {
+namespace {
+
+// A robot whose odometry has drifted: the odometry frame is the mission frame moved and turned by a fixed error.
+struct DriftedRobot {
+  Eigen::Isometry3d odom_from_mission = PlanarPose(0.35, -0.2, 0.08, 0.0);
+  Eigen::Isometry3d OdometryOf(const Eigen::Isometry3d& mission_pose) const { return odom_from_mission * mission_pose; }
+};
+
+TEST(MissionTaskPose, OdomFromMissionRecoversTheOdometryDrift) {
+  const DriftedRobot robot;
+  const Eigen::Isometry3d truth = PlanarPose(4.0, 2.5, 1.1, 1.4);
+  RegisteredScan last;
+  last.estimated_pose = ToProto(truth, "mission");
+  last.odometry_pose = ToProto(robot.OdometryOf(truth), "odom");
+  const Eigen::Isometry3d recovered = ToIsometry(OdomFromMission(last));
+  EXPECT_LT(TranslationDistance(recovered, robot.odom_from_mission), 1e-9);
+  EXPECT_LT(RotationAngleDeg(recovered, robot.odom_from_mission), 1e-7);
+  // A mission-frame waypoint mapped with it lands where the base's odometry will report it.
+  const Eigen::Vector3d waypoint(6.0, -1.0, 0.0);
+  EXPECT_LT((recovered * waypoint - robot.odom_from_mission * waypoint).norm(), 1e-9);
+}
+
+TEST(MissionTaskPose, ThePriorAppliesTheOdometryMotionToThePreviousRefinedPose) {
+  const DriftedRobot robot;
+  const Eigen::Isometry3d previous_truth = PlanarPose(1.0, 1.0, 0.3, 1.4);
+  const Eigen::Isometry3d next_truth = PlanarPose(3.5, 0.5, -0.6, 1.4);
+  RegisteredScan previous;
+  previous.estimated_pose = ToProto(previous_truth, "mission");
+  previous.odometry_pose = ToProto(robot.OdometryOf(previous_truth), "odom");
+  // With drift constant over the leg, the prior is exact; the registration then only refines the leg's new drift.
+  const Eigen::Isometry3d prior = PriorFromOdometry(previous, ToProto(robot.OdometryOf(next_truth), "odom"));
+  EXPECT_LT(TranslationDistance(prior, next_truth), 1e-9);
+  EXPECT_LT(RotationAngleDeg(prior, next_truth), 1e-7);
+
+  // Extra drift during the leg (20 cm, 2°) shows up in the prior as exactly that error.
+  const Eigen::Isometry3d leg_drift = PlanarPose(0.2, 0.0, 2.0 * M_PI / 180.0, 0.0);
+  const Eigen::Isometry3d drifted_odometry = leg_drift * robot.OdometryOf(next_truth);
+  const Eigen::Isometry3d drifted_prior = PriorFromOdometry(previous, ToProto(drifted_odometry, "odom"));
+  EXPECT_NEAR(RotationAngleDeg(drifted_prior, next_truth), 2.0, 1e-6);
+}
+
+TEST(MissionSettings, ThePhaseSetsTheScannerAndPlanner) {
+  v1::MissionSettings settings;
+  settings.set_scanner_height_m(1.2);
+  const v1::ScannerSettings structural = ScannerSettingsFor(settings, v1::PHASE_STRUCTURAL);
+  EXPECT_DOUBLE_EQ(structural.fov_min_deg(), -60.0);
+  EXPECT_DOUBLE_EQ(structural.fov_max_deg(), 90.0);
+  EXPECT_DOUBLE_EQ(structural.scanner_height_m(), 1.2);
+  EXPECT_DOUBLE_EQ(structural.horizontal_step_deg(), 0.25);
+  const v1::ScannerSettings mep = ScannerSettingsFor(settings, v1::PHASE_MEP);
+  EXPECT_DOUBLE_EQ(mep.fov_min_deg(), 30.0);
+  EXPECT_DOUBLE_EQ(mep.fov_max_deg(), 90.0);
+  EXPECT_DOUBLE_EQ(PlannerSettingsFor(settings, v1::PHASE_MEP).resolution_m(), 0.1);
+  EXPECT_DOUBLE_EQ(PlannerSettingsFor(settings, v1::PHASE_STRUCTURAL).resolution_m(), 0.4);
+
+  settings.mutable_planner()->set_max_scans(12);
+  const v1::MissionSettings filled = WithDefaults(settings);
+  EXPECT_EQ(filled.planner().max_scans(), 12u) << "a set field is kept";
+  EXPECT_EQ(filled.planner().stop_unknown_voxels(), 20u);
+}
+
+TEST(MissionServiceCalls, MissingScanIdsAreMatchedWhole) {
+  const std::vector<std::string> candidates = {"scan-1", "scan-10", "scan-2"};
+  const grpc::Status status(grpc::StatusCode::FAILED_PRECONDITION, "the combined map lacks scans: scan-10,scan-2");
+  EXPECT_EQ(MissingScanIds(status, {}, candidates), (std::vector<std::string>{"scan-10", "scan-2"}));
+  EXPECT_EQ(MissingScanIds(grpc::Status(grpc::StatusCode::FAILED_PRECONDITION, "map is empty"), {"scan-1"}, candidates),
+            std::vector<std::string>{"scan-1"});
+  EXPECT_TRUE(
+      MissingScanIds(grpc::Status(grpc::StatusCode::FAILED_PRECONDITION, "map is empty"), {}, candidates).empty());
+}
+
+TEST(MissionServiceCalls, AnUnreachableServiceIsRetriedWithBackoffThenReported) {
+  // Nothing listens on this port (bound and released), so every attempt is UNAVAILABLE.
+  int port = 0;
+  {
+    const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof(address);
+    ASSERT_EQ(bind(socket_fd, reinterpret_cast<sockaddr*>(&address), length), 0);
+    ASSERT_EQ(getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length), 0);
+    port = ntohs(address.sin_port);
+    close(socket_fd);
+  }
+  ASSERT_NE(port, 0);
+  auto stub = v1::Registration::NewStub(
+      grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()));
+  RetrySettings retry{.max_attempts = 3,
+                      .initial_backoff = std::chrono::milliseconds(50),
+                      .max_backoff = std::chrono::milliseconds(100)};
+  std::atomic<bool> stop{false};
+  int attempts = 0;
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_THROW(CallWithRetry("Registration.PutScan", std::chrono::milliseconds(500), retry, stop,
+                             [&](grpc::ClientContext& context) {
+                               ++attempts;
+                               v1::PutScanRequest request;
+                               v1::PutScanResponse response;
+                               return stub->PutScan(&context, request, &response);
+                             }),
+               ServiceUnavailable);
+  EXPECT_EQ(attempts, 3);
+  EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(150)) << "50 + 100 ms of backoff";
+}
+
+TEST(MissionServiceCalls, ErrorsRetryingCannotFixAreReturnedAtOnce) {
+  RetrySettings retry;
+  std::atomic<bool> stop{false};
+  int attempts = 0;
+  const grpc::Status status =
+      CallWithRetry("x", std::chrono::milliseconds(100), retry, stop, [&](grpc::ClientContext&) {
+        ++attempts;
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "bad scan");
+      });
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(attempts, 1);
+}
+
+}  // namespace
+}  // namespace vantage::mission
