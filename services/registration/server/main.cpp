@@ -101,7 +101,7 @@ class RegistrationService final : public v1::Registration::Service {
         return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
       }
     }
-    const Eigen::Isometry3d pose = ToIsometry(request->pose());
+    Eigen::Isometry3d pose = ToIsometry(request->pose());
     const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
     const std::lock_guard lock(cache->mutex);
     if (!sent_points) {
@@ -111,6 +111,8 @@ class RegistrationService final : public v1::Registration::Service {
                 fmt::format("scan {} has no pending registration in the cache; send its points", request->scan_id())};
       }
       preprocessed = std::move(found->second.preprocessed);
+      // Committing without a pose means "at the pose registration returned".
+      if (!request->has_pose()) pose = found->second.pose;
       cache->pending.erase(found);
     }
     cache->map.Put(request->scan_id(), preprocessed, pose);
