@@ -320,5 +320,54 @@ TEST_F(MissionGatewayTest, ExportCloudTransformsEachScanByItsPoseAndDownsamples)
   EXPECT_EQ(unknown->Finish().error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
+TEST_F(MissionGatewayTest, AFullSizeScanIsStoredDurably) {
+  // 2.5 M points (DESIGN §6 target: stored in <= 2 s on loopback) through a gateway with the default limits.
+  RobotGateway gateway(*store_, notifier_);
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.SetMaxReceiveMessageSize(64 << 20);
+  builder.RegisterService(&gateway);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  grpc::ChannelArguments arguments;
+  arguments.SetMaxSendMessageSize(64 << 20);
+  auto stub = v1::RobotGateway::NewStub(
+      grpc::CreateCustomChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials(), arguments));
+
+  PointCloud cloud;
+  const int points = 2'500'000;
+  cloud.points.reserve(points);
+  for (int i = 0; i < points; ++i) {
+    const double azimuth = i * 1e-4;
+    // Smooth walls plus ~1 mm of pseudo-random range noise, like a real scan (noise is what costs bytes).
+    const double noise = 0.002 * (static_cast<double>((static_cast<std::uint32_t>(i) * 2654435761u) % 1000u) / 1000.0);
+    const double range = 3.0 + 2.0 * std::sin(i * 3e-3) + noise;
+    cloud.points.emplace_back(range * std::cos(azimuth), range * std::sin(azimuth), 0.001 * (i % 3000));
+  }
+  const std::vector<v1::PackedCloud> chunks = PackChunks(cloud);
+  const auto started = std::chrono::steady_clock::now();
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+  v1::UploadScanResponse response;
+  auto writer = stub->UploadScan(&context, &response);
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    v1::UploadScanRequest message;
+    if (i == 0) *message.mutable_header() = Header("scan-full", static_cast<std::uint32_t>(chunks.size()), points);
+    message.set_chunk_index(static_cast<std::uint32_t>(i));
+    *message.mutable_chunk() = chunks[i];
+    ASSERT_TRUE(writer->Write(message));
+  }
+  writer->WritesDone();
+  ASSERT_TRUE(writer->Finish().ok());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_TRUE(response.complete());
+  std::size_t bytes = 0;
+  for (const v1::PackedCloud& chunk : chunks) bytes += chunk.data().size();
+  std::printf("2.5 M points: %zu chunks, %.1f MB on the wire (%.0f %% of float32 xyz), stored in %.2f s\n",
+              chunks.size(), bytes / 1e6, 100.0 * bytes / (points * 12.0), seconds);
+  EXPECT_EQ(Count("SELECT point_count FROM scans WHERE scan_id = 'scan-full' AND complete"), points);
+  server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1));
+}
+
 }  // namespace
 }  // namespace vantage::mission
