@@ -48,10 +48,10 @@ Orchestrator::Orchestrator(Store& store, ChangeNotifier& notifier,
 Orchestrator::~Orchestrator() { Stop(); }
 
 void Orchestrator::Start() {
-  stop_.store(false);
+  calls_.Reset();
   worker_ = std::thread([this] {
     spdlog::info("event=orchestrator_started");
-    while (!stop_.load()) {
+    while (!calls_.Stopped()) {
       const std::uint64_t seen = notifier_.Version();
       bool worked = false;
       try {
@@ -59,14 +59,14 @@ void Orchestrator::Start() {
       } catch (const std::exception& error) {
         spdlog::error("event=orchestrator_pass_failed reason=\"{}\"", error.what());
       }
-      if (!worked && !stop_.load()) notifier_.WaitForChange(seen, settings_.idle_poll);
+      if (!worked && !calls_.Stopped()) notifier_.WaitForChange(seen, settings_.idle_poll);
     }
     spdlog::info("event=orchestrator_stopped");
   });
 }
 
 void Orchestrator::Stop() {
-  stop_.store(true);
+  calls_.CancelAll();
   notifier_.Notify();
   if (worker_.joinable()) worker_.join();
 }
@@ -74,10 +74,10 @@ void Orchestrator::Stop() {
 bool Orchestrator::RunOnce() {
   bool worked = false;
   for (const std::string& mission_id : store_.ActiveMissionIds()) {
-    if (stop_.load()) break;
+    if (calls_.Stopped()) break;
     try {
       // Keep stepping a mission while it has work, so one scan goes registration → plan in one pass.
-      while (!stop_.load() && Step(mission_id)) worked = true;
+      while (!calls_.Stopped() && Step(mission_id)) worked = true;
     } catch (const ServiceUnavailable& error) {
       spdlog::warn("event=step_postponed mission={} reason=\"{}\"", mission_id, error.what());
     } catch (const StepFailed& error) {
@@ -163,7 +163,7 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
   for (int round = 0;; ++round) {
     response.Clear();
     const grpc::Status status = CallWithRetry(
-        "Registration.RegisterScan", settings_.registration_deadline, settings_.retry, stop_,
+        "Registration.RegisterScan", settings_.registration_deadline, settings_.retry, calls_,
         [&](grpc::ClientContext& context) { return registration_->RegisterScan(&context, request, &response); });
     if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
       // The ids travel in the message and, as a serialized response, in the status details.
@@ -211,7 +211,7 @@ void Orchestrator::PutIntoRegistrationMap(const std::string& mission_id, const s
   }
   v1::PutScanResponse response;
   grpc::Status status =
-      CallWithRetry("Registration.PutScan", settings_.map_update_deadline, settings_.retry, stop_,
+      CallWithRetry("Registration.PutScan", settings_.map_update_deadline, settings_.retry, calls_,
                     [&](grpc::ClientContext& context) { return registration_->PutScan(&context, request, &response); });
   if (!with_points && status.error_code() == grpc::StatusCode::FAILED_PRECONDITION) {
     // The service restarted since RegisterScan and lost the points: send them.
@@ -230,7 +230,7 @@ void Orchestrator::InsertIntoPlannerMap(const v1::Mission& mission, const std::s
   for (v1::PackedCloud& chunk : store_.LoadChunks(scan_id)) *request.add_chunks() = std::move(chunk);
   v1::InsertScanResponse response;
   CheckOk(
-      CallWithRetry("Planner.InsertScan", settings_.map_update_deadline, settings_.retry, stop_,
+      CallWithRetry("Planner.InsertScan", settings_.map_update_deadline, settings_.retry, calls_,
                     [&](grpc::ClientContext& context) { return planner_->InsertScan(&context, request, &response); }),
       "Planner.InsertScan of scan " + scan_id);
 }
@@ -267,7 +267,7 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
     for (int round = 0;; ++round) {
       response.Clear();
       const grpc::Status status = CallWithRetry(
-          "Planner.PlanNextView", settings_.planner_deadline, settings_.retry, stop_,
+          "Planner.PlanNextView", settings_.planner_deadline, settings_.retry, calls_,
           [&](grpc::ClientContext& context) { return planner_->PlanNextView(&context, request, &response); });
       if (status.error_code() == grpc::StatusCode::FAILED_PRECONDITION && round < settings_.max_resync_rounds) {
         v1::PlanResponse details;

@@ -62,7 +62,7 @@ class Orchestrator {
   std::unique_ptr<v1::Registration::StubInterface> registration_;
   std::unique_ptr<v1::Planner::StubInterface> planner_;
   OrchestratorSettings settings_;
-  std::atomic<bool> stop_{false};
+  CallCanceller calls_;
   std::thread worker_;
 };
 

@@ -162,6 +162,11 @@ grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::Server
     return Error(grpc::StatusCode::INVALID_ARGUMENT, error.what());
   } catch (const TransitionError& error) {
     return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const pqxx::unique_violation&) {
+    return Error(grpc::StatusCode::ABORTED, "another upload of this mission's scan " +
+                                                std::to_string(header.sequence()) + " committed first; ask NextTask");
+  } catch (const pqxx::broken_connection& error) {
+    return Error(grpc::StatusCode::UNAVAILABLE, std::string("database unreachable, nothing stored: ") + error.what());
   }
   return grpc::Status::OK;
 }
@@ -229,6 +234,8 @@ grpc::Status RobotGateway::NextTask(grpc::ServerContext* context, const v1::Next
     return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
   } catch (const StoreConflict& error) {
     return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const pqxx::broken_connection& error) {
+    return Error(grpc::StatusCode::UNAVAILABLE, std::string("database unreachable: ") + error.what());
   }
   return grpc::Status::OK;
 }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <thread>
 
 #include <grpcpp/grpcpp.h>
 
@@ -107,10 +108,10 @@ TEST(MissionServiceCalls, AnUnreachableServiceIsRetriedWithBackoffThenReported) 
   RetrySettings retry{.max_attempts = 3,
                       .initial_backoff = std::chrono::milliseconds(50),
                       .max_backoff = std::chrono::milliseconds(100)};
-  std::atomic<bool> stop{false};
+  CallCanceller canceller;
   int attempts = 0;
   const auto started = std::chrono::steady_clock::now();
-  EXPECT_THROW(CallWithRetry("Registration.PutScan", std::chrono::milliseconds(500), retry, stop,
+  EXPECT_THROW(CallWithRetry("Registration.PutScan", std::chrono::milliseconds(500), retry, canceller,
                              [&](grpc::ClientContext& context) {
                                ++attempts;
                                v1::PutScanRequest request;
@@ -124,15 +125,40 @@ TEST(MissionServiceCalls, AnUnreachableServiceIsRetriedWithBackoffThenReported) 
 
 TEST(MissionServiceCalls, ErrorsRetryingCannotFixAreReturnedAtOnce) {
   RetrySettings retry;
-  std::atomic<bool> stop{false};
+  CallCanceller canceller;
   int attempts = 0;
   const grpc::Status status =
-      CallWithRetry("x", std::chrono::milliseconds(100), retry, stop, [&](grpc::ClientContext&) {
+      CallWithRetry("x", std::chrono::milliseconds(100), retry, canceller, [&](grpc::ClientContext&) {
         ++attempts;
         return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "bad scan");
       });
   EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_EQ(attempts, 1);
+}
+
+TEST(MissionServiceCalls, ShuttingDownCutsABackoffShort) {
+  RetrySettings retry{.max_attempts = 100,
+                      .initial_backoff = std::chrono::milliseconds(2000),
+                      .max_backoff = std::chrono::milliseconds(2000)};
+  CallCanceller canceller;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    canceller.CancelAll();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_THROW(CallWithRetry("x", std::chrono::milliseconds(100), retry, canceller,
+                             [&](grpc::ClientContext&) { return grpc::Status(grpc::StatusCode::UNAVAILABLE, "down"); }),
+               ServiceUnavailable);
+  stopper.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(1000));
+  int attempts = 0;
+  EXPECT_THROW(CallWithRetry("y", std::chrono::milliseconds(100), retry, canceller,
+                             [&](grpc::ClientContext&) {
+                               ++attempts;
+                               return grpc::Status::OK;
+                             }),
+               ServiceUnavailable);
+  EXPECT_EQ(attempts, 0) << "no call starts after shutdown";
 }
 
 }  // namespace
