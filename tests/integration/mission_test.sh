@@ -20,7 +20,7 @@ fail() {
 }
 finish() {
   stack_stop
-  rm -rf "$RUN_DIR"
+  if [ -n "${KEEP_RUN_DIR:-}" ]; then echo "run folder kept: $RUN_DIR"; else rm -rf "$RUN_DIR"; fi
 }
 trap finish EXIT
 # Bounded in time: the whole test stops itself after 20 minutes.

@@ -37,9 +37,9 @@ TEST(NbvGain, CountsEachUnknownVoxelOnce) {
   SetBlock(grid, {17, 9, 9}, {19, 11, 11}, VoxelState::kUnknown);
   GainScratch scratch;
   const std::vector<Eigen::Vector3f> directions = RayDirections(DenseRays(), grid.resolution_m);
-  EXPECT_EQ(CountVisibleUnknown(grid, Eigen::Vector3d::Zero(), directions, DenseRays(), scratch), 27u);
+  EXPECT_EQ(EstimateView(grid, Eigen::Vector3d::Zero(), directions, DenseRays(), scratch).gain, 27u);
   // The same scratch again must not remember the previous candidate's voxels.
-  EXPECT_EQ(CountVisibleUnknown(grid, Eigen::Vector3d::Zero(), directions, DenseRays(), scratch), 27u);
+  EXPECT_EQ(EstimateView(grid, Eigen::Vector3d::Zero(), directions, DenseRays(), scratch).gain, 27u);
 }
 
 TEST(NbvGain, OccludedOutOfFieldAndTooCloseVoxelsDoNotCount) {
@@ -49,8 +49,31 @@ TEST(NbvGain, OccludedOutOfFieldAndTooCloseVoxelsDoNotCount) {
   SetBlock(grid, {9, 9, 0}, {11, 11, 1}, VoxelState::kUnknown);     // 18 straight below: outside -60..90 deg
   SetBlock(grid, {5, 10, 10}, {5, 10, 10}, VoxelState::kUnknown);   // 1 at 0.5 m: closer than the 0.6 m min range
   SetBlock(grid, {10, 2, 10}, {10, 2, 10}, VoxelState::kUnknown);   // 1 at 0.8 m to the side: visible
-  const std::vector<std::uint32_t> gains = EvaluateGains(grid, {Eigen::Vector3d::Zero()}, DenseRays());
-  EXPECT_EQ(gains[0], 1u);
+  const std::vector<ViewEstimate> gains = EstimateViews(grid, {Eigen::Vector3d::Zero()}, DenseRays());
+  EXPECT_EQ(gains[0].gain, 1u);
+}
+
+TEST(NbvGain, ExpectedOverlapIsTheShareOfRaysEndingOnTheMap) {
+  // Walls on every side at 0.8 m: the +y wall is known (occupied), the other five sides are unknown. Rays are
+  // spread evenly over the -60..90 deg field, so the +y side takes a share computable by counting directions.
+  VoxelGrid grid = FreeCube();
+  for (int side = 0; side < 3; ++side) {
+    Eigen::Vector3i low(2, 2, 2), high(18, 18, 18);
+    low[side] = 2, high[side] = 2;
+    SetBlock(grid, low, high, VoxelState::kUnknown);
+    low[side] = 18, high[side] = 18;
+    SetBlock(grid, low, high, side == 1 ? VoxelState::kOccupied : VoxelState::kUnknown);
+  }
+  const GainSettings settings = DenseRays();
+  const std::vector<Eigen::Vector3f> directions = RayDirections(settings, grid.resolution_m);
+  double toward_plus_y = 0;
+  for (const Eigen::Vector3f& d : directions) {
+    if (d.y() > std::abs(d.x()) && d.y() > std::abs(d.z())) ++toward_plus_y;
+  }
+  GainScratch scratch;
+  const ViewEstimate view = EstimateView(grid, Eigen::Vector3d::Zero(), directions, settings, scratch);
+  EXPECT_NEAR(view.expected_overlap(), toward_plus_y / static_cast<double>(directions.size()), 0.02);
+  EXPECT_GT(view.rays_into_unknown, view.rays_on_map);
 }
 
 TEST(NbvGain, ParallelAgreesWithSerial) {
@@ -64,7 +87,7 @@ TEST(NbvGain, ParallelAgreesWithSerial) {
   std::vector<Eigen::Vector3d> origins;
   for (int i = 0; i < 16; ++i) origins.emplace_back(-0.8 + 0.1 * i, 0.03 * i, 0.0);
   GainSettings settings;
-  EXPECT_EQ(EvaluateGains(grid, origins, settings), EvaluateGainsParallel(grid, origins, settings));
+  EXPECT_EQ(EstimateViews(grid, origins, settings), EstimateViewsParallel(grid, origins, settings));
 }
 
 TEST(NbvOccupancyMap, UnknownIsNullAndRegionOfInterestIsTheBuilding) {

@@ -53,8 +53,10 @@ TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
   const Eigen::Vector2d next(plan.next_pose.x, plan.next_pose.y);
   EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(next));
   EXPECT_GE(world.ClearanceInBand(next), settings.robot_radius_m);
-  // Room B is what the first scan could not see: the best view is at the door or beyond it.
+  // Room B is what the first scan could not see: the best view is at the door or beyond it, and still overlaps
+  // room A enough to be registered.
   EXPECT_GT(plan.next_pose.x, 7.0);
+  EXPECT_GE(plan.top_candidates.front().expected_overlap, settings.min_expected_overlap);
   EXPECT_GE(plan.gain, settings.stop_unknown_voxels);
   ASSERT_GE(plan.path.size(), 2u);
   EXPECT_LT((plan.path.front() - Eigen::Vector2d(2.0, 2.5)).norm(), 0.1);
@@ -67,7 +69,10 @@ TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
   for (std::size_t i = 0; i < plan.top_candidates.size(); ++i) {
     const ScoredCandidate& candidate = plan.top_candidates[i];
     EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(candidate.xy)) << candidate.xy.transpose();
-    EXPECT_NEAR(candidate.score, candidate.gain * std::exp(-settings.lambda_per_m * candidate.path_length_m), 1e-9);
+    const double registrability =
+        std::pow(std::min(1.0, candidate.expected_overlap / settings.min_expected_overlap), 4);
+    EXPECT_NEAR(candidate.score,
+                candidate.gain * std::exp(-settings.lambda_per_m * candidate.path_length_m) * registrability, 1e-9);
     if (i > 0) {
       EXPECT_LE(candidate.score, plan.top_candidates[i - 1].score);
     }

@@ -35,11 +35,12 @@ std::vector<Eigen::Vector3f> RayDirections(const GainSettings& settings, double 
   return directions;
 }
 
-std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& origin,
-                                  const std::vector<Eigen::Vector3f>& directions, const GainSettings& settings,
-                                  GainScratch& scratch) {
+ViewEstimate EstimateView(const VoxelGrid& grid, const Eigen::Vector3d& origin,
+                          const std::vector<Eigen::Vector3f>& directions, const GainSettings& settings,
+                          GainScratch& scratch) {
+  ViewEstimate view;
   const Eigen::Vector3i start = grid.VoxelAt(origin);
-  if (!grid.Contains(start)) return 0;
+  if (!grid.Contains(start)) return view;
   if (scratch.stamps.size() != grid.states.size()) {
     scratch.stamps.assign(grid.states.size(), 0);
     scratch.current = 0;
@@ -55,7 +56,6 @@ std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& 
   const float infinity = std::numeric_limits<float>::infinity();
   const int stride_y = grid.size.x();
   const int stride_z = grid.size.x() * grid.size.y();
-  std::uint32_t count = 0;
 
   for (const Eigen::Vector3f& direction : directions) {
     // Amanatides-Woo voxel traversal in voxel units.
@@ -80,13 +80,21 @@ std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& 
       }
     }
     float entry_t = 0.0f;
+    bool ended = false;  // the ray has met its first non-free voxel within range
     while (entry_t <= max_range) {
       const std::size_t index = static_cast<std::size_t>(voxel[0] + stride_y * voxel[1] + stride_z * voxel[2]);
       const VoxelState state = grid.states[index];
-      if (state == VoxelState::kOccupied) break;
-      if (state == VoxelState::kUnknown && entry_t >= min_range && scratch.stamps[index] != stamp) {
-        scratch.stamps[index] = stamp;
-        ++count;
+      if (state == VoxelState::kOccupied) {
+        if (!ended && entry_t >= min_range) ++view.rays_on_map;
+        break;
+      }
+      if (state == VoxelState::kUnknown && entry_t >= min_range) {
+        if (!ended) ++view.rays_into_unknown;
+        ended = true;
+        if (scratch.stamps[index] != stamp) {
+          scratch.stamps[index] = stamp;
+          ++view.gain;
+        }
       }
       const int axis = next_t[0] < next_t[1] ? (next_t[0] < next_t[2] ? 0 : 2) : (next_t[1] < next_t[2] ? 1 : 2);
       entry_t = next_t[axis];
@@ -95,29 +103,29 @@ std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& 
       if (voxel[axis] < 0 || voxel[axis] >= grid.size[axis]) break;  // left the region of interest for good
     }
   }
-  return count;
+  return view;
 }
 
-std::vector<std::uint32_t> EvaluateGains(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
-                                         const GainSettings& settings) {
+std::vector<ViewEstimate> EstimateViews(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                        const GainSettings& settings) {
   const std::vector<Eigen::Vector3f> directions = RayDirections(settings, grid.resolution_m);
   GainScratch scratch;
-  std::vector<std::uint32_t> gains(origins.size());
+  std::vector<ViewEstimate> views(origins.size());
   for (std::size_t i = 0; i < origins.size(); ++i) {
-    gains[i] = CountVisibleUnknown(grid, origins[i], directions, settings, scratch);
+    views[i] = EstimateView(grid, origins[i], directions, settings, scratch);
   }
-  return gains;
+  return views;
 }
 
-std::vector<std::uint32_t> EvaluateGainsParallel(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
-                                                 const GainSettings& settings) {
+std::vector<ViewEstimate> EstimateViewsParallel(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                                const GainSettings& settings) {
   const std::vector<Eigen::Vector3f> directions = RayDirections(settings, grid.resolution_m);
   tbb::enumerable_thread_specific<GainScratch> scratches;
-  std::vector<std::uint32_t> gains(origins.size());
+  std::vector<ViewEstimate> views(origins.size());
   tbb::parallel_for(std::size_t{0}, origins.size(), [&](std::size_t i) {
-    gains[i] = CountVisibleUnknown(grid, origins[i], directions, settings, scratches.local());
+    views[i] = EstimateView(grid, origins[i], directions, settings, scratches.local());
   });
-  return gains;
+  return views;
 }
 
 }  // namespace vantage::nbv

@@ -30,11 +30,15 @@ void ScoreCells(const VoxelGrid& voxels, const Grid2D& grid, const DistanceField
     const Eigen::Vector2d xy = grid.CentreOf(grid.CellOf(cell));
     origins.emplace_back(xy.x(), xy.y(), settings.scanner_height_m);
   }
-  const std::vector<std::uint32_t> gains = EvaluateGainsParallel(voxels, origins, GainSettingsOf(settings));
+  const std::vector<ViewEstimate> views = EstimateViewsParallel(voxels, origins, GainSettingsOf(settings));
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const double path_length = field.distance_m[cells[i]];
-    scored.push_back(
-        {origins[i].head<2>(), gains[i], path_length, gains[i] * std::exp(-settings.lambda_per_m * path_length)});
+    const double overlap = views[i].expected_overlap();
+    double score = views[i].gain * std::exp(-settings.lambda_per_m * path_length);
+    // Vantage: a view the scan could not be registered from is worth little, whatever it would reveal. The penalty
+    // is steep but soft, so a map with no well-overlapping candidate still yields its most registrable view.
+    if (overlap < settings.min_expected_overlap) score *= std::pow(overlap / settings.min_expected_overlap, 4);
+    scored.push_back({origins[i].head<2>(), views[i].gain, path_length, score, overlap});
   }
 }
 

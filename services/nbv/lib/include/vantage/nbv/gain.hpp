@@ -29,18 +29,33 @@ struct GainScratch {
   std::uint32_t current = 0;
 };
 
-// The information gain of a scan from `origin` (BIMBot's unknown_estimator): the number of DISTINCT unknown voxels
-// of the grid that the rays reach before an occupied voxel, between min and max range. Rays may pass unknown voxels
-// (the scan may well see through them); counting per ray instead would count each voxel about ten times over.
-// The grid is the region of interest, so unknown space outside the building never counts.
-std::uint32_t CountVisibleUnknown(const VoxelGrid& grid, const Eigen::Vector3d& origin,
-                                  const std::vector<Eigen::Vector3f>& directions, const GainSettings& settings,
-                                  GainScratch& scratch);
+// What a scan from one origin would see.
+struct ViewEstimate {
+  std::uint32_t gain = 0;              // distinct unknown voxels resolved (BIMBot's unknown_estimator)
+  std::uint32_t rays_on_map = 0;       // rays whose first non-free voxel is occupied: surface already in the map
+  std::uint32_t rays_into_unknown = 0; // rays whose first non-free voxel is unknown: surface new to the map
 
-// The gain of every origin: the serial loop, and the parallel one (TBB, one scratch per thread) beside it.
-std::vector<std::uint32_t> EvaluateGains(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
-                                         const GainSettings& settings);
-std::vector<std::uint32_t> EvaluateGainsParallel(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
-                                                 const GainSettings& settings);
+  // The share of the scan expected to overlap the map, which is what registration needs (its gate measures the
+  // same share on the real scan). A view that sees mostly new space cannot be registered, however high its gain.
+  double expected_overlap() const {
+    const std::uint32_t ended = rays_on_map + rays_into_unknown;
+    return ended == 0 ? 0.0 : static_cast<double>(rays_on_map) / ended;
+  }
+  bool operator==(const ViewEstimate&) const = default;
+};
+
+// The information gain of a scan from `origin`: the number of DISTINCT unknown voxels of the grid that the rays
+// reach before an occupied voxel, between min and max range. Rays may pass unknown voxels (the scan may well see
+// through them); counting per ray instead would count each voxel about ten times over. The grid is the region of
+// interest, so unknown space outside the building never counts.
+ViewEstimate EstimateView(const VoxelGrid& grid, const Eigen::Vector3d& origin,
+                          const std::vector<Eigen::Vector3f>& directions, const GainSettings& settings,
+                          GainScratch& scratch);
+
+// The estimate for every origin: the serial loop, and the parallel one (TBB, one scratch per thread) beside it.
+std::vector<ViewEstimate> EstimateViews(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                        const GainSettings& settings);
+std::vector<ViewEstimate> EstimateViewsParallel(const VoxelGrid& grid, const std::vector<Eigen::Vector3d>& origins,
+                                                const GainSettings& settings);
 
 }  // namespace vantage::nbv

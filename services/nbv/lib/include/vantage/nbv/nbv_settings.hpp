@@ -19,6 +19,9 @@ struct NbvSettings {
   double ray_step_deg = 0.0;         // angular spacing of gain rays; 0 = from the resolution (see gain.hpp)
   double robot_radius_m = 0.32;      // circumscribed radius of the 0.52 x 0.365 m base
   double safety_margin_m = 0.05;     // MoPATD's safety region around obstacles
+  // Registrability: the share of a candidate's rays that should end on surface already in the map. Registration's
+  // gate needs overlap >= 0.2 of the real scan; aiming at 0.4 leaves room for what the 0.4 m map misjudges.
+  double min_expected_overlap = 0.4;
   double candidate_spacing_m = 0.4;  // coarse candidate sub-grid; the best ones are refined on the fine grid
   std::uint32_t refine_top_candidates = 4;
   std::uint32_t top_candidates_reported = 20;

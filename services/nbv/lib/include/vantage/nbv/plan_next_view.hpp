@@ -22,7 +22,8 @@ struct ScoredCandidate {
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   std::uint32_t gain = 0;
   double path_length_m = 0.0;
-  double score = 0.0;  // gain * exp(-lambda * path length)
+  double score = 0.0;  // gain * exp(-lambda * path length), lowered when the view would overlap the map too little
+  double expected_overlap = 0.0;
 };
 
 struct NbvPlan {

@@ -23,10 +23,13 @@ struct RegistrationQuality {
   double min_hessian_eigenvalue = 0.0;
 };
 
+// A scan that sees much new space (through a door into the next room) overlaps the map in only a part of its points;
+// that part registers as well as any when it is well conditioned, which the eigenvalue and RMSE tests check. So the
+// share thresholds are low, yet a scan of mostly outliers (fitness below 0.1) still fails.
 struct QualityGateSettings {
-  double min_fitness = 0.3;
+  double min_fitness = 0.15;
   double max_inlier_rmse_m = 0.006;
-  double min_overlap = 0.3;
+  double min_overlap = 0.2;
   double min_hessian_eigenvalue = 0.01;
 };
 
