@@ -180,7 +180,7 @@ TEST_F(RoomRegistration, PointToPointPolicyAlsoConverges) {
 
 TEST_F(RoomRegistration, ParallelNormalEquationsMatchSerial) {
   const MapCrop crop = map_->Crop(pose_b_.translation(), 20.0);
-  const IcpTarget target(crop.points, crop.normals, map_->settings().voxel_m);
+  const IcpTarget target(crop.points, crop.normals, map_->settings().voxel_m, {}, /*normals_face_scanners=*/true);
   const PointCloud source = VoxelDownsample(Preprocess(*scan_b_), 0.05);
   const Eigen::Isometry3d pose = Perturbed(pose_b_, {0.05, 0.02, 0.0}, 1.0);
   for (IcpMetric metric : {IcpMetric::kPointToPlane, IcpMetric::kPointToPoint}) {
@@ -279,6 +279,28 @@ TEST(Registration, FeaturelessCorridorFailsTheGate) {
               result.quality.fitness, result.quality.reason.c_str());
   EXPECT_FALSE(result.quality.passed);
   EXPECT_NE(result.quality.reason.find("degenerate"), std::string::npos);
+}
+
+// Two rooms behind a 0.2 m wall with a door, mapped from the first room and the doorway. The new scan's prior in the
+// second room is off by the wall's thickness toward the first, so its face of the wall lands on the first room's face:
+// a nearest-neighbour match the oriented normals must refuse.
+TEST(Registration, FacesOfAThinWallSeenFromOppositeRoomsAreNotMatched) {
+  World rooms;
+  rooms.room = {{0, 0, 0}, {10, 6, 3}};
+  rooms.solids = {
+      {{4.9, 0.0, 0.0}, {5.1, 2.5, 3.0}}, {{4.9, 3.5, 0.0}, {5.1, 6.0, 3.0}}, {{8.5, 4.5, 0.0}, {9.5, 5.5, 0.9}}};
+  const Eigen::Isometry3d pose_a = PlanarPose(2.5, 3.0, 0.0, 1.4);
+  const Eigen::Isometry3d pose_door = PlanarPose(5.0, 3.0, 0.0, 1.4);
+  const Eigen::Isometry3d pose_b = PlanarPose(7.5, 2.0, 0.0, 1.4);
+  CombinedMap map;
+  map.Put("a", Preprocess(ScanWorld(rooms, pose_a, 0.4)), pose_a);
+  map.Put("door", Preprocess(ScanWorld(rooms, pose_door, 0.4, 70.0, 3)), pose_door);
+  const PointCloud scan_b = ScanWorld(rooms, pose_b, 0.4, 70.0, 5);
+  const RegistrationResult result = RegisterScan({scan_b, false, Perturbed(pose_b, {-0.2, 0.05, 0}, 1), 1.4}, map, {});
+  std::printf("thin wall: error %.2f mm %.4f deg, fitness %.3f, %s\n", TranslationDistance(result.pose, pose_b) * 1000,
+              RotationAngleDeg(result.pose, pose_b), result.quality.fitness, result.quality.reason.c_str());
+  EXPECT_LE(TranslationDistance(result.pose, pose_b), 0.005);
+  EXPECT_LE(RotationAngleDeg(result.pose, pose_b), 0.05);
 }
 
 TEST(Preprocess, DropsNonFiniteOutOfRangeAndIsolatedPoints) {

@@ -18,6 +18,7 @@ void CombinedMap::Put(const std::string& scan_id, const PointCloud& scanner_poin
     const PointKdTree tree(scan.points);
     scan.normals = EstimateNormals(scan.points, tree, settings_.normals);
   }
+  OrientTowardViewpoint(scan.points, scanner_pose.translation(), scan.normals);
   if (!Has(scan_id)) order_.push_back(scan_id);
   scans_[scan_id] = std::move(scan);
 }

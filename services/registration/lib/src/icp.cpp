@@ -19,11 +19,12 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 }
 
 // Adds the contribution of one source point (already at the current pose) to the normal equations.
-void Accumulate(const Eigen::Vector3d& placed, const IcpTarget& target, double radius_m, double kernel_scale_m,
-                IcpMetric metric, NormalEquations& into) {
+void Accumulate(const Eigen::Vector3d& placed, const Eigen::Vector3d& scanner_origin, const IcpTarget& target,
+                double radius_m, double kernel_scale_m, IcpMetric metric, NormalEquations& into) {
   std::uint32_t index = 0;
   double distance_m = 0.0;
   if (!target.tree().Nearest(placed, radius_m + target.point_spacing_m(), index, distance_m)) return;
+  if (!target.Compatible(index, placed, scanner_origin)) return;
   const Eigen::Vector3d& matched = target.points()[index];
   const auto weight_of = [&](double squared_residual) {
     const double x = 1.0 + squared_residual / (kernel_scale_m * kernel_scale_m);
@@ -67,12 +68,16 @@ Eigen::Isometry3d ExpUpdate(const Eigen::Matrix<double, 6, 1>& delta) {
 }  // namespace
 
 IcpTarget::IcpTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, double point_spacing_m,
-                     const NormalSettings& normal_settings)
+                     const NormalSettings& normal_settings, bool normals_face_scanners)
     : points_(std::move(points)),
       normals_(std::move(normals)),
       tree_(std::make_unique<PointKdTree>(points_)),
-      point_spacing_m_(point_spacing_m) {
-  if (normals_.empty()) normals_ = EstimateNormals(points_, *tree_, normal_settings);
+      point_spacing_m_(point_spacing_m),
+      normals_face_scanners_(normals_face_scanners) {
+  if (normals_.empty()) {
+    normals_ = EstimateNormals(points_, *tree_, normal_settings);
+    normals_face_scanners_ = false;
+  }
   if (normals_.size() != points_.size()) throw std::invalid_argument("IcpTarget: one normal per point");
 }
 
@@ -90,7 +95,7 @@ NormalEquations LinearizeSerial(const std::vector<Eigen::Vector3d>& source, cons
   NormalEquations equations;
   const double kernel_scale_m = radius_m * settings.kernel_scale_of_radius;
   for (const Eigen::Vector3d& point : source) {
-    Accumulate(pose * point, target, radius_m, kernel_scale_m, settings.metric, equations);
+    Accumulate(pose * point, pose.translation(), target, radius_m, kernel_scale_m, settings.metric, equations);
   }
   return equations;
 }
@@ -102,7 +107,7 @@ NormalEquations LinearizeParallel(const std::vector<Eigen::Vector3d>& source, co
       tbb::blocked_range<std::size_t>(0, source.size(), 1024), NormalEquations{},
       [&](const tbb::blocked_range<std::size_t>& range, NormalEquations partial) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
-          Accumulate(pose * source[i], target, radius_m, kernel_scale_m, settings.metric, partial);
+          Accumulate(pose * source[i], pose.translation(), target, radius_m, kernel_scale_m, settings.metric, partial);
         }
         return partial;
       },

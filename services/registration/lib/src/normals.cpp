@@ -36,4 +36,11 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
   return normals;
 }
 
+void OrientTowardViewpoint(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                           std::vector<Eigen::Vector3d>& normals) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!SeesFrontSide(normals[i], points[i], viewpoint)) normals[i] = -normals[i];
+  }
+}
+
 }  // namespace vantage::registration

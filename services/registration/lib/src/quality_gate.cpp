@@ -39,6 +39,7 @@ RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, c
           std::uint32_t index = 0;
           double distance_m = 0.0;
           if (!target.tree().Nearest(placed, first_radius_m, index, distance_m)) continue;
+          if (!target.Compatible(index, placed, pose.translation())) continue;
           ++partial.overlapping;
           if (distance_m > final_radius_m + target.point_spacing_m()) continue;
           const Eigen::Vector3d& normal = target.normals()[index];

@@ -62,7 +62,8 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
     return result;
   }
   step = std::chrono::steady_clock::now();
-  const IcpTarget target(std::move(crop.points), std::move(crop.normals), map.settings().voxel_m);
+  const IcpTarget target(std::move(crop.points), std::move(crop.normals), map.settings().voxel_m, {},
+                         /*normals_face_scanners=*/true);
   result.timings.kdtree_s = SecondsSince(step);
   const std::vector<Eigen::Vector3d> source = WithinHorizontalRange(result.preprocessed, settings.crop_radius_m);
 

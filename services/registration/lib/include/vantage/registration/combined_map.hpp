@@ -19,7 +19,7 @@ struct CombinedMapSettings {
 // Map points near the robot, as ICP wants them.
 struct MapCrop {
   std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector3d> normals;
+  std::vector<Eigen::Vector3d> normals;  // oriented toward the scanner that saw each point
 };
 
 // A mission's combined map, kept per scan (mission-frame, voxel-downsampled points and their normals) so a scan can

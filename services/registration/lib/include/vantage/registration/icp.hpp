@@ -34,14 +34,20 @@ struct IcpSettings {
 // far along the surface, so the correspondence search looks that much beyond the stage radius.
 class IcpTarget {
  public:
-  // Empty `normals`: estimated here by PCA.
+  // Empty `normals`: estimated here by PCA (unoriented). `normals_face_scanners`: each normal points toward the
+  // scanner that saw its point (a combined map's crop), so matches against the back of a surface are rejected.
   IcpTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, double point_spacing_m,
-            const NormalSettings& normal_settings = {});
+            const NormalSettings& normal_settings = {}, bool normals_face_scanners = false);
 
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
   const PointKdTree& tree() const { return *tree_; }
   double point_spacing_m() const { return point_spacing_m_; }
+  bool normals_face_scanners() const { return normals_face_scanners_; }
+  // Whether a point placed at `placed` by a scanner at `scanner_origin` may match target point `index`.
+  bool Compatible(std::uint32_t index, const Eigen::Vector3d& placed, const Eigen::Vector3d& scanner_origin) const {
+    return !normals_face_scanners_ || SeesFrontSide(normals_[index], placed, scanner_origin);
+  }
   bool empty() const { return points_.empty(); }
 
  private:
@@ -49,6 +55,7 @@ class IcpTarget {
   std::vector<Eigen::Vector3d> normals_;
   std::unique_ptr<PointKdTree> tree_;
   double point_spacing_m_;
+  bool normals_face_scanners_;
 };
 
 // Gauss–Newton normal equations of one ICP iteration, in the left-perturbation [rotation, translation] order.

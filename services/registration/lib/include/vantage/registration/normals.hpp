@@ -23,4 +23,16 @@ struct NormalSettings {
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points, const PointKdTree& tree,
                                              const NormalSettings& settings = {});
 
+// Flips each normal to point toward the scanner that saw its point, so it tells which side of a surface was seen.
+void OrientTowardViewpoint(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                           std::vector<Eigen::Vector3d>& normals);
+
+// Whether a scanner at `viewpoint` sees the front of the surface through `point` whose oriented normal is `normal`.
+// The two faces of a thin wall are a few centimetres apart but face opposite ways: a scan from one room must not match
+// the face seen from the other.
+inline bool SeesFrontSide(const Eigen::Vector3d& normal, const Eigen::Vector3d& point,
+                          const Eigen::Vector3d& viewpoint) {
+  return normal.dot(viewpoint - point) > 0.0;
+}
+
 }  // namespace vantage::registration

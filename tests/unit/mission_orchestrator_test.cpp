@@ -1,0 +1,204 @@
+// The orchestrator driving the REAL registration and planner services (their binaries, on loopback) over a real
+// PostgreSQL, with scans ray-cast in the simulated two-room world and an odometry that drifts. The robot's side is
+// played by the test: it follows the stored plans in the world frame and uploads through the store.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "mission/orchestrator.hpp"
+#include "mission/testing/test_database.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/sim_scanner.hpp"
+#include "sim/world.hpp"
+#include "vantage/common/codec.hpp"
+#include "vantage/common/grpc_server.hpp"
+#include "vantage/common/pose.hpp"
+
+extern char** environ;
+
+namespace vantage::mission {
+namespace {
+
+int FreePort() {
+  const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof(address);
+  bind(socket_fd, reinterpret_cast<sockaddr*>(&address), length);
+  getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length);
+  close(socket_fd);
+  return ntohs(address.sin_port);
+}
+
+// A service binary run for the test, killed (SIGKILL, like a crash) on Kill() or at the end.
+class ServiceProcess {
+ public:
+  ServiceProcess(std::string binary, int port) : binary_(std::move(binary)), port_(port) { Start(); }
+  ~ServiceProcess() { Kill(); }
+
+  void Start() {
+    const std::string listen = "--listen=127.0.0.1:" + std::to_string(port_);
+    const std::string log_level = "--log-level=warn";
+    char* argv[] = {binary_.data(), const_cast<char*>(listen.c_str()), const_cast<char*>(log_level.c_str()), nullptr};
+    ASSERT_EQ(posix_spawn(&pid_, binary_.c_str(), nullptr, nullptr, argv, environ), 0) << binary_;
+    auto channel = MakeChannel(address());
+    ASSERT_TRUE(channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(20))) << binary_;
+  }
+  void Kill() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+
+ private:
+  std::string binary_;
+  int port_;
+  pid_t pid_ = -1;
+};
+
+class MissionOrchestratorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    url_ = testing::TestDatabaseUrl();
+    testing::ResetTestDatabase(url_);
+    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
+    store_ = std::make_unique<Store>(*pool_);
+    store_->Migrate();
+    registration_ = std::make_unique<ServiceProcess>(VANTAGE_REGISTRATION_BINARY, FreePort());
+    planner_ = std::make_unique<ServiceProcess>(VANTAGE_NBV_BINARY, FreePort());
+    const v1::Robot robot = store_->RegisterRobot("sim-1");
+    v1::MissionSettings settings;
+    settings.set_horizontal_step_deg(0.5);
+    settings.set_vertical_step_deg(0.5);
+    mission_ = store_->CreateMission(robot.robot_id(), "two rooms", WithDefaults(settings));
+  }
+
+  std::unique_ptr<Orchestrator> NewOrchestrator() {
+    OrchestratorSettings settings;
+    settings.retry.max_attempts = 20;
+    settings.retry.initial_backoff = std::chrono::milliseconds(100);
+    return std::make_unique<Orchestrator>(*store_, notifier_,
+                                          v1::Registration::NewStub(MakeChannel(registration_->address())),
+                                          v1::Planner::NewStub(MakeChannel(planner_->address())), settings);
+  }
+
+  // Scans at a true world pose and stores the scan as the robot would upload it, with the drifted odometry pose.
+  v1::ScanHeader ScanAndStore(std::uint32_t sequence, const Eigen::Isometry3d& true_scanner_world,
+                              const Eigen::Isometry3d& odom_from_world) {
+    drivers::ScanSettings scan_settings;
+    scan_settings.horizontal_step_deg = 0.5;
+    scan_settings.vertical_step_deg = 0.5;
+    const drivers::Scan scan = scanner_.CaptureAt(true_scanner_world, scan_settings);
+    const std::vector<v1::PackedCloud> chunks = PackChunks(scan.points);
+    v1::ScanHeader header;
+    header.set_scan_id("scan-" + std::to_string(sequence));
+    header.set_robot_id(mission_.robot_id());
+    header.set_mission_id(mission_.mission_id());
+    header.set_sequence(sequence);
+    *header.mutable_odometry_pose() = ToProto(odom_from_world * true_scanner_world, "odom");
+    *header.mutable_true_pose() = ToProto(true_scanner_world, "world");
+    header.mutable_scanner()->set_scanner_height_m(1.4);
+    header.mutable_scanner()->set_max_range_m(70.0);
+    header.set_chunk_count(static_cast<std::uint32_t>(chunks.size()));
+    header.set_point_count(scan.points.size());
+    std::map<std::uint32_t, v1::PackedCloud> by_index;
+    for (std::size_t i = 0; i < chunks.size(); ++i) by_index[static_cast<std::uint32_t>(i)] = chunks[i];
+    EXPECT_TRUE(store_->StoreScan(header, by_index).complete);
+    return header;
+  }
+
+  void RunUntilIdle(Orchestrator& orchestrator) {
+    for (int pass = 0; pass < 20 && orchestrator.RunOnce(); ++pass) {
+    }
+  }
+
+  std::string url_;
+  std::unique_ptr<ConnectionPool> pool_;
+  std::unique_ptr<Store> store_;
+  ChangeNotifier notifier_;
+  std::unique_ptr<ServiceProcess> registration_;
+  std::unique_ptr<ServiceProcess> planner_;
+  v1::Mission mission_;
+  sim::World world_ = sim::MakeTwoRooms(1);
+  sim::RayCaster caster_{world_.mesh};
+  sim::SimScanner scanner_{caster_, [] { return Eigen::Isometry3d::Identity(); }, 7};
+};
+
+TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAreResynced) {
+  // The odometry frame is off the world by 0.3 m and 4° before the first scan (it starts wherever the base booted).
+  const Eigen::Isometry3d odom_from_world = PlanarPose(0.3, -0.2, 4.0 * M_PI / 180.0);
+  const Eigen::Isometry3d first_world =
+      PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
+  ScanAndStore(1, first_world, odom_from_world);
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+  }
+  std::vector<v1::ScanRecord> scans = store_->ListScans(mission_.mission_id());
+  ASSERT_EQ(scans.size(), 1u);
+  ASSERT_TRUE(scans[0].registered()) << scans[0].quality().reason();
+  const std::optional<StoredPlan> plan = store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL);
+  ASSERT_TRUE(plan.has_value());
+  ASSERT_FALSE(plan->plan.stop()) << plan->plan.stop_reason();
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), v1::MISSION_STATE_MOVING);
+
+  // The mission frame is the first scan's normalized frame: world ← mission from the first scan's truth.
+  const Eigen::Isometry3d world_from_mission = first_world * ToIsometry(scans[0].estimated_pose()).inverse();
+  const v1::Pose2D& next = plan->plan.next_pose();
+  const Eigen::Isometry3d next_mission = PlanarPose(next.x(), next.y(), next.yaw_rad(), 1.4);
+  // The robot arrives with the drift of one more leg (15 cm, 2°) which only registration can see.
+  const Eigen::Isometry3d second_world = world_from_mission * next_mission;
+  const Eigen::Isometry3d leg_drift = PlanarPose(0.15, 0.05, 2.0 * M_PI / 180.0);
+  EXPECT_TRUE(sim::IsFreeInterior(world_, second_world.translation().x(), second_world.translation().y()))
+      << "the planner's next view is inside the building";
+
+  // Both services crash and come back with empty caches; the new orchestrator (as after its own restart) must
+  // re-send scan 1 to both before scan 2 can be registered and planned.
+  registration_->Kill();
+  planner_->Kill();
+  registration_->Start();
+  planner_->Start();
+  store_->TransitionMission(mission_.mission_id(), v1::MISSION_STATE_SCANNING, "robot scans");
+  ScanAndStore(2, second_world, leg_drift * odom_from_world);
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+  }
+  scans = store_->ListScans(mission_.mission_id());
+  ASSERT_EQ(scans.size(), 2u);
+  const v1::Mission after = *store_->GetMission(mission_.mission_id());
+  const Eigen::Isometry3d truth_mission = world_from_mission.inverse() * second_world;
+  const Eigen::Isometry3d estimated = ToIsometry(scans[1].estimated_pose());
+  std::printf("scan 2: passed=%d error %.4f m %.3f deg (odometry prior was off by ~0.16 m, 2 deg); %s\n",
+              scans[1].quality().passed(), TranslationDistance(estimated, truth_mission),
+              RotationAngleDeg(estimated, truth_mission), scans[1].quality().reason().c_str());
+  if (scans[1].quality().passed()) {
+    EXPECT_LT(TranslationDistance(estimated, truth_mission), 0.02);
+    EXPECT_LT(RotationAngleDeg(estimated, truth_mission), 0.2);
+    ASSERT_TRUE(store_->FindPlan(mission_.mission_id(), 2, v1::PHASE_STRUCTURAL).has_value())
+        << "the planner was resynced with scan 1 and planned after scan 2";
+    EXPECT_TRUE(after.state() == v1::MISSION_STATE_MOVING || after.state() == v1::MISSION_STATE_COMPLETED);
+  } else {
+    // A failed gate is never merged: the robot is sent to rescan from a nudged pose.
+    const std::optional<StoredPlan> rescan = store_->FindPlan(mission_.mission_id(), 2, v1::PHASE_STRUCTURAL);
+    ASSERT_TRUE(rescan.has_value());
+    EXPECT_EQ(rescan->kind, "rescan");
+    EXPECT_EQ(rescan->plan.path_size(), 1);
+    EXPECT_EQ(after.state(), v1::MISSION_STATE_MOVING);
+    EXPECT_EQ(after.scans_registered(), 1u);
+  }
+}
+
+}  // namespace
+}  // namespace vantage::mission
