@@ -6,3 +6,5 @@ add_test(NAME integration_mission
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/integration/mission_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(integration_mission PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1500
                      LABELS integration)
+
+add_subdirectory(bench)

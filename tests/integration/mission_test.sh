@@ -32,6 +32,8 @@ sql() { psql -X -At -v ON_ERROR_STOP=1 "$DATABASE_URL" -c "$1"; }
 stack_start || fail "the stack did not start"
 
 echo "== health and reflection, asked by grpc-js"
+# `make test` runs npm ci first; run alone (ctest), the test fetches its client the same way.
+[ -d tests/node/node_modules ] || (cd tests/node && npm ci --no-audit --no-fund --loglevel=error)
 VANTAGE_SERVERS="mission=127.0.0.1:$MISSION_PORT,registration=127.0.0.1:$REGISTRATION_PORT,nbv=127.0.0.1:$NBV_PORT" \
   node --test tests/node/ || fail "health/reflection check"
 

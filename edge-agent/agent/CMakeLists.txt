@@ -1,0 +1,12 @@
+# The robot-side loop: register, scan, upload (spooled), drive, repeat.
+add_library(vantage_agent STATIC agent.cpp spool.cpp state_file.cpp uuid.cpp)
+target_include_directories(vantage_agent PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
+target_link_libraries(vantage_agent PUBLIC vantage_common vantage_proto gRPC::grpc++ spdlog::spdlog)
+vantage_warnings(vantage_agent)
+
+add_executable(vantage-agent ${PROJECT_SOURCE_DIR}/edge-agent/tools/agent_main.cpp)
+target_link_libraries(vantage-agent PRIVATE vantage_agent vantage_sim vantage_common)
+vantage_warnings(vantage-agent)
+
+vantage_unit_test(agent_spool_test vantage_agent)
+vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
