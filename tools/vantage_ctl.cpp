@@ -4,6 +4,7 @@
 #include <iostream>
 #include <thread>
 
+#include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
 #include "vantage/common/flags.hpp"
@@ -103,13 +104,55 @@ int Watch(v1::Fleet::Stub& fleet, const Flags& flags) {
     }
     const grpc::Status status = reader->Finish();
     if (Terminal(state)) break;
-    if (status.error_code() == grpc::StatusCode::NOT_FOUND || status.error_code() == grpc::StatusCode::INVALID_ARGUMENT) {
+    if (status.error_code() == grpc::StatusCode::NOT_FOUND ||
+        status.error_code() == grpc::StatusCode::INVALID_ARGUMENT) {
       return Fail("WatchMission", status);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   std::cout << "mission " << mission_id << " " << v1::MissionState_Name(state) << std::endl;
   return state == v1::MISSION_STATE_COMPLETED ? 0 : 1;
+}
+
+// Prints a response as one JSON line (proto field names), for scripts.
+int PrintJson(const std::string& what, const grpc::Status& status, const google::protobuf::Message& message) {
+  if (!status.ok()) return Fail(what, status);
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  std::string json;
+  (void)google::protobuf::util::MessageToJsonString(message, &json, options);
+  std::cout << json << "\n";
+  return 0;
+}
+
+// The read-only queries: one request, one JSON answer.
+int Query(v1::Fleet::Stub& fleet, const std::string& command, const Flags& flags) {
+  grpc::ClientContext context;
+  context.set_deadline(In(30));
+  v1::GetMissionRequest mission;
+  mission.set_mission_id(flags.Get("mission"));
+  if (command == "robot") {
+    v1::GetRobotRequest request;
+    request.set_robot_id(flags.Get("robot-id"));
+    v1::Robot response;
+    return PrintJson("GetRobot", fleet.GetRobot(&context, request, &response), response);
+  }
+  if (command == "missions") {
+    v1::ListMissionsRequest request;
+    request.set_robot_id(flags.Get("robot-id"));
+    v1::ListMissionsResponse response;
+    return PrintJson("ListMissions", fleet.ListMissions(&context, request, &response), response);
+  }
+  if (command == "mission") {
+    v1::Mission response;
+    return PrintJson("GetMission", fleet.GetMission(&context, mission, &response), response);
+  }
+  if (command == "scans") {
+    v1::ListScansResponse response;
+    return PrintJson("ListScans", fleet.ListScans(&context, mission, &response), response);
+  }
+  v1::ListPlansResponse response;
+  return PrintJson("ListPlans", fleet.ListPlans(&context, mission, &response), response);
 }
 
 int Abort(v1::Fleet::Stub& fleet, const Flags& flags) {
@@ -133,15 +176,16 @@ int main(int argc, char** argv) {
   const vantage::Flags flags(
       argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
       "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
-      "Commands: robots | create-mission | watch | abort",
+      "Commands: robots | create-mission | watch | abort (progress lines);\n"
+      "          robot | missions | mission | scans | plans (one JSON line each)",
       {
           FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
-          FlagSpec{"robot-id", "", "create-mission: the robot's id", ""},
+          FlagSpec{"robot-id", "", "create-mission/robot/missions: the robot's id", ""},
           FlagSpec{"robot-name", "sim-1", "create-mission: wait for a robot of this name when no id is given", ""},
           FlagSpec{"name", "demo", "create-mission: the mission's name", ""},
           FlagSpec{"max-scans", "30", "create-mission: a hard cap on the number of scans", ""},
           FlagSpec{"resolution-m", "0.4", "create-mission: occupancy map resolution of the structural phase", ""},
-          FlagSpec{"mission", "", "watch/abort: the mission id", ""},
+          FlagSpec{"mission", "", "watch/abort/mission/scans/plans: the mission id", ""},
           FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
       });
   auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
@@ -149,6 +193,9 @@ int main(int argc, char** argv) {
   if (command == "create-mission") return vantage::CreateMission(*fleet, flags);
   if (command == "watch") return vantage::Watch(*fleet, flags);
   if (command == "abort") return vantage::Abort(*fleet, flags);
+  if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans") {
+    return vantage::Query(*fleet, command, flags);
+  }
   std::cerr << "vantage-ctl: unknown command '" << command << "'; see --help\n";
   return 2;
 }
