@@ -11,13 +11,13 @@
 
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
-#include "eval/ply.hpp"
 #include "eval/report.hpp"
 #include "sim/surface_sampling.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/grpc_server.hpp"
+#include "vantage/common/ply.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out_dir);
   WriteFile(out_dir / "summary.json", vantage::eval::SummaryJson(report));
   WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
-  vantage::eval::WritePly((out_dir / "combined.ply").string(), cloud_mission.points);
+  vantage::WritePly((out_dir / "combined.ply").string(), cloud_mission, "vantage combined cloud, mission frame");
   std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
 
   int failures = 0;

@@ -2,11 +2,11 @@
 #include <chrono>
 #include <cstdio>
 
-#include "eval/ply.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/flags.hpp"
+#include "vantage/common/ply.hpp"
 #include "vantage/common/pose.hpp"
 
 int main(int argc, char** argv) {
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   for (const auto& hit : hits) hit_count += hit.hit ? 1 : 0;
   std::printf("ray casting alone: %zu of %zu rays hit in %.3f s = %.2f M rays/s\n", hit_count, hits.size(), cast_s,
               static_cast<double>(hits.size()) / cast_s / 1e6);
-  if (!flags.Get("out").empty()) vantage::eval::WritePly(flags.Get("out"), scan.points.points);
+  if (!flags.Get("out").empty())
+    vantage::WritePly(flags.Get("out"), scan.points, "vantage simulated scan, scanner frame");
   return 0;
 }

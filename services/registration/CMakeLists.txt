@@ -7,8 +7,7 @@ add_library(vantage_registration STATIC
   lib/src/icp.cpp
   lib/src/quality_gate.cpp
   lib/src/combined_map.cpp
-  lib/src/register_scan.cpp
-  lib/src/ply_io.cpp)
+  lib/src/register_scan.cpp)
 target_include_directories(vantage_registration PUBLIC lib/include)
 target_link_libraries(vantage_registration PUBLIC vantage_common Eigen3::Eigen nanoflann::nanoflann TBB::tbb
                                                   spdlog::spdlog)

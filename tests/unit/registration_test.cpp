@@ -12,7 +12,7 @@
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/normalize_pose.hpp"
-#include "vantage/registration/ply_io.hpp"
+#include "vantage/common/ply.hpp"
 #include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
 #include "vantage/registration/register_scan.hpp"
