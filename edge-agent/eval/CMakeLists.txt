@@ -1,5 +1,5 @@
 # The ground-truth evaluator: coverage, registration errors, and the mission report.
-add_library(vantage_eval STATIC coverage.cpp errors.cpp report.cpp)
+add_library(vantage_eval STATIC coverage.cpp raster_coverage.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
 target_include_directories(vantage_eval PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb)
 vantage_warnings(vantage_eval)
@@ -14,3 +14,5 @@ vantage_warnings(vantage-sim-scan)
 
 vantage_unit_test(eval_coverage_test vantage_eval)
 vantage_unit_test(eval_errors_test vantage_eval)
+vantage_unit_test(eval_visibility_test vantage_eval)
+vantage_unit_test(eval_report_test vantage_eval)

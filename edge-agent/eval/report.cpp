@@ -36,6 +36,37 @@ void PoseColumns(std::ostringstream& out, const Eigen::Isometry3d& pose) {
       << ',' << Number(q.y()) << ',' << Number(q.z());
 }
 
+// {"structural": 0.97, ...} for the groups the world has.
+std::string GroupShares(const CoverageResult& coverage) {
+  std::ostringstream out;
+  out << "{";
+  const char* separator = "";
+  for (int g = 0; g < sim::kClassGroupCount; ++g) {
+    if (coverage.by_group[g].total_m2 <= 0.0) continue;  // a group the world does not have
+    out << separator << "\n    " << Quoted(std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g)))) << ": "
+        << Number(coverage.by_group[g].share());
+    separator = ",";
+  }
+  out << "\n  }";
+  return out.str();
+}
+
+// {"wall": {"share": 0.98, "area_m2": 120.5}, ...} for the classes the world has.
+std::string ClassShares(const CoverageResult& coverage) {
+  std::ostringstream out;
+  out << "{";
+  const char* separator = "";
+  for (int c = 0; c < sim::kSurfaceClassCount; ++c) {
+    const AreaShare& share = coverage.by_class[c];
+    if (share.total_m2 <= 0.0) continue;
+    out << separator << "\n    " << Quoted(std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c))))
+        << ": {\"share\": " << Number(share.share()) << ", \"area_m2\": " << Number(share.total_m2) << "}";
+    separator = ",";
+  }
+  out << "\n  }";
+  return out.str();
+}
+
 }  // namespace
 
 std::string SummaryJson(const EvalReport& report) {
@@ -44,28 +75,29 @@ std::string SummaryJson(const EvalReport& report) {
       << ",\n  \"seed\": " << report.seed << ",\n  \"state\": " << Quoted(report.state)
       << ",\n  \"scans\": " << report.scans.size() << ",\n  \"cloud_points\": " << report.cloud_points
       << ",\n  \"coverage_distance_m\": " << Number(report.coverage_distance_m)
-      << ",\n  \"coverage\": " << Number(report.coverage.overall.share()) << ",\n  \"coverage_by_class\": {";
-  const char* separator = "";
-  for (int g = 0; g < sim::kClassGroupCount; ++g) {
-    if (report.coverage.by_group[g].total_m2 <= 0.0) continue;  // a group the world does not have
-    out << separator << "\n    " << Quoted(std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g)))) << ": "
-        << Number(report.coverage.by_group[g].share());
-    separator = ",";
+      << ",\n  \"coverage\": " << Number(report.coverage.overall.share())
+      << ",\n  \"coverage_by_class\": " << GroupShares(report.coverage)
+      << ",\n  \"coverage_by_surface_class\": " << ClassShares(report.coverage);
+  if (report.visible) {
+    const CoverageResult& visible = report.visible->coverage;
+    const double surface_m2 = report.coverage.overall.total_m2;
+    out << ",\n  \"coverage_visible\": " << Number(visible.overall.share())
+        << ",\n  \"coverage_visible_by_class\": " << GroupShares(visible)
+        << ",\n  \"coverage_visible_by_surface_class\": " << ClassShares(visible)
+        << ",\n  \"visible_surface\": {\"area_m2\": " << Number(visible.overall.total_m2)
+        << ", \"share_of_surface\": " << Number(surface_m2 > 0 ? visible.overall.total_m2 / surface_m2 : 0.0)
+        << ", \"viewpoints\": " << report.visible->viewpoint_count
+        << ", \"viewpoint_spacing_m\": " << Number(report.visible->viewpoint_spacing_m)
+        << ", \"time_s\": " << Number(report.visible->time_s) << "}";
   }
-  out << "\n  },\n  \"coverage_by_surface_class\": {";
-  separator = "";
-  for (int c = 0; c < sim::kSurfaceClassCount; ++c) {
-    const AreaShare& share = report.coverage.by_class[c];
-    if (share.total_m2 <= 0.0) continue;
-    out << separator << "\n    " << Quoted(std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c))))
-        << ": {\"share\": " << Number(share.share()) << ", \"area_m2\": " << Number(share.total_m2) << "}";
-    separator = ",";
-  }
-  out << "\n  },\n  \"surface_area_m2\": " << Number(report.coverage.overall.total_m2)
+  out << ",\n  \"raster_coverage\": {\"cell_m\": " << Number(report.raster.cell_m)
+      << ", \"share\": " << Number(report.raster.share()) << ", \"truth_cells\": " << report.raster.truth_cells
+      << ", \"covered_cells\": " << report.raster.covered_cells << "}";
+  out << ",\n  \"surface_area_m2\": " << Number(report.coverage.overall.total_m2)
       << ",\n  \"registration_error_max_m\": " << Number(report.errors.max_translation_m)
       << ",\n  \"registration_error_max_deg\": " << Number(report.errors.max_rotation_deg)
       << ",\n  \"registration_errors\": [";
-  separator = "";
+  const char* separator = "";
   for (const ScanError& error : report.errors.per_scan) {
     out << separator << "\n    {\"scan\": " << error.sequence << ", \"translation_m\": " << Number(error.translation_m)
         << ", \"rotation_deg\": " << Number(error.rotation_deg) << "}";
@@ -121,17 +153,41 @@ std::string SummaryTable(const EvalReport& report) {
                 report.mission_id.c_str(), report.world.c_str(), static_cast<unsigned long long>(report.seed),
                 report.state.c_str(), report.scans.size(), static_cast<unsigned long long>(report.cloud_points));
   out << line;
-  std::snprintf(line, sizeof line, "coverage (within %.3f m): %.2f %% overall\n", report.coverage_distance_m,
-                100.0 * report.coverage.overall.share());
+  // Coverage: against all surface, and against the visible surface when it was computed.
+  const CoverageResult* visible = report.visible ? &report.visible->coverage : nullptr;
+  std::snprintf(line, sizeof line, "coverage within %.3f m      all surface            visible surface\n",
+                report.coverage_distance_m);
   out << line;
+  const auto row = [&](const std::string& name, const AreaShare& all, const AreaShare* seen) {
+    if (all.total_m2 <= 0.0) return;
+    int length = std::snprintf(line, sizeof line, "  %-22s %6.2f %% of %8.2f m2", name.c_str(), 100.0 * all.share(),
+                               all.total_m2);
+    if (seen && length > 0) {
+      std::snprintf(line + length, sizeof line - length, "   %6.2f %% of %8.2f m2", 100.0 * seen->share(),
+                    seen->total_m2);
+    }
+    out << line << "\n";
+  };
+  row("overall", report.coverage.overall, visible ? &visible->overall : nullptr);
   for (int g = 0; g < sim::kClassGroupCount; ++g) {
-    const AreaShare& share = report.coverage.by_group[g];
-    if (share.total_m2 <= 0.0) continue;
-    std::snprintf(line, sizeof line, "  %-12s %6.2f %%  of %8.2f m2\n",
-                  std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g))).c_str(), 100.0 * share.share(),
-                  share.total_m2);
+    row(std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g))), report.coverage.by_group[g],
+        visible ? &visible->by_group[g] : nullptr);
+  }
+  for (int c = 0; c < sim::kSurfaceClassCount; ++c) {
+    row("  " + std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c))), report.coverage.by_class[c],
+        visible ? &visible->by_class[c] : nullptr);
+  }
+  if (report.visible) {
+    std::snprintf(line, sizeof line, "visible surface: %.1f %% of all, from %zu viewpoints %.2f m apart (%.2f s)\n",
+                  report.coverage.overall.total_m2 > 0
+                      ? 100.0 * visible->overall.total_m2 / report.coverage.overall.total_m2
+                      : 0.0,
+                  report.visible->viewpoint_count, report.visible->viewpoint_spacing_m, report.visible->time_s);
     out << line;
   }
+  std::snprintf(line, sizeof line, "raster coverage (top-down, %.3f m cells): %.2f %% of %zu cells\n",
+                report.raster.cell_m, 100.0 * report.raster.share(), report.raster.truth_cells);
+  out << line;
   out << " scan  error_m    error_deg  reg_time_s  fitness\n";
   for (const ScanRow& scan : report.scans) {
     double error_m = -1, error_deg = -1;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
+#include "eval/raster_coverage.hpp"
 
 namespace vantage::eval {
 
@@ -30,6 +32,14 @@ struct PlanRow {
   std::string stop_reason;
 };
 
+// Coverage against the visible surface, and what that surface was computed from.
+struct VisibleCoverage {
+  CoverageResult coverage;  // totals are the visible area
+  std::size_t viewpoint_count = 0;
+  double viewpoint_spacing_m = 1.0;
+  double time_s = 0.0;
+};
+
 struct EvalReport {
   std::string mission_id;
   std::string world;
@@ -37,7 +47,9 @@ struct EvalReport {
   std::string state;
   std::uint64_t cloud_points = 0;
   double coverage_distance_m = 0.02;
-  CoverageResult coverage;
+  CoverageResult coverage;                 // against all surface
+  std::optional<VisibleCoverage> visible;  // against the visible surface, when computed
+  RasterCoverage raster;
   RegistrationErrors errors;
   std::vector<ScanRow> scans;
   std::vector<PlanRow> plans;

@@ -1,5 +1,7 @@
 // vantage-eval: measures a finished (or running) mission against the simulator's ground truth — coverage of the
-// world's surface by the registered cloud, registration error per scan, per-step timings.
+// world's surface by the registered cloud (against all surface, against the visible surface, and BIMBot's top-down
+// raster figure), registration error per scan, per-step timings. With --cloud it measures a PLY file in the world
+// frame instead, without a mission.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,7 +13,9 @@
 
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
+#include "eval/raster_coverage.hpp"
 #include "eval/report.hpp"
+#include "eval/visibility.hpp"
 #include "sim/surface_sampling.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/codec.hpp"
@@ -43,32 +47,11 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const vantage::Flags flags(
-      argc, argv, "vantage-eval: coverage and registration error of a mission against the simulated world's truth",
-      {{"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
-       {"mission", "", "mission id", ""},
-       {"world", "two_rooms", "simulated world the mission ran in", ""},
-       {"seed", "1", "seed of the world", ""},
-       {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
-       {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
-       {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
-       {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
-       {"timeout-s", "120", "deadline of each call to the fleet service", ""},
-       {"require-coverage", "-1", "exit 1 when overall coverage (0..1) is below this; negative: no check", ""},
-       {"max-error-m", "-1", "exit 1 when a scan's registration error exceeds this (m); negative: no check", ""},
-       {"max-error-deg", "-1", "exit 1 when a scan's rotation error exceeds this (deg); negative: no check", ""}});
-  if (flags.Get("mission").empty()) return Fail("--mission is required");
+// Reads the mission's scans, plans and combined cloud (mission frame) from the fleet service; 0 or Fail's code.
+int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<vantage::eval::ScanPoses>& poses,
+                 vantage::PointCloud& cloud_mission) {
   const double timeout_s = flags.GetDouble("timeout-s");
   auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
-
-  EvalReport report;
-  report.mission_id = flags.Get("mission");
-  report.world = flags.Get("world");
-  report.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
-  report.coverage_distance_m = flags.GetDouble("coverage-distance-m");
 
   vantage::v1::GetMissionRequest mission_request;
   mission_request.set_mission_id(report.mission_id);
@@ -82,7 +65,6 @@ int main(int argc, char** argv) {
   if (auto status = fleet->ListScans(ContextWithDeadline(timeout_s).get(), mission_request, &scans); !status.ok()) {
     return Fail("ListScans failed: " + status.error_message());
   }
-  std::vector<vantage::eval::ScanPoses> poses;
   for (const auto& record : scans.scans()) {
     vantage::eval::ScanRow row;
     row.sequence = record.header().sequence();
@@ -101,7 +83,6 @@ int main(int argc, char** argv) {
   }
   std::sort(report.scans.begin(), report.scans.end(),
             [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
-  report.errors = vantage::eval::ComputeRegistrationErrors(poses);
 
   vantage::v1::ListPlansResponse plans;
   if (auto status = fleet->ListPlans(ContextWithDeadline(timeout_s).get(), mission_request, &plans); !status.ok()) {
@@ -116,7 +97,6 @@ int main(int argc, char** argv) {
   export_request.set_voxel_m(flags.GetDouble("voxel-m"));
   auto export_context = ContextWithDeadline(timeout_s);
   auto reader = fleet->ExportCloud(export_context.get(), export_request);
-  vantage::PointCloud cloud_mission;
   vantage::v1::PackedCloud chunk;
   try {
     while (reader->Read(&chunk)) vantage::Append(cloud_mission, vantage::UnpackCloud(chunk, 1u << 26));
@@ -125,20 +105,94 @@ int main(int argc, char** argv) {
   }
   if (auto status = reader->Finish(); !status.ok()) return Fail("ExportCloud failed: " + status.error_message());
   report.cloud_points = cloud_mission.size();
+  return 0;
+}
 
-  const vantage::sim::World world = vantage::sim::MakeWorld(report.world, report.seed);
+}  // namespace
+
+int main(int argc, char** argv) {
+  const vantage::Flags flags(
+      argc, argv, "vantage-eval: coverage and registration error of a mission against the simulated world's truth",
+      {{"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
+       {"mission", "", "mission id", ""},
+       {"world", "two_rooms", "simulated world the mission ran in", ""},
+       {"seed", "1", "seed of the world", ""},
+       {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
+       {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
+       {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
+       {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
+       {"visible", "true",
+        "also report coverage against the visible surface (seen from a grid of reachable viewpoints)", ""},
+       {"viewpoint-spacing-m", "1.0", "spacing of the viewpoint grid of the visible surface", ""},
+       {"scanner-height-m", "1.4", "scanner height of the visible surface's viewpoints", ""},
+       {"raster-cell-m", "0.1", "cell size of the top-down raster coverage", ""},
+       {"cloud", "", "evaluate this PLY (world frame) instead of a mission; --fleet and --mission are not used", ""},
+       {"timeout-s", "120", "deadline of each call to the fleet service", ""},
+       {"require-coverage", "-1", "exit 1 when overall coverage (0..1) is below this; negative: no check", ""},
+       {"require-visible-coverage", "-1",
+        "exit 1 when coverage of the visible surface (0..1) is below this; negative: no check", ""},
+       {"max-error-m", "-1", "exit 1 when a scan's registration error exceeds this (m); negative: no check", ""},
+       {"max-error-deg", "-1", "exit 1 when a scan's rotation error exceeds this (deg); negative: no check", ""}});
+  EvalReport report;
+  report.mission_id = flags.Get("mission");
+  report.world = flags.Get("world");
+  report.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  report.coverage_distance_m = flags.GetDouble("coverage-distance-m");
+  std::vector<vantage::eval::ScanPoses> poses;
+  vantage::PointCloud cloud;  // mission frame, or world frame with --cloud
+  if (!flags.Get("cloud").empty()) {
+    try {
+      cloud = vantage::ReadPly(flags.Get("cloud"));
+    } catch (const std::runtime_error& error) {
+      return Fail(error.what());
+    }
+    report.state = "CLOUD_FILE";
+    report.cloud_points = cloud.size();
+  } else {
+    if (report.mission_id.empty()) return Fail("--mission (or --cloud) is required");
+    if (const int code = FetchMission(flags, report, poses, cloud); code != 0) return code;
+  }
+  report.errors = vantage::eval::ComputeRegistrationErrors(poses);
+
+  vantage::sim::World world;
+  try {
+    world = vantage::sim::MakeWorld(report.world, report.seed);
+  } catch (const std::exception& error) {
+    return Fail(error.what());
+  }
   const auto samples = vantage::sim::SampleSurface(world.mesh, flags.GetDouble("sample-spacing-m"));
   std::vector<Eigen::Vector3d> points_world;
-  points_world.reserve(cloud_mission.size());
-  for (const Eigen::Vector3d& point : cloud_mission.points)
-    points_world.push_back(report.errors.world_from_mission * point);
-  report.coverage = vantage::eval::Coverage(samples, points_world, report.coverage_distance_m);
+  points_world.reserve(cloud.size());
+  for (const Eigen::Vector3d& point : cloud.points) points_world.push_back(report.errors.world_from_mission * point);
+  const auto covered = vantage::eval::CoveredSamples(samples, points_world, report.coverage_distance_m);
+  report.coverage = vantage::eval::TallyCoverage(samples, covered);
+  if (flags.GetBool("visible")) {
+    vantage::eval::VisibilitySettings settings;
+    settings.viewpoint_spacing_m = flags.GetDouble("viewpoint-spacing-m");
+    settings.scanner_height_m = flags.GetDouble("scanner-height-m");
+    const auto start = std::chrono::steady_clock::now();
+    vantage::eval::VisibleSurface surface;
+    try {
+      surface = vantage::eval::ComputeVisibleSurface(world, samples, settings);
+    } catch (const std::invalid_argument& error) {
+      return Fail(error.what());
+    }
+    vantage::eval::VisibleCoverage visible;
+    visible.coverage = vantage::eval::TallyCoverage(samples, covered, surface.visible);
+    visible.viewpoint_count = surface.viewpoints.size();
+    visible.viewpoint_spacing_m = settings.viewpoint_spacing_m;
+    visible.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.visible = visible;
+  }
+  report.raster = vantage::eval::ComputeRasterCoverage(samples, points_world, flags.GetDouble("raster-cell-m"));
 
   const std::filesystem::path out_dir = flags.Get("out");
   std::filesystem::create_directories(out_dir);
   WriteFile(out_dir / "summary.json", vantage::eval::SummaryJson(report));
   WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
-  vantage::WritePly((out_dir / "combined.ply").string(), cloud_mission, "vantage combined cloud, mission frame");
+  if (flags.Get("cloud").empty()) {
+    vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");
+  }
   std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
 
   int failures = 0;
@@ -151,6 +205,13 @@ int main(int argc, char** argv) {
   if (const double required = flags.GetDouble("require-coverage"); required >= 0) {
     check(report.coverage.overall.share() >= required, "coverage " + std::to_string(report.coverage.overall.share()) +
                                                            " is below the required " + std::to_string(required));
+  }
+  if (const double required = flags.GetDouble("require-visible-coverage"); required >= 0) {
+    const double share = report.visible ? report.visible->coverage.overall.share() : 0.0;
+    check(report.visible.has_value() && share >= required,
+          report.visible ? "visible-surface coverage " + std::to_string(share) + " is below the required " +
+                               std::to_string(required)
+                         : "--require-visible-coverage needs --visible");
   }
   if (const double limit = flags.GetDouble("max-error-m"); limit >= 0) {
     check(!poses.empty() && report.errors.max_translation_m <= limit,

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "eval/visibility_settings.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/surface_sampling.hpp"
+#include "sim/world.hpp"
+
+namespace vantage::eval {
+
+// True when the scanner at `viewpoint` sees `point`: within range and the vertical field of view, and the ray towards
+// it first meets the surface within hit_tolerance_m of the point.
+bool Sees(const sim::RayCaster& caster, const Eigen::Vector3d& viewpoint, const Eigen::Vector3d& point,
+          const VisibilitySettings& settings);
+
+// Per sample, 1 when at least one viewpoint sees it. The readable serial loop; VisibleSamples is the parallel one.
+std::vector<std::uint8_t> VisibleSamplesSerial(const sim::RayCaster& caster,
+                                               const std::vector<sim::SurfaceSample>& samples,
+                                               const std::vector<Eigen::Vector3d>& viewpoints,
+                                               const VisibilitySettings& settings);
+// The same in parallel, trying each sample's nearest viewpoints first (most samples are seen from one of them).
+std::vector<std::uint8_t> VisibleSamples(const sim::RayCaster& caster, const std::vector<sim::SurfaceSample>& samples,
+                                         const std::vector<Eigen::Vector3d>& viewpoints,
+                                         const VisibilitySettings& settings);
+
+// The visible surface of a world: the viewpoints it is seen from and, per sample, whether it is seen.
+struct VisibleSurface {
+  std::vector<Eigen::Vector3d> viewpoints;
+  std::vector<std::uint8_t> visible;
+};
+VisibleSurface ComputeVisibleSurface(const sim::World& world, const std::vector<sim::SurfaceSample>& samples,
+                                     const VisibilitySettings& settings = {});
+
+}  // namespace vantage::eval
