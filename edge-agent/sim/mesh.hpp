@@ -29,6 +29,13 @@ void AddQuad(TriangleMesh& mesh, const Eigen::Vector3d& corner, const Eigen::Vec
 void AddBox(TriangleMesh& mesh, const Eigen::Vector3d& min, const Eigen::Vector3d& max, SurfaceClass surface_class,
             bool with_top, bool with_bottom);
 
+// Adds a closed cylinder (a prism of `segments` sides, capped at both ends) around the axis from `from` to `to`.
+void AddCylinder(TriangleMesh& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius_m,
+                 int segments, SurfaceClass surface_class);
+
+// Appends another mesh's vertices and triangles.
+void Append(TriangleMesh& mesh, const TriangleMesh& other);
+
 double TriangleArea(const TriangleMesh& mesh, std::size_t triangle);
 double TotalArea(const TriangleMesh& mesh);
 

@@ -165,6 +165,7 @@ World MakeTwoRooms(std::uint64_t seed) {
 
   AddRoom(mesh, a0, a1, width, height, a1, room_a_floor_holes, {column});
   AddRoom(mesh, b0, b1, width, height, b0, room_b_floor_holes, {});
+  world.thermal = UniformThermalField(mesh, 293.15);
   return world;
 }
 

@@ -27,7 +27,11 @@ bool FootprintFree(const World& world, double x_m, double y_m, double yaw_rad, c
 
 World MakeWorld(const std::string& name, std::uint64_t seed) {
   if (name == "two_rooms") return MakeTwoRooms(seed);
-  throw std::invalid_argument("unknown world '" + name + "' (known: two_rooms)");
+  if (name == "lab") return MakeLab(seed);
+  if (name == "basement") return MakeBasement(seed);
+  if (name == "narrow") return MakeNarrow(seed);
+  if (name == "hall") return MakeHall(seed);
+  throw std::invalid_argument("unknown world '" + name + "' (known: two_rooms, lab, basement, narrow, hall)");
 }
 
 }  // namespace vantage::sim

@@ -6,6 +6,7 @@
 #include "drivers/base.hpp"
 #include "sim/floor_grid.hpp"
 #include "sim/mesh.hpp"
+#include "sim/thermal_field.hpp"
 
 namespace vantage::sim {
 
@@ -15,6 +16,7 @@ struct World {
   std::uint64_t seed = 0;
   TriangleMesh mesh;
   FloorGrid floor;
+  ThermalField thermal;             // surface temperatures, per triangle of the mesh
   drivers::Waypoint default_start;  // a free spot for the base
 };
 
@@ -30,10 +32,19 @@ bool IsFreeInterior(const World& world, double x_m, double y_m);
 // True when the footprint centred at (x, y) and turned by yaw touches no wall, column or furniture.
 bool FootprintFree(const World& world, double x_m, double y_m, double yaw_rad, const Footprint& footprint = {});
 
-// Builds a named world; throws std::invalid_argument for an unknown name. Worlds: "two_rooms".
+// Builds a named world; throws std::invalid_argument for an unknown name. Worlds: "two_rooms", "lab", "basement",
+// "narrow", "hall". The seed places furniture; the building itself is the same for every seed.
 World MakeWorld(const std::string& name, std::uint64_t seed);
 
 // Two 7 × 5 × 3 m rooms side by side, joined by an open door in a 0.2 m wall; a column and furniture placed by seed.
 World MakeTwoRooms(std::uint64_t seed);
+// A laboratory like BIMBot's case study: ≈ 200 m², 3.5 m high, columns, beams, ducts, pipes, tables.
+World MakeLab(std::uint64_t seed);
+// A basement like MoPATD's: ≈ 850 m², 3.15 m high, four rooms and a corridor joined by doors, 24 columns.
+World MakeBasement(std::uint64_t seed);
+// A bare 3 × 3 × 3 m room.
+World MakeNarrow(std::uint64_t seed);
+// A 30 × 20 × 8 m machine hall.
+World MakeHall(std::uint64_t seed);
 
 }  // namespace vantage::sim
