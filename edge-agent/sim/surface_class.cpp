@@ -14,6 +14,13 @@ std::string_view ClassGroupName(ClassGroup group) {
   return kNames[static_cast<int>(group)];
 }
 
+std::optional<SurfaceClass> SurfaceClassFromName(std::string_view name) {
+  for (int i = 0; i < kSurfaceClassCount; ++i) {
+    if (SurfaceClassName(static_cast<SurfaceClass>(i)) == name) return static_cast<SurfaceClass>(i);
+  }
+  return std::nullopt;
+}
+
 ClassGroup GroupOf(SurfaceClass surface_class) {
   switch (surface_class) {
     case SurfaceClass::kWall:

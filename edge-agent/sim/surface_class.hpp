@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace vantage::sim {
@@ -28,5 +29,7 @@ inline constexpr int kClassGroupCount = 4;
 std::string_view SurfaceClassName(SurfaceClass surface_class);
 std::string_view ClassGroupName(ClassGroup group);
 ClassGroup GroupOf(SurfaceClass surface_class);
+// The class of a name as SurfaceClassName spells it; none for any other name.
+std::optional<SurfaceClass> SurfaceClassFromName(std::string_view name);
 
 }  // namespace vantage::sim

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/mesh_world.hpp"
+
 namespace vantage::sim {
 
 bool IsFreeInterior(const World& world, double x_m, double y_m) { return world.floor.IsFree(x_m, y_m); }
@@ -31,7 +33,13 @@ World MakeWorld(const std::string& name, std::uint64_t seed) {
   if (name == "basement") return MakeBasement(seed);
   if (name == "narrow") return MakeNarrow(seed);
   if (name == "hall") return MakeHall(seed);
-  throw std::invalid_argument("unknown world '" + name + "' (known: two_rooms, lab, basement, narrow, hall)");
+  if (IsMeshFilePath(name)) {
+    World world = LoadMeshWorld(name);
+    world.seed = seed;
+    return world;
+  }
+  throw std::invalid_argument("unknown world '" + name +
+                              "' (known: two_rooms, lab, basement, narrow, hall, or a .obj, .ply or .stl file)");
 }
 
 }  // namespace vantage::sim
