@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "vantage/common/ply.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/normalize_pose.hpp"
-#include "vantage/common/ply.hpp"
 #include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
 #include "vantage/registration/register_scan.hpp"
@@ -346,6 +346,8 @@ TEST(Registration, KittiPairFromAPerturbedGuess) {
   settings.radii_m = {2.0, 1.0, 0.5, 0.25, 0.1};
   settings.max_iterations = {80, 50, 40, 40, 30};
   settings.source_voxel_m = {0.5, 0.3, 0.2, 0.1, 0.1};
+  settings.capture_radii_m = {};  // the first radius is already wide
+  settings.capture_iterations = {};
   const Eigen::Isometry3d guess = Perturbed(truth, {0.4, -0.3, 0.0}, 5.0);
   const auto start = std::chrono::steady_clock::now();
   const IcpResult result = AlignCoarseToFine(source.points, target, guess, settings);

@@ -23,6 +23,14 @@ void CombinedMap::Put(const std::string& scan_id, const PointCloud& scanner_poin
   scans_[scan_id] = std::move(scan);
 }
 
+void CombinedMap::SetPose(const std::string& scan_id, const Eigen::Isometry3d& scanner_pose) {
+  Scan& scan = scans_.at(scan_id);
+  const Eigen::Isometry3d motion = scanner_pose * scan.pose.inverse();
+  for (Eigen::Vector3d& p : scan.points) p = motion * p;
+  for (Eigen::Vector3d& n : scan.normals) n = motion.linear() * n;
+  scan.pose = scanner_pose;
+}
+
 std::vector<std::string> CombinedMap::ScanIds() const {
   std::vector<std::string> ids;
   for (const std::string& id : order_) {

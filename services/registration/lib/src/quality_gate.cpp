@@ -58,6 +58,8 @@ RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, c
   const double n = static_cast<double>(source.size());
   quality.fitness = static_cast<double>(tally.inliers) / n;
   quality.overlap = static_cast<double>(tally.overlapping) / n;
+  quality.hessian = tally.hessian;
+  quality.inliers = tally.inliers;
   if (tally.inliers > 0) {
     const double inliers = static_cast<double>(tally.inliers);
     quality.inlier_rmse_m = std::sqrt(tally.squared_residuals / inliers);

@@ -22,6 +22,13 @@ struct MapCrop {
   std::vector<Eigen::Vector3d> normals;  // oriented toward the scanner that saw each point
 };
 
+// One scan as the map holds it.
+struct MapScan {
+  std::vector<Eigen::Vector3d> points;                     // mission frame, voxel-downsampled
+  std::vector<Eigen::Vector3d> normals;                    // oriented toward the scanner
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // scanner pose, mission frame
+};
+
 // A mission's combined map, kept per scan (mission-frame, voxel-downsampled points and their normals) so a scan can
 // be replaced when it is re-registered and the map is just the scans a caller names.
 class CombinedMap {
@@ -32,6 +39,10 @@ class CombinedMap {
   // Normals are estimated in the scan itself, once, so registrations only build a kd-tree.
   void Put(const std::string& scan_id, const PointCloud& scanner_points, const Eigen::Isometry3d& scanner_pose);
   void Remove(const std::string& scan_id) { scans_.erase(scan_id); }
+  // Moves a scan rigidly to a new pose (after pose-graph refinement): no resampling, no new normals.
+  void SetPose(const std::string& scan_id, const Eigen::Isometry3d& scanner_pose);
+  // The scan's map points; throws std::out_of_range when the map lacks it.
+  const MapScan& Get(const std::string& scan_id) const { return scans_.at(scan_id); }
   bool Has(const std::string& scan_id) const { return scans_.count(scan_id) != 0; }
   std::vector<std::string> ScanIds() const;
   std::size_t size() const { return scans_.size(); }
@@ -45,11 +56,7 @@ class CombinedMap {
   const CombinedMapSettings& settings() const { return settings_; }
 
  private:
-  struct Scan {
-    std::vector<Eigen::Vector3d> points;  // mission frame
-    std::vector<Eigen::Vector3d> normals;
-    Eigen::Isometry3d pose;
-  };
+  using Scan = MapScan;
   CombinedMapSettings settings_;
   std::map<std::string, Scan> scans_;
   std::vector<std::string> order_;  // insertion order, so overlaps resolve the same way every time

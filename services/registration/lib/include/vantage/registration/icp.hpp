@@ -20,6 +20,12 @@ struct IcpSettings {
   std::vector<int> max_iterations = {80, 50, 40, 40, 30};
   // Source voxel per stage: coarse stages need few points to find the basin, fine ones many to average the noise.
   std::vector<double> source_voxel_m = {0.10, 0.05, 0.03, 0.02, 0.02};
+  // Vantage's addition before the paper's schedule: an odometry error of 40 cm and 5° leaves points up to ≈ 0.8 m from
+  // their surface at 5 m range, beyond the first radius, and the 0.3 m stage then locks onto the wrong wall. Wide,
+  // sparse stages pull the scan into the basin first; they cost little (a few thousand points).
+  std::vector<double> capture_radii_m = {1.0, 0.6};
+  std::vector<int> capture_iterations = {30, 30};
+  std::vector<double> capture_source_voxel_m = {0.25, 0.15};
   IcpMetric metric = IcpMetric::kPointToPlane;
   // Geman–McClure scale as a share of the stage radius: residuals well inside the radius keep full weight.
   double kernel_scale_of_radius = 1.0 / 3.0;
@@ -38,6 +44,9 @@ class IcpTarget {
   // scanner that saw its point (a combined map's crop), so matches against the back of a surface are rejected.
   IcpTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, double point_spacing_m,
             const NormalSettings& normal_settings = {}, bool normals_face_scanners = false);
+  // The kd-tree refers to `points_` where it is: the target must not move.
+  IcpTarget(IcpTarget&&) = delete;
+  IcpTarget& operator=(IcpTarget&&) = delete;
 
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   const std::vector<Eigen::Vector3d>& normals() const { return normals_; }

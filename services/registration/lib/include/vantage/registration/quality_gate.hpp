@@ -21,6 +21,11 @@ struct RegistrationQuality {
   // Smallest eigenvalue of the point-to-plane Hessian per inlier: near zero when some motion is unobservable
   // (a featureless corridor along its axis).
   double min_hessian_eigenvalue = 0.0;
+  // The point-to-plane Gauss–Newton Hessian at the final pose, summed over the inliers, for a left perturbation of
+  // the scan pose in the map frame ([rotation, translation]); divided by the residual variance it is the information
+  // matrix of the registered pose (pose-graph edges).
+  Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero();
+  std::size_t inliers = 0;
 };
 
 // A scan that sees much new space (through a door into the next room) overlaps the map in only a part of its points;

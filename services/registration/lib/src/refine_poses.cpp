@@ -1,0 +1,91 @@
+#include "vantage/registration/refine_poses.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "vantage/registration/quality_gate.hpp"
+
+namespace vantage::registration {
+
+std::unique_ptr<IcpTarget> PairTarget(const CombinedMap& map, const std::string& from) {
+  const MapScan& scan = map.Get(from);
+  return std::make_unique<IcpTarget>(scan.points, scan.normals, map.settings().voxel_m, NormalSettings{},
+                                     /*normals_face_scanners=*/true);
+}
+
+bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarget& target, const std::string& to,
+                 const RefinementSettings& settings, PairEdge& edge) {
+  const MapScan& target_scan = map.Get(from);
+  const MapScan& source_scan = map.Get(to);
+  if ((target_scan.pose.translation() - source_scan.pose.translation()).norm() > settings.max_pair_distance_m) {
+    return false;
+  }
+  // The source goes back into its scanner frame, where ICP expects it.
+  const Eigen::Isometry3d to_scanner = source_scan.pose.inverse();
+  std::vector<Eigen::Vector3d> source;
+  source.reserve(source_scan.points.size());
+  for (const Eigen::Vector3d& p : source_scan.points) source.push_back(to_scanner * p);
+  const IcpResult icp = AlignCoarseToFine(source, target, source_scan.pose, settings.icp);
+  if (!icp.ok) return false;
+  const RegistrationQuality quality =
+      MeasureQuality(source, target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
+  // Overlap is judged against the smaller scan, so a small scan wholly inside a large one still pairs.
+  const double smaller = static_cast<double>(std::min(source.size(), target_scan.points.size()));
+  const double shared = static_cast<double>(quality.inliers) / std::max(1.0, smaller);
+  if (shared < settings.min_pair_fitness || quality.min_hessian_eigenvalue < settings.min_pair_hessian_eigenvalue) {
+    return false;
+  }
+  const double sigma_m = std::max(settings.min_noise_sigma_m, quality.inlier_rmse_m);
+  edge.from = from;
+  edge.to = to;
+  edge.measured = target_scan.pose.inverse() * icp.pose;
+  // The Hessian is for a left perturbation of the mission-frame pose; the graph wants it in the frame of `to`.
+  const Matrix6d adjoint = Adjoint(icp.pose);
+  edge.information = adjoint.transpose() * quality.hessian * adjoint / (sigma_m * sigma_m);
+  edge.fitness = shared;
+  edge.inlier_rmse_m = quality.inlier_rmse_m;
+  return true;
+}
+
+RefinedPoses RefinePoses(const CombinedMap& map, PairEdgeCache& cache, const RefinementSettings& settings,
+                         const std::vector<std::string>& scan_ids) {
+  RefinedPoses refined;
+  refined.scan_ids = scan_ids.empty() ? map.ScanIds() : scan_ids;
+  std::map<std::string, std::size_t> index;
+  for (const std::string& id : refined.scan_ids) {
+    index[id] = refined.poses.size();
+    refined.poses.push_back(map.Get(id).pose);
+  }
+  std::vector<PoseGraphEdge> edges;
+  for (std::size_t i = 0; i < refined.scan_ids.size(); ++i) {
+    const std::string& from = refined.scan_ids[i];
+    std::unique_ptr<IcpTarget> target;  // built when a pair first needs it
+    for (std::size_t j = i + 1; j < refined.scan_ids.size(); ++j) {
+      const std::string& to = refined.scan_ids[j];
+      auto found = cache.find({from, to});
+      if (found == cache.end()) {
+        if (!target) target = PairTarget(map, from);
+        PairEdge edge;
+        // A pair that does not overlap is remembered too (as an edge without information), so it is not retried.
+        if (!MeasurePair(map, from, *target, to, settings, edge)) {
+          edge.from = from;
+          edge.to = to;
+          edge.information.setZero();
+        }
+        found = cache.emplace(std::make_pair(from, to), edge).first;
+        ++refined.new_edges;
+      }
+      if (found->second.information.isZero()) continue;
+      edges.push_back({index[from], index[to], found->second.measured, found->second.information});
+    }
+  }
+  refined.edges = edges.size();
+  const PoseGraphResult result = OptimizePoseGraph(refined.poses, edges, settings.graph);
+  refined.poses = result.poses;
+  refined.iterations = result.iterations;
+  refined.initial_cost = result.initial_cost;
+  refined.final_cost = result.final_cost;
+  return refined;
+}
+
+}  // namespace vantage::registration
