@@ -24,8 +24,14 @@ finish() {
 }
 trap finish EXIT
 # Bounded in time: the whole test stops itself after 20 minutes.
+# The watchdog's sleep is killed with it: an orphaned sleep would hold ctest's output pipe open for 20 minutes.
 ( sleep 1200; echo "FAIL: integration test timed out" >&2; kill -TERM $$ ) & watchdog=$!
-trap 'kill $watchdog 2>/dev/null; finish' EXIT
+stop_watchdog() {
+  local sleeper
+  sleeper=$(pgrep -P "$watchdog" || true)
+  kill "$watchdog" $sleeper 2>/dev/null || true
+}
+trap 'stop_watchdog; finish' EXIT
 
 sql() { psql -X -At -v ON_ERROR_STOP=1 "$DATABASE_URL" -c "$1"; }
 
