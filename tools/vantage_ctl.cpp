@@ -7,8 +7,10 @@
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
+#include "vantage/common/codec.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/grpc_server.hpp"
+#include "vantage/common/ply.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 
 namespace vantage {
@@ -155,6 +157,29 @@ int Query(v1::Fleet::Stub& fleet, const std::string& command, const Flags& flags
   return PrintJson("ListPlans", fleet.ListPlans(&context, mission, &response), response);
 }
 
+// The mission's registered cloud (mission frame, voxel-downsampled by the service) as a binary PLY.
+int Export(v1::Fleet::Stub& fleet, const Flags& flags) {
+  const std::string out = flags.Get("out");
+  if (out.empty()) {
+    std::cerr << "vantage-ctl: export needs --out FILE.ply\n";
+    return 2;
+  }
+  grpc::ClientContext context;
+  context.set_deadline(In(600));
+  v1::ExportCloudRequest request;
+  request.set_mission_id(flags.Get("mission"));
+  request.set_voxel_m(flags.GetDouble("voxel-m"));
+  auto reader = fleet.ExportCloud(&context, request);
+  PointCloud cloud;
+  v1::PackedCloud chunk;
+  while (reader->Read(&chunk)) Append(cloud, UnpackCloud(chunk));
+  const grpc::Status status = reader->Finish();
+  if (!status.ok()) return Fail("ExportCloud", status);
+  WritePly(out, cloud, "vantage mission " + request.mission_id() + ", mission frame");
+  std::cout << "{\"points\":" << cloud.size() << ",\"file\":\"" << out << "\"}\n";
+  return 0;
+}
+
 int Abort(v1::Fleet::Stub& fleet, const Flags& flags) {
   grpc::ClientContext context;
   context.set_deadline(In(10));
@@ -177,7 +202,7 @@ int main(int argc, char** argv) {
       argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
       "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
       "Commands: robots | create-mission | watch | abort (progress lines);\n"
-      "          robot | missions | mission | scans | plans (one JSON line each)",
+      "          robot | missions | mission | scans | plans (one JSON line each) | export (a PLY file)",
       {
           FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
           FlagSpec{"robot-id", "", "create-mission/robot/missions: the robot's id", ""},
@@ -186,6 +211,8 @@ int main(int argc, char** argv) {
           FlagSpec{"max-scans", "30", "create-mission: a hard cap on the number of scans", ""},
           FlagSpec{"resolution-m", "0.4", "create-mission: occupancy map resolution of the structural phase", ""},
           FlagSpec{"mission", "", "watch/abort/mission/scans/plans: the mission id", ""},
+          FlagSpec{"out", "", "export: the PLY file to write", ""},
+          FlagSpec{"voxel-m", "0.01", "export: voxel size of the exported cloud (0: every point)", ""},
           FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
       });
   auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
@@ -193,6 +220,7 @@ int main(int argc, char** argv) {
   if (command == "create-mission") return vantage::CreateMission(*fleet, flags);
   if (command == "watch") return vantage::Watch(*fleet, flags);
   if (command == "abort") return vantage::Abort(*fleet, flags);
+  if (command == "export") return vantage::Export(*fleet, flags);
   if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans") {
     return vantage::Query(*fleet, command, flags);
   }

@@ -35,10 +35,6 @@ vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
 vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)
 vantage_unit_test(mission_orchestration_test vantage_mission_service)
 
-add_executable(vantage-fleet tools/fleet_cli.cpp)
-target_link_libraries(vantage-fleet PRIVATE vantage_common vantage_proto)
-vantage_warnings(vantage-fleet)
-
 # The orchestrator against the real registration and planner binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_mission_testing vantage_sim)
 target_compile_definitions(mission_orchestrator_test PRIVATE
