@@ -20,7 +20,8 @@ struct ScanSettings {
 };
 
 struct Scan {
-  PointCloud points;  // scanner frame (x forward, z up, origin at the scanner centre), in sweep order
+  PointCloud points;        // scanner frame (x forward, z up, origin at the scanner centre), in sweep order
+  double duration_s = 0.0;  // simulated time the sweep takes (reported, not slept)
   // Ground truth scanner pose in the world frame; only a simulator knows it.
   std::optional<Eigen::Isometry3d> true_pose_world;
 };

@@ -39,7 +39,7 @@ RayHit ToHit(const RTCRayHit& ray) {
 
 }  // namespace
 
-RayCaster::RayCaster(const TriangleMesh& mesh) {
+RayCaster::RayCaster(const TriangleMesh& mesh) : classes_(mesh.classes) {
   device_ = rtcNewDevice(nullptr);
   if (!device_)
     throw std::runtime_error("embree: cannot create a device (error " +
@@ -80,58 +80,66 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
 std::vector<RayHit> RayCaster::CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
                                        double max_distance_m) const {
   std::vector<RayHit> hits(directions.size());
-  constexpr std::size_t kPacket = 16;
-  const std::size_t packets = (directions.size() + kPacket - 1) / kPacket;
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, packets, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
-        // Neighbours in the sweep are coherent: trace them as 16-wide packets.
-        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        for (std::size_t packet = range.begin(); packet < range.end(); ++packet) {
-          const std::size_t begin = packet * kPacket;
-          const std::size_t count = std::min(kPacket, directions.size() - begin);
-          alignas(64) int valid[kPacket];
-          alignas(64) RTCRayHit16 rays;
-          for (std::size_t k = 0; k < kPacket; ++k) {
-            const bool active = k < count;
-            valid[k] = active ? -1 : 0;
-            const Eigen::Vector3f& direction = directions[active ? begin + k : begin];
-            rays.ray.org_x[k] = static_cast<float>(origin.x());
-            rays.ray.org_y[k] = static_cast<float>(origin.y());
-            rays.ray.org_z[k] = static_cast<float>(origin.z());
-            rays.ray.dir_x[k] = direction.x();
-            rays.ray.dir_y[k] = direction.y();
-            rays.ray.dir_z[k] = direction.z();
-            rays.ray.tnear[k] = 0.0f;
-            rays.ray.tfar[k] = static_cast<float>(max_distance_m);
-            rays.ray.mask[k] = 0xFFFFFFFFu;
-            rays.ray.time[k] = 0.0f;
-            rays.ray.flags[k] = 0;
-            rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-            rays.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-          }
-          rtcIntersect16(valid, scene_, &context, &rays);
-          for (std::size_t k = 0; k < count; ++k) {
-            RayHit& hit = hits[begin + k];
-            if (rays.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-              // The packet kernel is not watertight on shared edges (about 1 ray in 7000 slips through); the single-ray
-              // kernel with the robust scene flag is, so misses get a second look.
-              RTCIntersectContext single;
-              rtcInitIntersectContext(&single);
-              RTCRayHit ray = MakeRay(origin, directions[begin + k], max_distance_m);
-              rtcIntersect1(scene_, &single, &ray);
-              hit = ToHit(ray);
-              continue;
-            }
-            hit.hit = true;
-            hit.distance_m = rays.ray.tfar[k];
-            hit.triangle = rays.hit.primID[k];
-            hit.normal = Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized();
-          }
-        }
-      });
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (directions.size() + kChunk - 1) / kChunk;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t chunk = range.begin(); chunk < range.end(); ++chunk) {
+      const std::size_t begin = chunk * kChunk;
+      CastSerial(origin, directions.data() + begin, std::min(kChunk, directions.size() - begin), max_distance_m,
+                 hits.data() + begin);
+    }
+  });
   return hits;
+}
+
+void RayCaster::CastSerial(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
+                           double max_distance_m, RayHit* hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // Neighbours in the sweep are coherent: trace them as 16-wide packets.
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  constexpr std::size_t kPacket = 16;
+  for (std::size_t begin = 0; begin < count; begin += kPacket) {
+    const std::size_t active_count = std::min(kPacket, count - begin);
+    alignas(64) int valid[kPacket];
+    alignas(64) RTCRayHit16 rays;
+    for (std::size_t k = 0; k < kPacket; ++k) {
+      const bool active = k < active_count;
+      valid[k] = active ? -1 : 0;
+      const Eigen::Vector3f& direction = directions[active ? begin + k : begin];
+      rays.ray.org_x[k] = static_cast<float>(origin.x());
+      rays.ray.org_y[k] = static_cast<float>(origin.y());
+      rays.ray.org_z[k] = static_cast<float>(origin.z());
+      rays.ray.dir_x[k] = direction.x();
+      rays.ray.dir_y[k] = direction.y();
+      rays.ray.dir_z[k] = direction.z();
+      rays.ray.tnear[k] = 0.0f;
+      rays.ray.tfar[k] = static_cast<float>(max_distance_m);
+      rays.ray.mask[k] = 0xFFFFFFFFu;
+      rays.ray.time[k] = 0.0f;
+      rays.ray.flags[k] = 0;
+      rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rays.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene_, &context, &rays);
+    for (std::size_t k = 0; k < active_count; ++k) {
+      RayHit& hit = hits[begin + k];
+      if (rays.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+        // The packet kernel is not watertight on shared edges (about 1 ray in 7000 slips through); the single-ray
+        // kernel with the robust scene flag is, so misses get a second look.
+        RTCIntersectContext single;
+        rtcInitIntersectContext(&single);
+        RTCRayHit ray = MakeRay(origin, directions[begin + k], max_distance_m);
+        rtcIntersect1(scene_, &single, &ray);
+        hit = ToHit(ray);
+        continue;
+      }
+      hit.hit = true;
+      hit.distance_m = rays.ray.tfar[k];
+      hit.triangle = rays.hit.primID[k];
+      hit.normal = Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized();
+    }
+  }
 }
 
 }  // namespace vantage::sim

@@ -33,10 +33,16 @@ class RayCaster {
   // Casts one ray per direction (unit vectors) from a common origin, in parallel.
   std::vector<RayHit> CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
                               double max_distance_m) const;
+  // Casts `count` rays from a common origin on the calling thread, in coherent packets, into `hits`.
+  void CastSerial(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
+                  double max_distance_m, RayHit* hits) const;
+  // The class of each triangle of the mesh the scene was built from, so a hit's class is known without the mesh.
+  const std::vector<SurfaceClass>& classes() const { return classes_; }
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  std::vector<SurfaceClass> classes_;
 };
 
 }  // namespace vantage::sim

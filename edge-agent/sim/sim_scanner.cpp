@@ -9,8 +9,26 @@
 #include <tbb/parallel_for.h>
 
 #include "drivers/base.hpp"
+#include "drivers/scan_presets.hpp"
 
 namespace vantage::sim {
+namespace {
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// A standard normal value that depends on (key, index) only: Box–Muller on two hashed uniforms in (0, 1).
+double StandardNormal(std::uint64_t key, std::uint64_t index) {
+  const std::uint64_t a = SplitMix64(key ^ SplitMix64(2 * index)), b = SplitMix64(key ^ SplitMix64(2 * index + 1));
+  const double u1 = (static_cast<double>(a >> 11) + 0.5) * 0x1.0p-53, u2 = static_cast<double>(b >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+}  // namespace
 
 std::vector<Eigen::Vector3f> SweepDirections(const drivers::ScanSettings& settings) {
   if (settings.horizontal_step_deg <= 0 || settings.vertical_step_deg <= 0 ||
@@ -53,42 +71,61 @@ drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
                                     const drivers::ScanSettings& settings) {
   const std::vector<Eigen::Vector3f> local = SweepDirections(settings);
   const Eigen::Matrix3f rotation = scanner_pose_world.rotation().cast<float>();
-  std::vector<Eigen::Vector3f> world(local.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, local.size(), 16384),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i < range.end(); ++i) world[i] = rotation * local[i];
-                    });
-  const std::vector<RayHit> hits = caster_.CastFan(scanner_pose_world.translation(), world, settings.max_range_m);
+  const Eigen::Vector3d origin = scanner_pose_world.translation();
+  const std::vector<SurfaceClass>& classes = caster_.classes();
+  // One draw from the seeded stream per scan keys the noise of all its rays: ray i's noise depends on the key and i
+  // only, so blocks can run on any thread in any order and the scan is still the same bit for bit.
+  const std::uint64_t noise_key = rng_();
 
-  // Noise is drawn serially in sweep order, one value per returned point, so a seed gives the same scan bit for bit;
-  // the rest of the per-point work is parallel.
-  std::vector<std::size_t> returned;
-  returned.reserve(hits.size());
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    if (hits[i].hit && hits[i].distance_m >= settings.min_range_m) returned.push_back(i);
-  }
-  std::normal_distribution<double> noise(0.0, settings_.range_noise_sigma_m);
-  std::vector<double> range_noise(returned.size());
-  for (double& value : range_noise) value = noise(rng_);
+  // Blocks of the sweep are cast and turned into points independently, then joined in sweep order.
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t blocks = (local.size() + kBlock - 1) / kBlock;
+  struct BlockPoints {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<float> intensities;
+  };
+  std::vector<BlockPoints> block_points(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    std::vector<Eigen::Vector3f> world(kBlock);
+    std::vector<RayHit> hits(kBlock);
+    for (std::size_t block = range.begin(); block < range.end(); ++block) {
+      const std::size_t begin = block * kBlock, count = std::min(kBlock, local.size() - begin);
+      for (std::size_t k = 0; k < count; ++k) world[k] = rotation * local[begin + k];
+      caster_.CastSerial(origin, world.data(), count, settings.max_range_m, hits.data());
+      BlockPoints& out = block_points[block];
+      out.points.reserve(count);
+      out.intensities.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) {
+        const RayHit& hit = hits[k];
+        if (!hit.hit || hit.distance_m < settings.min_range_m) continue;
+        const double noise = settings_.range_noise_sigma_m * StandardNormal(noise_key, begin + k);
+        out.points.push_back(local[begin + k].cast<double>().normalized() * (hit.distance_m + noise));
+        // Lambertian return, weaker with distance.
+        const double incidence_cos = std::abs(hit.normal.dot(world[k].cast<double>().normalized()));
+        const double relative_range = hit.distance_m / settings_.intensity_falloff_m;
+        const double falloff = 1.0 / (1.0 + relative_range * relative_range);
+        const double reflectance = settings_.reflectance[static_cast<int>(classes[hit.triangle])];
+        out.intensities.push_back(static_cast<float>(std::clamp(reflectance * incidence_cos * falloff, 0.0, 1.0)));
+      }
+    }
+  });
 
   drivers::Scan scan;
   scan.true_pose_world = scanner_pose_world;
-  scan.points.points.resize(returned.size());
-  scan.points.intensities.resize(returned.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, returned.size(), 8192),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t j = range.begin(); j < range.end(); ++j) {
-                        const std::size_t i = returned[j];
-                        const RayHit& hit = hits[i];
-                        const Eigen::Vector3d direction = local[i].cast<double>().normalized();
-                        scan.points.points[j] = direction * (hit.distance_m + range_noise[j]);
-                        // Lambertian return, weaker with distance.
-                        const double incidence_cos = std::abs(hit.normal.dot(world[i].cast<double>().normalized()));
-                        const double relative_range = hit.distance_m / settings_.intensity_falloff_m;
-                        const double falloff = 1.0 / (1.0 + relative_range * relative_range);
-                        scan.points.intensities[j] = static_cast<float>(std::clamp(incidence_cos * falloff, 0.0, 1.0));
-                      }
-                    });
+  scan.duration_s = drivers::ScanDurationS(settings);
+  std::vector<std::size_t> offsets(blocks + 1, 0);
+  for (std::size_t block = 0; block < blocks; ++block)
+    offsets[block + 1] = offsets[block] + block_points[block].points.size();
+  scan.points.points.resize(offsets[blocks]);
+  scan.points.intensities.resize(offsets[blocks]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t block = range.begin(); block < range.end(); ++block) {
+      std::copy(block_points[block].points.begin(), block_points[block].points.end(),
+                scan.points.points.begin() + static_cast<std::ptrdiff_t>(offsets[block]));
+      std::copy(block_points[block].intensities.begin(), block_points[block].intensities.end(),
+                scan.points.intensities.begin() + static_cast<std::ptrdiff_t>(offsets[block]));
+    }
+  });
   return scan;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -12,10 +13,15 @@ namespace vantage::sim {
 struct SimScannerSettings {
   double range_noise_sigma_m = 0.001;  // FARO Focus-class ranging noise
   double intensity_falloff_m = 30.0;   // range at which the returned intensity halves
+  // Diffuse reflectance at the laser's wavelength per class (SurfaceClass order): plaster and ceiling tiles bright,
+  // floors darker, glass returns little.
+  std::array<double, kSurfaceClassCount> reflectance = {0.75, 0.45, 0.8, 0.6, 0.6, 0.5, 0.1, 0.7, 0.5, 0.45};
 };
 
 // A ray-cast terrestrial laser scanner. The scan pose comes from the base's true pose (through `true_base_pose`)
-// and the mast height of the scan settings.
+// and the mast height of the scan settings. Intensity is reflectance × cos(incidence) × a range falloff; the scan's
+// duration is the FARO's for its steps (scan_presets.hpp). The same seed gives the same scans bit for bit, however
+// many threads cast the rays.
 class SimScanner : public drivers::Scanner {
  public:
   SimScanner(const RayCaster& caster, std::function<Eigen::Isometry3d()> true_base_pose, std::uint64_t seed,

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include "drivers/scan_presets.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
@@ -71,6 +73,67 @@ TEST(SimScanner, NarrowFieldOfViewLooksUpOnly) {
   settings.fov_min_deg = 30;
   const auto scan = scanner.Capture(settings);
   for (const auto& point : scan.points.points) EXPECT_GT(point.z(), 0.0);
+}
+
+TEST(ScanPresets, StepsPointCountsAndDurationsFollowTheFaro) {
+  using drivers::ResolutionPreset;
+  EXPECT_DOUBLE_EQ(drivers::PresetStepDeg(ResolutionPreset::kOneThirtySecond), 0.28125);
+  EXPECT_DOUBLE_EQ(drivers::PresetStepDeg(ResolutionPreset::kOneSixteenth), 0.140625);
+  EXPECT_DOUBLE_EQ(drivers::PresetStepDeg(ResolutionPreset::kOneEighth), 0.0703125);
+  const auto at = [](ResolutionPreset preset) { return drivers::WithPreset(drivers::ScanSettings{}, preset); };
+  // 360° and −60…90° at 1/16: 2560 × 1067 directions, close to BIMBot's 40.7 M points in 16 scans.
+  EXPECT_EQ(SweepDirections(at(ResolutionPreset::kOneSixteenth)).size(), 2560u * 1067u);
+  EXPECT_EQ(SweepDirections(at(ResolutionPreset::kOneThirtySecond)).size(), 1280u * 534u);
+  EXPECT_NEAR(drivers::ScanDurationS(at(ResolutionPreset::kOneThirtySecond)), 30.0, 1e-9);
+  EXPECT_NEAR(drivers::ScanDurationS(at(ResolutionPreset::kOneSixteenth)), 60.0, 1e-9);
+  EXPECT_NEAR(drivers::ScanDurationS(at(ResolutionPreset::kOneEighth)), 180.0, 1e-9);
+  EXPECT_EQ(drivers::ParsePreset("1/8"), ResolutionPreset::kOneEighth);
+  EXPECT_THROW(drivers::ParsePreset("1/7"), std::invalid_argument);
+}
+
+TEST(SimScanner, IntensityIsReflectanceTimesIncidenceTimesRangeFalloff) {
+  TriangleMesh mesh;
+  AddQuad(mesh, {4, 20, -20}, {0, -40, 0}, {0, 0, 40}, SurfaceClass::kWall);  // x = 4, facing the scanner
+  const RayCaster caster(mesh);
+  const SimScannerSettings defaults;
+  SimScanner scanner(
+      caster, [] { return Eigen::Isometry3d::Identity(); }, 3);
+  drivers::ScanSettings settings = CoarseSettings();
+  settings.horizontal_step_deg = 5.0;
+  settings.scanner_height_m = 0.0;
+  const auto scan = scanner.Capture(settings);
+  ASSERT_GT(scan.points.size(), 100u);
+  EXPECT_NEAR(scan.duration_s, drivers::ScanDurationS(settings), 1e-12);
+  float straight = 0, slanted = 1;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const Eigen::Vector3d& p = scan.points.points[i];
+    const double range = p.norm(), incidence_cos = std::abs(p.x()) / range;
+    const double relative = range / defaults.intensity_falloff_m;
+    EXPECT_NEAR(scan.points.intensities[i], 0.75 * incidence_cos / (1 + relative * relative), 2e-4);
+    if (range < 4.01) straight = scan.points.intensities[i];
+    if (range > 20) slanted = std::min(slanted, scan.points.intensities[i]);
+  }
+  EXPECT_GT(straight, 0.7f);
+  EXPECT_LT(slanted, 0.1f);
+}
+
+TEST(SimScanner, SameScanWhateverTheNumberOfThreads) {
+  const World world = MakeWorld("lab", 1);
+  const RayCaster caster(world.mesh);
+  const Eigen::Isometry3d base = PlanarPose(world.default_start.x, world.default_start.y, 0.4);
+  drivers::Scan serial, parallel;
+  {
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    SimScanner scanner(
+        caster, [&] { return base; }, 9);
+    serial = scanner.Capture(CoarseSettings());
+  }
+  SimScanner scanner(
+      caster, [&] { return base; }, 9);
+  parallel = scanner.Capture(CoarseSettings());
+  ASSERT_GT(serial.points.size(), 50000u);
+  EXPECT_EQ(serial.points.points, parallel.points.points);
+  EXPECT_EQ(serial.points.intensities, parallel.points.intensities);
 }
 
 }  // namespace

@@ -1,0 +1,84 @@
+// sim_bench: what the built-in worlds are made of, and how fast the simulated TLS sweeps them.
+//   sim_bench [world for the TLS table, default lab] [repeats, default 3]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "drivers/scan_presets.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/sim_scanner.hpp"
+#include "sim/world.hpp"
+#include "vantage/common/pose.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+void WorldTable() {
+  using vantage::sim::ClassGroup;
+  std::printf("%-10s %9s %8s %8s %8s %8s %8s %8s %8s %8s\n", "world", "triangles", "build_s", "floor_m2", "free_m2",
+              "total_m2", "struct", "mep", "furn", "door_win");
+  for (const char* name : {"two_rooms", "lab", "basement", "narrow", "hall"}) {
+    const auto start = Clock::now();
+    const vantage::sim::World world = vantage::sim::MakeWorld(name, 1);
+    const double build_s = Seconds(start);
+    std::map<ClassGroup, double> group_area;
+    double floor_area = 0;
+    for (std::size_t t = 0; t < world.mesh.triangle_count(); ++t) {
+      const double area = vantage::sim::TriangleArea(world.mesh, t);
+      group_area[vantage::sim::GroupOf(world.mesh.classes[t])] += area;
+      if (world.mesh.classes[t] == vantage::sim::SurfaceClass::kFloor) floor_area += area;
+    }
+    const double cell = world.floor.resolution_m * world.floor.resolution_m;
+    std::printf("%-10s %9zu %8.3f %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f\n", name, world.mesh.triangle_count(),
+                build_s, floor_area, static_cast<double>(world.floor.FreeCount()) * cell,
+                vantage::sim::TotalArea(world.mesh), group_area[ClassGroup::kStructural], group_area[ClassGroup::kMep],
+                group_area[ClassGroup::kFurniture], group_area[ClassGroup::kDoorWindow]);
+  }
+}
+
+void ScannerTable(const std::string& world_name, int repeats) {
+  const vantage::sim::World world = vantage::sim::MakeWorld(world_name, 1);
+  const vantage::sim::RayCaster caster(world.mesh);
+  const auto& start = world.default_start;
+  const Eigen::Isometry3d base = vantage::PlanarPose(start.x, start.y, start.yaw_rad);
+  std::printf("\nTLS in %s from (%.2f, %.2f) at 1.4 m, %u hardware threads, best of %d\n", world_name.c_str(), start.x,
+              start.y, std::thread::hardware_concurrency(), repeats);
+  std::printf("%-6s %9s %10s %10s %10s %11s %10s %11s %12s\n", "preset", "step_deg", "rays", "points", "sim_s",
+              "cast_s", "Mrays/s", "capture_s", "Mrays/s cap");
+  using vantage::drivers::ResolutionPreset;
+  for (ResolutionPreset preset :
+       {ResolutionPreset::kOneThirtySecond, ResolutionPreset::kOneSixteenth, ResolutionPreset::kOneEighth}) {
+    const vantage::drivers::ScanSettings settings = vantage::drivers::WithPreset({}, preset);
+    const auto directions = vantage::sim::SweepDirections(settings);
+    const Eigen::Vector3d origin(start.x, start.y, settings.scanner_height_m);
+    double cast_s = 1e9, capture_s = 1e9;
+    vantage::drivers::Scan scan;
+    for (int r = 0; r < repeats; ++r) {
+      auto t0 = Clock::now();
+      const auto hits = caster.CastFan(origin, directions, settings.max_range_m);
+      cast_s = std::min(cast_s, Seconds(t0));
+      vantage::sim::SimScanner scanner(
+          caster, [&] { return base; }, 1);
+      t0 = Clock::now();
+      scan = scanner.Capture(settings);
+      capture_s = std::min(capture_s, Seconds(t0));
+    }
+    const double rays = static_cast<double>(directions.size());
+    std::printf("%-6s %9.6f %10zu %10zu %10.0f %11.3f %10.2f %11.3f %12.2f\n", vantage::drivers::PresetName(preset),
+                settings.horizontal_step_deg, directions.size(), scan.points.size(), scan.duration_s, cast_s,
+                rays / cast_s / 1e6, capture_s, rays / capture_s / 1e6);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  WorldTable();
+  ScannerTable(argc > 1 ? argv[1] : "lab", argc > 2 ? std::stoi(argv[2]) : 3);
+  return 0;
+}
