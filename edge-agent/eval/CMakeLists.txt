@@ -1,5 +1,6 @@
 # The ground-truth evaluator: coverage, registration errors, and the mission report.
-add_library(vantage_eval STATIC coverage.cpp raster_coverage.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
+add_library(vantage_eval STATIC
+  coverage.cpp raster_coverage.cpp sampled_surface.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
 target_include_directories(vantage_eval PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb)
 vantage_warnings(vantage_eval)

@@ -1,20 +1,39 @@
 #include "eval/visibility.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
-#include <numeric>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <nanoflann.hpp>
 
 #include "eval/viewpoints.hpp"
 
 namespace vantage::eval {
+namespace {
+
+struct ViewpointAdaptor {
+  const std::vector<Eigen::Vector3d>& points;
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t index, std::size_t dimension) const { return points[index][dimension]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using ViewpointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ViewpointAdaptor>,
+                                                          ViewpointAdaptor, 3, std::size_t>;
+
+}  // namespace
 
 bool Sees(const sim::RayCaster& caster, const Eigen::Vector3d& viewpoint, const Eigen::Vector3d& point,
-          const VisibilitySettings& settings) {
+          const Eigen::Vector3d& normal, const VisibilitySettings& settings) {
   const Eigen::Vector3d ray = point - viewpoint;
+  // Only the exposed side of a surface is seen; behind it is the inside of a solid.
+  if (normal.dot(ray) >= 0.0) return false;
   const double distance = ray.norm();
   if (distance < settings.min_range_m || distance > settings.max_range_m) return false;
   const double elevation_deg = std::atan2(ray.z(), ray.head<2>().norm()) * 180.0 / std::numbers::pi;
@@ -23,14 +42,13 @@ bool Sees(const sim::RayCaster& caster, const Eigen::Vector3d& viewpoint, const 
   return hit.hit && hit.distance_m >= distance - settings.hit_tolerance_m;
 }
 
-std::vector<std::uint8_t> VisibleSamplesSerial(const sim::RayCaster& caster,
-                                               const std::vector<sim::SurfaceSample>& samples,
+std::vector<std::uint8_t> VisibleSamplesSerial(const sim::RayCaster& caster, const SampledSurface& surface,
                                                const std::vector<Eigen::Vector3d>& viewpoints,
                                                const VisibilitySettings& settings) {
-  std::vector<std::uint8_t> visible(samples.size(), 0);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
+  std::vector<std::uint8_t> visible(surface.samples.size(), 0);
+  for (std::size_t i = 0; i < surface.samples.size(); ++i) {
     for (const Eigen::Vector3d& viewpoint : viewpoints) {
-      if (Sees(caster, viewpoint, samples[i].point, settings)) {
+      if (Sees(caster, viewpoint, surface.samples[i].point, surface.normals[i], settings)) {
         visible[i] = 1;
         break;
       }
@@ -39,40 +57,45 @@ std::vector<std::uint8_t> VisibleSamplesSerial(const sim::RayCaster& caster,
   return visible;
 }
 
-std::vector<std::uint8_t> VisibleSamples(const sim::RayCaster& caster, const std::vector<sim::SurfaceSample>& samples,
+std::vector<std::uint8_t> VisibleSamples(const sim::RayCaster& caster, const SampledSurface& surface,
                                          const std::vector<Eigen::Vector3d>& viewpoints,
                                          const VisibilitySettings& settings) {
   constexpr std::size_t kNearestFirst = 8;
-  std::vector<std::uint8_t> visible(samples.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 256),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      std::vector<std::size_t> order(viewpoints.size());
-                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                        const Eigen::Vector3d& point = samples[i].point;
-                        std::iota(order.begin(), order.end(), std::size_t{0});
-                        const auto nearer = [&](std::size_t a, std::size_t b) {
-                          return (viewpoints[a] - point).squaredNorm() < (viewpoints[b] - point).squaredNorm();
-                        };
-                        const std::size_t first = std::min(kNearestFirst, order.size());
-                        std::partial_sort(order.begin(), order.begin() + first, order.end(), nearer);
-                        for (std::size_t v : order) {
-                          if (Sees(caster, viewpoints[v], point, settings)) {
-                            visible[i] = 1;
-                            break;
-                          }
-                        }
-                      }
-                    });
+  std::vector<std::uint8_t> visible(surface.samples.size(), 0);
+  if (viewpoints.empty()) return visible;
+  const ViewpointAdaptor adaptor{viewpoints};
+  const ViewpointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(8));
+  const std::size_t nearest_count = std::min(kNearestFirst, viewpoints.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, surface.samples.size(), 256),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        std::array<std::size_t, kNearestFirst> nearest;
+        std::array<double, kNearestFirst> squared;
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          const Eigen::Vector3d& point = surface.samples[i].point;
+          const Eigen::Vector3d& normal = surface.normals[i];
+          const auto sees = [&](std::size_t v) { return Sees(caster, viewpoints[v], point, normal, settings); };
+          const std::size_t found = tree.knnSearch(point.data(), nearest_count, nearest.data(), squared.data());
+          bool seen = std::any_of(nearest.begin(), nearest.begin() + found, sees);
+          for (std::size_t v = 0; v < viewpoints.size() && !seen; ++v) {
+            // The nearest ones were tried already.
+            if (std::find(nearest.begin(), nearest.begin() + found, v) == nearest.begin() + found) {
+              seen = sees(v);
+            }
+          }
+          visible[i] = seen ? 1 : 0;
+        }
+      });
   return visible;
 }
 
-VisibleSurface ComputeVisibleSurface(const sim::World& world, const std::vector<sim::SurfaceSample>& samples,
+VisibleSurface ComputeVisibleSurface(const sim::World& world, const SampledSurface& surface,
                                      const VisibilitySettings& settings) {
-  VisibleSurface surface;
-  surface.viewpoints = ReachableViewpoints(world, settings);
+  VisibleSurface visible;
+  visible.viewpoints = ReachableViewpoints(world, settings);
   const sim::RayCaster caster(world.mesh);
-  surface.visible = VisibleSamples(caster, samples, surface.viewpoints, settings);
-  return surface;
+  visible.visible = VisibleSamples(caster, surface, visible.viewpoints, settings);
+  return visible;
 }
 
 }  // namespace vantage::eval

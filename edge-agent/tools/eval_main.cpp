@@ -15,8 +15,8 @@
 #include "eval/errors.hpp"
 #include "eval/raster_coverage.hpp"
 #include "eval/report.hpp"
+#include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
-#include "sim/surface_sampling.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/flags.hpp"
@@ -160,7 +160,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& error) {
     return Fail(error.what());
   }
-  const auto samples = vantage::sim::SampleSurface(world.mesh, flags.GetDouble("sample-spacing-m"));
+  const vantage::eval::SampledSurface surface =
+      vantage::eval::SampleSurfaceWithNormals(world.mesh, flags.GetDouble("sample-spacing-m"));
+  const auto& samples = surface.samples;
   std::vector<Eigen::Vector3d> points_world;
   points_world.reserve(cloud.size());
   for (const Eigen::Vector3d& point : cloud.points) points_world.push_back(report.errors.world_from_mission * point);
@@ -171,15 +173,15 @@ int main(int argc, char** argv) {
     settings.viewpoint_spacing_m = flags.GetDouble("viewpoint-spacing-m");
     settings.scanner_height_m = flags.GetDouble("scanner-height-m");
     const auto start = std::chrono::steady_clock::now();
-    vantage::eval::VisibleSurface surface;
+    vantage::eval::VisibleSurface seen;
     try {
-      surface = vantage::eval::ComputeVisibleSurface(world, samples, settings);
+      seen = vantage::eval::ComputeVisibleSurface(world, surface, settings);
     } catch (const std::invalid_argument& error) {
       return Fail(error.what());
     }
     vantage::eval::VisibleCoverage visible;
-    visible.coverage = vantage::eval::TallyCoverage(samples, covered, surface.visible);
-    visible.viewpoint_count = surface.viewpoints.size();
+    visible.coverage = vantage::eval::TallyCoverage(samples, covered, seen.visible);
+    visible.viewpoint_count = seen.viewpoints.size();
     visible.viewpoint_spacing_m = settings.viewpoint_spacing_m;
     visible.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.visible = visible;

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "eval/coverage.hpp"
+#include "eval/sampled_surface.hpp"
 #include "eval/viewpoints.hpp"
 #include "eval/visibility.hpp"
 #include "sim/mesh.hpp"
 #include "sim/ray_caster.hpp"
+#include "sim/sim_scanner.hpp"
 #include "sim/surface_sampling.hpp"
 
 namespace vantage::eval {
@@ -17,10 +19,10 @@ void AddRoom(sim::TriangleMesh& mesh, double x0, double y0, double x1, double y1
   const double dx = x1 - x0, dy = y1 - y0;
   sim::AddQuad(mesh, V(x0, y0, 0), V(dx, 0, 0), V(0, dy, 0), sim::SurfaceClass::kFloor);
   sim::AddQuad(mesh, V(x0, y0, height), V(0, dy, 0), V(dx, 0, 0), sim::SurfaceClass::kCeiling);
-  sim::AddQuad(mesh, V(x0, y0, 0), V(0, 0, height), V(0, dy, 0), sim::SurfaceClass::kWall);  // x = x0, faces +x
-  sim::AddQuad(mesh, V(x1, y0, 0), V(0, dy, 0), V(0, 0, height), sim::SurfaceClass::kWall);  // x = x1, faces -x
-  sim::AddQuad(mesh, V(x0, y0, 0), V(dx, 0, 0), V(0, 0, height), sim::SurfaceClass::kWall);  // y = y0, faces +y
-  sim::AddQuad(mesh, V(x0, y1, 0), V(0, 0, height), V(dx, 0, 0), sim::SurfaceClass::kWall);  // y = y1, faces -y
+  sim::AddQuad(mesh, V(x0, y0, 0), V(0, dy, 0), V(0, 0, height), sim::SurfaceClass::kWall);  // x = x0, faces +x
+  sim::AddQuad(mesh, V(x1, y0, 0), V(0, 0, height), V(0, dy, 0), sim::SurfaceClass::kWall);  // x = x1, faces -x
+  sim::AddQuad(mesh, V(x0, y0, 0), V(0, 0, height), V(dx, 0, 0), sim::SurfaceClass::kWall);  // y = y0, faces +y
+  sim::AddQuad(mesh, V(x0, y1, 0), V(dx, 0, 0), V(0, 0, height), sim::SurfaceClass::kWall);  // y = y1, faces -y
 }
 
 sim::World EmptyWorld(double max_x, double max_y) {
@@ -51,9 +53,10 @@ TEST(Visibility, ASampleBehindAnOccluderIsNotVisible) {
   const V viewpoint = viewpoints.front();
   EXPECT_LT((viewpoint - V(1, 2, 1.4)).norm(), 0.02);
 
-  const auto samples = sim::SampleSurface(world.mesh, 0.05);
+  const SampledSurface surface_samples = SampleSurfaceWithNormals(world.mesh, 0.05);
+  const auto& samples = surface_samples.samples;
   const sim::RayCaster caster(world.mesh);
-  const auto visible = VisibleSamples(caster, samples, viewpoints, settings);
+  const auto visible = VisibleSamples(caster, surface_samples, viewpoints, settings);
   int shaded = 0, lit = 0, back = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const V& p = samples[i].point;
@@ -89,8 +92,9 @@ TEST(Visibility, ASampleBehindAnOccluderIsNotVisible) {
 
 TEST(Visibility, CoverageOfTheVisibleSurfaceCountsOnlyWhatCanBeSeen) {
   const sim::World world = OccluderWorld();
-  const auto samples = sim::SampleSurface(world.mesh, 0.05);
-  const VisibleSurface surface = ComputeVisibleSurface(world, samples);
+  const SampledSurface surface_samples = SampleSurfaceWithNormals(world.mesh, 0.05);
+  const auto& samples = surface_samples.samples;
+  const VisibleSurface surface = ComputeVisibleSurface(world, surface_samples);
   // Scan exactly what is visible: every visible sample is covered, nothing else is.
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -102,6 +106,35 @@ TEST(Visibility, CoverageOfTheVisibleSurfaceCountsOnlyWhatCanBeSeen) {
   EXPECT_NEAR(visible.overall.share(), 1.0, 1e-9);
   EXPECT_LT(all.overall.share(), 0.95);
   EXPECT_NEAR(all.overall.covered_m2, visible.overall.total_m2, 0.05 * visible.overall.total_m2);
+}
+
+// The simulated scanner and the visibility test are separate code: what a scan from the viewpoint covers must be
+// what the visibility test calls visible (up to samples within the coverage distance of a visible edge).
+TEST(Visibility, WhatTheSimulatedScannerCoversIsVisible) {
+  const sim::World world = OccluderWorld();
+  const SampledSurface surface_samples = SampleSurfaceWithNormals(world.mesh, 0.05);
+  const auto& samples = surface_samples.samples;
+  const VisibleSurface surface = ComputeVisibleSurface(world, surface_samples);
+  ASSERT_EQ(surface.viewpoints.size(), 1u);
+  const sim::RayCaster caster(world.mesh);
+  sim::SimScanner scanner(
+      caster, [] { return Eigen::Isometry3d::Identity(); }, 1);
+  drivers::ScanSettings settings;  // full field of view, 0.6–70 m, 0.25° steps
+  const Eigen::Isometry3d pose(Eigen::Translation3d(surface.viewpoints.front()));
+  const drivers::Scan scan = scanner.CaptureAt(pose, settings);
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& p : scan.points.points) points.push_back(pose * p);
+  const auto covered = CoveredSamples(samples, points, 0.02);
+  double covered_m2 = 0, covered_invisible_m2 = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!covered[i]) continue;
+    covered_m2 += samples[i].area_m2;
+    if (!surface.visible[i]) covered_invisible_m2 += samples[i].area_m2;
+  }
+  std::printf("one scan covers %.2f m2 of %.2f m2 visible; %.4f m2 of it is called invisible\n", covered_m2,
+              TallyCoverage(samples, covered, surface.visible).overall.total_m2, covered_invisible_m2);
+  EXPECT_GT(covered_m2, 40.0);
+  EXPECT_LT(covered_invisible_m2, 0.005 * covered_m2);
 }
 
 // Two 4 × 4 m rooms side by side (x ∈ [0, 4] and [4.2, 8.2]), joined by a corridor of `corridor_width_m` through
@@ -136,8 +169,9 @@ TEST(Viewpoints, OnlyWhatTheBaseFitsThroughIsReachable) {
 
 TEST(Visibility, UnreachableRoomsAndTheTopOfADuctAreNotVisible) {
   const sim::World world = TwoRoomsWithCorridor(0.0);
-  const auto samples = sim::SampleSurface(world.mesh, 0.05);
-  const VisibleSurface surface = ComputeVisibleSurface(world, samples);
+  const SampledSurface surface_samples = SampleSurfaceWithNormals(world.mesh, 0.05);
+  const auto& samples = surface_samples.samples;
+  const VisibleSurface surface = ComputeVisibleSurface(world, surface_samples);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const V& p = samples[i].point;
     if (p.x() > 4.1) {
@@ -158,12 +192,12 @@ TEST(Visibility, UnreachableRoomsAndTheTopOfADuctAreNotVisible) {
 
 TEST(Visibility, SerialAndParallelAgree) {
   const sim::World world = TwoRoomsWithCorridor(0.6);
-  const auto samples = sim::SampleSurface(world.mesh, 0.1);
+  const SampledSurface surface_samples = SampleSurfaceWithNormals(world.mesh, 0.1);
   const VisibilitySettings settings;
   const auto viewpoints = ReachableViewpoints(world, settings);
   const sim::RayCaster caster(world.mesh);
-  EXPECT_EQ(VisibleSamples(caster, samples, viewpoints, settings),
-            VisibleSamplesSerial(caster, samples, viewpoints, settings));
+  EXPECT_EQ(VisibleSamples(caster, surface_samples, viewpoints, settings),
+            VisibleSamplesSerial(caster, surface_samples, viewpoints, settings));
 }
 
 TEST(Visibility, RangeAndFieldOfViewLimitWhatIsSeen) {
@@ -172,16 +206,39 @@ TEST(Visibility, RangeAndFieldOfViewLimitWhatIsSeen) {
   const sim::RayCaster caster(mesh);
   VisibilitySettings settings;
   const V viewpoint(0, 0, 1.4);
+  const V up(0, 0, 1);
   // Straight down is −90°, outside the −60° limit; 1.4 / tan 60° = 0.81 m out is the nearest visible floor.
-  EXPECT_FALSE(Sees(caster, viewpoint, V(0.5, 0, 0), settings));
-  EXPECT_TRUE(Sees(caster, viewpoint, V(0.9, 0, 0), settings));
+  EXPECT_FALSE(Sees(caster, viewpoint, V(0.5, 0, 0), up, settings));
+  EXPECT_TRUE(Sees(caster, viewpoint, V(0.9, 0, 0), up, settings));
   settings.max_range_m = 3.0;
-  EXPECT_FALSE(Sees(caster, viewpoint, V(4.0, 0, 0), settings));
+  EXPECT_FALSE(Sees(caster, viewpoint, V(4.0, 0, 0), up, settings));
   settings.fov_min_deg = -90;
   settings.min_range_m = 1.5;
-  EXPECT_FALSE(Sees(caster, viewpoint, V(0, 0, 0), settings));
+  EXPECT_FALSE(Sees(caster, viewpoint, V(0, 0, 0), up, settings));
   settings.min_range_m = 0.6;
-  EXPECT_TRUE(Sees(caster, viewpoint, V(0, 0, 0), settings));
+  EXPECT_TRUE(Sees(caster, viewpoint, V(0, 0, 0), up, settings));
+  // From below, the floor shows its back: the inside of a solid, never seen.
+  EXPECT_FALSE(Sees(caster, V(0, 0, -1.4), V(0, 0, 0), up, settings));
+}
+
+TEST(SampledSurface, SameSamplesAsTheSimulatorsSamplerWithNormals) {
+  const sim::World world = TwoRoomsWithCorridor(0.6);
+  const auto plain = sim::SampleSurface(world.mesh, 0.05);
+  const SampledSurface with_normals = SampleSurfaceWithNormals(world.mesh, 0.05);
+  ASSERT_EQ(with_normals.samples.size(), plain.size());
+  ASSERT_EQ(with_normals.normals.size(), plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(with_normals.samples[i].point, plain[i].point);
+    ASSERT_EQ(with_normals.samples[i].area_m2, plain[i].area_m2);
+    const sim::SurfaceClass surface_class = plain[i].surface_class;
+    if (surface_class == sim::SurfaceClass::kFloor) {
+      EXPECT_EQ(with_normals.normals[i], V(0, 0, 1));
+    } else if (surface_class == sim::SurfaceClass::kCeiling) {
+      EXPECT_EQ(with_normals.normals[i], V(0, 0, -1));
+    } else if (surface_class == sim::SurfaceClass::kWall && std::abs(plain[i].point.x()) < 1e-9) {
+      EXPECT_EQ(with_normals.normals[i], V(1, 0, 0));  // the wall x = 0 faces into the room
+    }
+  }
 }
 
 }  // namespace
