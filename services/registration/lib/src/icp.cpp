@@ -137,21 +137,15 @@ IcpStageReport AlignStage(const std::vector<Eigen::Vector3d>& source, const IcpT
   return report;
 }
 
-IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
-                            const Eigen::Isometry3d& initial, const IcpSettings& settings) {
+std::vector<IcpStage> StagesOf(const IcpSettings& settings) {
   if (settings.radii_m.size() != settings.max_iterations.size() ||
       settings.capture_radii_m.size() != settings.capture_iterations.size()) {
     throw std::invalid_argument("IcpSettings: one iteration limit per radius");
   }
-  struct Stage {
-    double radius_m;
-    int iterations;
-    double voxel_m;
-  };
-  std::vector<Stage> stages;
   const auto voxel_of = [](const std::vector<double>& voxels, std::size_t i) {
     return i < voxels.size() ? voxels[i] : 0.0;
   };
+  std::vector<IcpStage> stages;
   for (std::size_t i = 0; i < settings.capture_radii_m.size(); ++i) {
     stages.push_back(
         {settings.capture_radii_m[i], settings.capture_iterations[i], voxel_of(settings.capture_source_voxel_m, i)});
@@ -159,19 +153,25 @@ IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const Ic
   for (std::size_t i = 0; i < settings.radii_m.size(); ++i) {
     stages.push_back({settings.radii_m[i], settings.max_iterations[i], voxel_of(settings.source_voxel_m, i)});
   }
+  return stages;
+}
+
+IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
+                            const Eigen::Isometry3d& initial, const IcpSettings& settings) {
+  const std::vector<IcpStage> stages = StagesOf(settings);
   IcpResult result;
   result.pose = initial;
   PointCloud full;
   full.points = source;
   PointCloud stage_source;
   double stage_voxel_m = -1.0;
-  for (const Stage& stage : stages) {
-    if (stage.voxel_m != stage_voxel_m) {
-      stage_source = stage.voxel_m > 0.0 ? VoxelDownsample(full, stage.voxel_m) : full;
-      stage_voxel_m = stage.voxel_m;
+  for (const IcpStage& stage : stages) {
+    if (stage.source_voxel_m != stage_voxel_m) {
+      stage_source = stage.source_voxel_m > 0.0 ? VoxelDownsample(full, stage.source_voxel_m) : full;
+      stage_voxel_m = stage.source_voxel_m;
     }
     const IcpStageReport report =
-        AlignStage(stage_source.points, target, stage.radius_m, stage.iterations, settings, result.pose);
+        AlignStage(stage_source.points, target, stage.radius_m, stage.max_iterations, settings, result.pose);
     result.iterations += report.iterations;
     result.stages.push_back(report);
     if (report.correspondences < settings.min_correspondences) {

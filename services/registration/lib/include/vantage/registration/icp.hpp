@@ -35,6 +35,14 @@ struct IcpSettings {
   std::size_t min_correspondences = 30;
 };
 
+// One stage of the schedule: capture stages first, then the paper's.
+struct IcpStage {
+  double radius_m;
+  int max_iterations;
+  double source_voxel_m;  // 0: the source as given
+};
+std::vector<IcpStage> StagesOf(const IcpSettings& settings);
+
 // The map side of a registration: points, normals and the kd-tree, built once and shared by all stages (and by the
 // quality figures). `point_spacing_m` is the map's voxel size: the nearest map sample of a surface point can lie that
 // far along the surface, so the correspondence search looks that much beyond the stage radius.

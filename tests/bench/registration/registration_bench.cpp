@@ -1,0 +1,217 @@
+// vantage-registration benchmark: simulated TLS scans with 40 cm / 5° odometry error registered against the combined
+// map by Vantage's ICP (point-to-plane, point-to-point) and by PCL's ICP, GICP and NDT with the same stages, in one
+// run; then Vantage point-to-plane (and PCL ICP where affordable) against scan size. Prints tables; asserts nothing.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <tbb/info.h>
+
+#include "../../unit/registration_sim_sequence.hpp"
+#include "drivers/scan_presets.hpp"
+#include "pcl_baselines.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/common/pose.hpp"
+#include "vantage/registration/register_scan.hpp"
+
+namespace vantage::bench {
+namespace {
+
+using registration::CombinedMap;
+using registration::RegistrationResult;
+using registration::RegistrationSettings;
+using registration::testing::SimScan;
+
+struct Row {
+  std::string method;
+  std::string note;
+  std::size_t scans = 0;
+  double seconds = 0.0;      // summed: registration as a whole (Vantage: preprocess + crop + ICP + gate)
+  double icp_seconds = 0.0;  // summed: the alignment alone
+  double iterations = 0.0;
+  double max_error_mm = 0.0;
+  double max_error_deg = 0.0;
+  double sum_error_mm = 0.0;
+};
+
+void Add(Row& row, double seconds, double icp_seconds, int iterations, const Eigen::Isometry3d& pose,
+         const Eigen::Isometry3d& truth) {
+  ++row.scans;
+  row.seconds += seconds;
+  row.icp_seconds += icp_seconds;
+  row.iterations += iterations;
+  const double mm = TranslationDistance(pose, truth) * 1000;
+  row.max_error_mm = std::max(row.max_error_mm, mm);
+  row.max_error_deg = std::max(row.max_error_deg, RotationAngleDeg(pose, truth));
+  row.sum_error_mm += mm;
+}
+
+// Ratios compare alignment times on the same scans: PCL ICP's per-scan time over this method's.
+void PrintRows(const std::vector<Row>& rows) {
+  double baseline_s = 0.0;
+  for (const Row& row : rows) {
+    if (row.method == "PCL ICP" && row.scans > 0) baseline_s = row.icp_seconds / static_cast<double>(row.scans);
+  }
+  std::printf(
+      "| method | scans | s/scan (all) | s/scan (align) | iterations/scan | mean err mm | max err mm | "
+      "max err deg | PCL ICP ÷ this (align) | note |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& row : rows) {
+    if (row.scans == 0) continue;
+    const double n = static_cast<double>(row.scans);
+    const double align_s = row.icp_seconds / n;
+    char ratio[32] = "—";
+    if (baseline_s > 0.0) std::snprintf(ratio, sizeof ratio, "%.1f×", baseline_s / align_s);
+    std::printf("| %s | %zu | %.3f | %.3f | %.0f | %.3f | %.3f | %.4f | %s | %s |\n", row.method.c_str(), row.scans,
+                row.seconds / n, align_s, row.iterations / n, row.sum_error_mm / n, row.max_error_mm, row.max_error_deg,
+                ratio, row.note.c_str());
+  }
+  std::fflush(stdout);
+}
+
+// The same inputs PCL gets for every method: the preprocessed scan sampled at each stage's voxel, the map crop.
+std::vector<BaselineStage> StagesFor(const PointCloud& preprocessed, const registration::IcpSettings& icp) {
+  std::vector<BaselineStage> stages;
+  for (const registration::IcpStage& stage : registration::StagesOf(icp)) {
+    const PointCloud sampled =
+        stage.source_voxel_m > 0 ? VoxelDownsample(preprocessed, stage.source_voxel_m) : preprocessed;
+    stages.push_back({stage.radius_m, stage.max_iterations, sampled.points});
+  }
+  return stages;
+}
+
+// NDT works on its own scale: voxel resolutions, coarse to fine, on the 5 cm source.
+std::vector<BaselineStage> NdtStages(const PointCloud& preprocessed) {
+  const PointCloud sampled = VoxelDownsample(preprocessed, 0.05);
+  return {{2.0, 35, sampled.points}, {1.0, 35, sampled.points}, {0.5, 35, sampled.points}};
+}
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Angular step for a scan of about `points` rays over 360° × (−60…90°).
+double StepForPoints(double points) { return std::sqrt(360.0 * 150.0 / points); }
+
+int Run(const Flags& flags) {
+  const std::string world_name = flags.Get("world");
+  const std::size_t scans = static_cast<std::size_t>(flags.GetInt("scans"));
+  const std::size_t pcl_icp_scans = static_cast<std::size_t>(flags.GetInt("pcl-icp-scans"));
+  const std::size_t pcl_gicp_scans = static_cast<std::size_t>(flags.GetInt("pcl-gicp-scans"));
+  const double pcl_icp_max_points = flags.GetDouble("pcl-icp-max-points");
+  const sim::World world = sim::MakeWorld(world_name, 1);
+  const sim::RayCaster caster(world.mesh);
+
+  registration::testing::SimSequenceSettings sequence;
+  sequence.world = world_name;
+  sequence.scans = scans + 1;  // the first builds the map
+  const double step_deg = drivers::PresetStepDeg(drivers::ResolutionPreset::kOneSixteenth);
+  sequence.scan.horizontal_step_deg = step_deg;
+  sequence.scan.vertical_step_deg = step_deg;
+  auto start = std::chrono::steady_clock::now();
+  const std::vector<SimScan> mission = registration::testing::MakeSimSequence(world, caster, sequence);
+  std::printf(
+      "# Registration benchmark: world %s, %zu scans at the 1/16 preset (%.4f°, %zu points each), odometry "
+      "error %.0f cm / %.0f°, %d TBB threads; scans simulated in %.1f s\n\n",
+      world_name.c_str(), mission.size() - 1, step_deg, mission.front().points.size(), sequence.odometry_error_m * 100,
+      sequence.odometry_error_deg, tbb::info::default_concurrency(), Seconds(start));
+
+  // Each scan registers against the map of all earlier scans at their true poses, so every method meets the same map.
+  const RegistrationSettings p2plane;
+  RegistrationSettings p2point;
+  p2point.icp.metric = registration::IcpMetric::kPointToPoint;
+  std::vector<Row> rows = {{"Vantage point-to-plane", "preprocess from raw included in 'all'"},
+                           {"Vantage point-to-point", "same stages"},
+                           {"PCL ICP", "same stages and inputs"},
+                           {"PCL GICP", "same stages and inputs"},
+                           {"PCL NDT", "resolutions 2, 1, 0.5 m on the 5 cm source"}};
+  CombinedMap map;
+  map.Put("0", registration::Preprocess(mission[0].points, p2plane.preprocess), mission[0].truth);
+  for (std::size_t i = 1; i < mission.size(); ++i) {
+    const SimScan& scan = mission[i];
+    const double height_m = scan.truth.translation().z();
+    const RegistrationResult plane = RegisterScan({scan.points, false, scan.prior, height_m}, map, {}, p2plane);
+    Add(rows[0], plane.quality.time_s, plane.timings.icp_s, plane.quality.iterations, plane.pose, scan.truth);
+    const RegistrationResult point = RegisterScan({scan.points, false, scan.prior, height_m}, map, {}, p2point);
+    Add(rows[1], point.quality.time_s, point.timings.icp_s, point.quality.iterations, point.pose, scan.truth);
+    std::fprintf(stderr, "scan %zu: vantage p2plane %.2f s %.3f mm, p2point %.2f s %.3f mm\n", i, plane.quality.time_s,
+                 TranslationDistance(plane.pose, scan.truth) * 1000, point.quality.time_s,
+                 TranslationDistance(point.pose, scan.truth) * 1000);
+
+    // PCL sees what Vantage's ICP saw: the preprocessed scan and the map crop around the prior.
+    start = std::chrono::steady_clock::now();
+    const registration::MapCrop crop = map.Crop(scan.prior.translation(), p2plane.crop_radius_m);
+    const double setup_s = plane.timings.preprocess_s + Seconds(start);
+    const std::vector<BaselineStage> stages = StagesFor(plane.preprocessed, p2plane.icp);
+    if (i <= pcl_icp_scans) {
+      const BaselineResult r = PclIcp(crop.points, stages, scan.prior);
+      Add(rows[2], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
+      std::fprintf(stderr, "scan %zu: pcl icp %.1f s %.3f mm\n", i, r.seconds,
+                   TranslationDistance(r.pose, scan.truth) * 1000);
+    }
+    if (i <= pcl_gicp_scans) {
+      const BaselineResult r = PclGicp(crop.points, stages, scan.prior);
+      Add(rows[3], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
+      std::fprintf(stderr, "scan %zu: pcl gicp %.1f s %.3f mm\n", i, r.seconds,
+                   TranslationDistance(r.pose, scan.truth) * 1000);
+    }
+    const BaselineResult ndt = PclNdt(crop.points, NdtStages(plane.preprocessed), scan.prior);
+    Add(rows[4], setup_s + ndt.seconds, ndt.seconds, ndt.iterations, ndt.pose, scan.truth);
+    map.Put(std::to_string(i), plane.preprocessed, scan.truth);
+  }
+  if (pcl_icp_scans < scans) rows[2].note += "; first " + std::to_string(pcl_icp_scans) + " scan(s) only (slow)";
+  if (pcl_gicp_scans < scans) rows[3].note += "; first " + std::to_string(pcl_gicp_scans) + " scan(s) only";
+  std::printf("## Methods (%zu scans; PCL ICP's ratio compares the scans both ran)\n\n", scans);
+  PrintRows(rows);
+
+  // Scaling: scan 1 at several angular steps, against the map of scan 0.
+  std::printf("\n## Scan size (scan 1 against scan 0's map; raw points into RegisterScan)\n\n");
+  std::printf(
+      "| raw points | preprocessed | Vantage p2plane s (all) | s (align) | err mm | err deg | PCL ICP s (align) |"
+      " err mm | PCL ICP ÷ Vantage (align) |\n|---|---|---|---|---|---|---|---|---|\n");
+  CombinedMap first;
+  first.Put("0", registration::Preprocess(mission[0].points, p2plane.preprocess), mission[0].truth);
+  for (const double millions : {0.25, 0.5, 1.0, 2.0}) {
+    drivers::ScanSettings settings = sequence.scan;
+    settings.horizontal_step_deg = settings.vertical_step_deg = StepForPoints(millions * 1e6);
+    sim::SimScanner scanner(
+        caster, [] { return Eigen::Isometry3d::Identity(); }, 99);
+    const SimScan& scan = mission[1];
+    const PointCloud raw = scanner.CaptureAt(scan.truth, settings).points;
+    const RegistrationResult plane =
+        RegisterScan({raw, false, scan.prior, scan.truth.translation().z()}, first, {}, p2plane);
+    std::printf("| %zu | %zu | %.3f | %.3f | %.3f | %.4f |", raw.size(), plane.preprocessed.size(),
+                plane.quality.time_s, plane.timings.icp_s, TranslationDistance(plane.pose, scan.truth) * 1000,
+                RotationAngleDeg(plane.pose, scan.truth));
+    if (millions * 1e6 <= pcl_icp_max_points) {
+      const registration::MapCrop crop = first.Crop(scan.prior.translation(), p2plane.crop_radius_m);
+      const BaselineResult r = PclIcp(crop.points, StagesFor(plane.preprocessed, p2plane.icp), scan.prior);
+      std::printf(" %.2f | %.3f | %.1f× |\n", r.seconds, TranslationDistance(r.pose, scan.truth) * 1000,
+                  r.seconds / plane.timings.icp_s);
+    } else {
+      std::printf(" — | — | — (PCL ICP skipped above %.2g points) |\n", pcl_icp_max_points);
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace vantage::bench
+
+int main(int argc, char** argv) {
+  using vantage::FlagSpec;
+  const vantage::Flags flags(argc, argv, "registration_bench: Vantage ICP vs PCL ICP/GICP/NDT on simulated TLS scans",
+                             {
+                                 FlagSpec{"world", "lab", "sim world", ""},
+                                 FlagSpec{"scans", "4", "scans registered (after the one that starts the map)", ""},
+                                 FlagSpec{"pcl-icp-scans", "1", "scans PCL ICP registers (it is slow)", ""},
+                                 FlagSpec{"pcl-gicp-scans", "2", "scans PCL GICP registers", ""},
+                                 FlagSpec{"pcl-icp-max-points", "250000", "largest raw scan PCL ICP runs on", ""},
+                             });
+  return vantage::bench::Run(flags);
+}
