@@ -13,8 +13,9 @@ struct Waypoint {
 };
 
 struct DriveResult {
-  double distance_m = 0.0;  // as commanded (odometry)
+  double distance_m = 0.0;  // driven, as the odometry measures it
   bool reached = true;      // false when the base had to stop short of the last waypoint
+  double duration_s = 0.0;  // simulated time the drive takes, turns included (reported, not slept)
 };
 
 // A mobile base: follows waypoints given in its odometry frame and reports its odometry pose (planar, z = 0).

@@ -14,6 +14,49 @@ drivers::Waypoint ToWaypoint(const Eigen::Isometry3d& pose) {
   return {pose.translation().x(), pose.translation().y(), YawOf(pose)};
 }
 
+double WrapAngle(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
+
+// An odometry pose along the commanded path and how far along the path (m) it is.
+struct PathSample {
+  drivers::Waypoint odometry;
+  double travelled_m;
+};
+
+// The motion a differential drive makes for the path: turn to face each waypoint, drive to it, finally turn to the
+// last waypoint's heading; sampled every `step_m` along straight stretches and `turn_step_rad` in turns.
+std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::vector<drivers::Waypoint>& path,
+                                   double step_m, double turn_step_rad) {
+  std::vector<PathSample> samples;
+  drivers::Waypoint pose = start;
+  double travelled = 0.0;
+  auto turn_to = [&](double yaw) {
+    const double delta = WrapAngle(yaw - pose.yaw_rad);
+    const int steps = static_cast<int>(std::ceil(std::abs(delta) / turn_step_rad));
+    const double from = pose.yaw_rad;
+    for (int i = 1; i <= steps; ++i) {
+      pose.yaw_rad = from + delta * i / steps;
+      samples.push_back({pose, travelled});
+    }
+  };
+  for (const drivers::Waypoint& target : path) {
+    const double dx = target.x - pose.x, dy = target.y - pose.y, length = std::hypot(dx, dy);
+    if (length > 1e-3) {
+      turn_to(std::atan2(dy, dx));
+      const drivers::Waypoint from = pose;
+      const int steps = static_cast<int>(std::ceil(length / step_m));
+      for (int i = 1; i <= steps; ++i) {
+        pose.x = from.x + dx * i / steps;
+        pose.y = from.y + dy * i / steps;
+        samples.push_back({pose, travelled + length * i / steps});
+      }
+      travelled += length;
+    }
+  }
+  turn_to(path.back().yaw_rad);
+  if (!samples.empty()) samples.back().odometry = path.back();  // exactly the commanded end
+  return samples;
+}
+
 }  // namespace
 
 SimBase::SimBase(const World& world, const drivers::Waypoint& true_start, std::uint64_t seed, SimBaseSettings settings)
@@ -22,20 +65,18 @@ SimBase::SimBase(const World& world, const drivers::Waypoint& true_start, std::u
 drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_in_odom) {
   drivers::DriveResult result;
   if (path_in_odom.empty()) return result;
-  drivers::Waypoint previous = state_.odometry;
-  for (const drivers::Waypoint& waypoint : path_in_odom) {
-    result.distance_m += std::hypot(waypoint.x - previous.x, waypoint.y - previous.y);
-    previous = waypoint;
-  }
+  constexpr double kDegToRad = std::numbers::pi / 180.0;
+  const std::vector<PathSample> samples =
+      SamplePath(state_.odometry, path_in_odom, settings_.check_step_m, settings_.check_turn_step_deg * kDegToRad);
+  const double length_m = samples.empty() ? 0.0 : samples.back().travelled_m;
 
   const Eigen::Isometry3d odometry_start = ToIsometry(state_.odometry);
-  const Eigen::Isometry3d odometry_end = ToIsometry(path_in_odom.back());
-  const Eigen::Isometry3d motion = odometry_start.inverse() * odometry_end;
   const Eigen::Isometry3d true_start = ToIsometry(state_.truth);
+  const Eigen::Isometry3d motion = odometry_start.inverse() * ToIsometry(path_in_odom.back());
 
-  Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
-  const double turned_deg = std::abs(YawOf(motion)) * 180.0 / std::numbers::pi;
-  if (result.distance_m >= settings_.still_leg_m || turned_deg > 0.5) {
+  Eigen::Vector3d error(0, 0, 0);  // x, y, yaw at the end of the leg, in the base frame
+  const double turned_deg = std::abs(YawOf(motion)) / kDegToRad;
+  if (length_m >= settings_.still_leg_m || turned_deg > 0.5) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double magnitude =
         settings_.leg_error_min_m + unit(rng_) * (settings_.leg_error_max_m - settings_.leg_error_min_m);
@@ -43,25 +84,58 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     const double yaw_deg = settings_.leg_yaw_error_min_deg +
                            unit(rng_) * (settings_.leg_yaw_error_max_deg - settings_.leg_yaw_error_min_deg);
     const double yaw_sign = unit(rng_) < 0.5 ? -1.0 : 1.0;
-    error = PlanarPose(magnitude * std::cos(direction), magnitude * std::sin(direction),
-                       yaw_sign * yaw_deg * std::numbers::pi / 180.0);
+    error = {magnitude * std::cos(direction), magnitude * std::sin(direction), yaw_sign * yaw_deg * kDegToRad};
   }
+  // The error builds up with the distance driven (turns count as a share of the leg when it has no length).
+  auto truth_at = [&](const drivers::Waypoint& odometry, double fraction, double scale) {
+    const Eigen::Vector3d e = scale * fraction * error;
+    return ToWaypoint(true_start * odometry_start.inverse() * ToIsometry(odometry) * PlanarPose(e.x(), e.y(), e.z()));
+  };
+  auto free = [&](const drivers::Waypoint& pose) {
+    return FootprintFree(world_, pose.x, pose.y, pose.yaw_rad, settings_.footprint);
+  };
+  auto finish = [&](const drivers::Waypoint& odometry, const drivers::Waypoint& truth, double travelled_m,
+                    double turned_rad) {
+    state_.odometry = odometry;
+    state_.truth = truth;
+    result.distance_m = travelled_m;
+    result.duration_s = travelled_m / settings_.speed_m_s + turned_rad / (settings_.turn_rate_deg_s * kDegToRad);
+  };
 
-  // Shrink the error until the true pose is collision-free; if even the exact commanded pose collides, stay put.
-  const Eigen::Vector3d error_translation = error.translation();
-  const double error_yaw = YawOf(error);
-  for (double scale : {1.0, 0.8, 0.6, 0.4, 0.2, 0.0}) {
-    const Eigen::Isometry3d scaled =
-        PlanarPose(scale * error_translation.x(), scale * error_translation.y(), scale * error_yaw);
-    const drivers::Waypoint truth = ToWaypoint(true_start * motion * scaled);
-    if (FootprintFree(world_, truth.x, truth.y, truth.yaw_rad, settings_.footprint)) {
-      state_.truth = truth;
-      state_.odometry = path_in_odom.back();
+  double turned_rad = 0.0;
+  drivers::Waypoint last_odometry = state_.odometry, last_truth = state_.truth;
+  double last_travelled = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const PathSample& sample = samples[i];
+    const double fraction = length_m > 0 ? sample.travelled_m / length_m : static_cast<double>(i + 1) / samples.size();
+    const drivers::Waypoint truth = truth_at(sample.odometry, fraction, 1.0);
+    const bool last = i + 1 == samples.size();
+    if (!free(truth)) {
+      if (last) break;  // the goal itself: try a smaller error below
+      result.reached = false;
+      finish(last_odometry, last_truth, last_travelled, turned_rad);
+      return result;
+    }
+    turned_rad += std::abs(WrapAngle(sample.odometry.yaw_rad - last_odometry.yaw_rad));
+    last_odometry = sample.odometry;
+    last_truth = truth;
+    last_travelled = sample.travelled_m;
+    if (last) {
+      finish(sample.odometry, truth, sample.travelled_m, turned_rad);
+      return result;
+    }
+  }
+  if (samples.empty()) return result;
+  // Only the goal collides: shrink the leg's error until it is free; if even the exact goal collides, stop before it.
+  for (double scale : {0.8, 0.6, 0.4, 0.2, 0.0}) {
+    const drivers::Waypoint truth = truth_at(samples.back().odometry, 1.0, scale);
+    if (free(truth)) {
+      finish(samples.back().odometry, truth, length_m, turned_rad);
       return result;
     }
   }
   result.reached = false;
-  result.distance_m = 0.0;
+  finish(last_odometry, last_truth, last_travelled, turned_rad);
   return result;
 }
 

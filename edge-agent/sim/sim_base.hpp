@@ -17,10 +17,18 @@ struct SimBaseSettings {
   double leg_yaw_error_min_deg = 1.0;
   double leg_yaw_error_max_deg = 3.0;
   double still_leg_m = 0.01;  // a leg shorter than this is no motion and gets no error
+  // How finely the path is checked for collisions: along straight stretches and in turns on the spot.
+  double check_step_m = 0.05;
+  double check_turn_step_deg = 5.0;
+  double speed_m_s = 0.4;  // a cautious indoor speed for a Volta
+  double turn_rate_deg_s = 30.0;
 };
 
-// A differential-drive base in a simulated world. Odometry reports exactly the commanded poses; the true pose gets a
-// seeded error per leg, shrunk when the erroneous pose would collide with the world.
+// A differential-drive base in a simulated world. It turns on the spot to face each waypoint, drives straight to it,
+// and at the last one turns to its heading. Odometry reports exactly the commanded poses; the true pose gets a seeded
+// error per leg that grows along the path. The footprint is checked against the world along the whole true path: where
+// it would hit something the base stops at the last free pose and reports the path as not reached. An error that
+// makes only the final pose collide is shrunk rather than stopping just short of the goal.
 class SimBase : public drivers::Base {
  public:
   // The odometry frame starts at the base's start pose (odometry pose = identity there).
