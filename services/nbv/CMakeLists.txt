@@ -6,6 +6,10 @@ add_library(vantage_nbv STATIC
   lib/src/gain.cpp
   lib/src/stopping.cpp
   lib/src/path.cpp
+  lib/src/surface_gain.cpp
+  lib/src/strategy.cpp
+  lib/src/candidate_scoring.cpp
+  lib/src/phases.cpp
   lib/src/plan_next_view.cpp)
 target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen)

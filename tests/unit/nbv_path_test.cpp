@@ -74,16 +74,40 @@ TEST(NbvDownProjection, InflatesObstaclesByTheFootprint) {
   // An unknown column: the 2D cells under it are unknown.
   for (int z = 0; z < 5; ++z) voxels.states[voxels.Index({0, 0, z})] = VoxelState::kUnknown;
   std::unordered_set<Eigen::Vector2i, Hash2i> obstacles{{20, 20}};  // 0.1 m cell at (2.0..2.1, 2.0..2.1)
-  const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37});
+  const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37, 0.23});
   EXPECT_EQ(grid.size, Eigen::Vector2i(40, 40));
   EXPECT_EQ(grid.states[grid.Index({20, 20})], CellState::kOccupied);
   EXPECT_EQ(grid.states[grid.Index({0, 0})], CellState::kUnknown);
   EXPECT_FALSE(grid.IsTraversable({0, 0}));
-  // Centres within 0.37 m + half a cell of the obstacle's centre are blocked; farther ones are free.
-  EXPECT_FALSE(grid.IsTraversable({24, 20}));
-  EXPECT_TRUE(grid.IsTraversable({25, 20}));
-  EXPECT_FALSE(grid.IsTraversable({23, 22}));  // 0.36 m
-  EXPECT_TRUE(grid.IsTraversable({23, 23}));   // 0.42+ m
+  // Centres within 0.37 m + half a cell of the obstacle's centre are not clear (no turning there); farther ones are.
+  EXPECT_FALSE(grid.IsClear({24, 20}));
+  EXPECT_TRUE(grid.IsClear({25, 20}));
+  EXPECT_FALSE(grid.IsClear({23, 22}));  // 0.36 m
+  EXPECT_TRUE(grid.IsClear({23, 23}));   // 0.42+ m
+  // Driving straight needs only the half width + margin (0.23 m + half a cell).
+  EXPECT_FALSE(grid.IsTraversable({22, 20}));  // 0.2 m
+  EXPECT_TRUE(grid.IsTraversable({23, 20}));   // 0.3 m
+  EXPECT_TRUE(grid.IsTraversable({24, 20}));
+}
+
+TEST(NbvPath, ANarrowDoorIsPassedStraightAndCornersAreWhereTheRobotCanTurn) {
+  // Two open areas joined by a door 0.7 m wide: traversable (half width) but nowhere clear (circumscribed radius).
+  VoxelGrid voxels;
+  voxels.resolution_m = 0.4;
+  voxels.size = Eigen::Vector3i(20, 10, 5);
+  voxels.states.assign(static_cast<std::size_t>(voxels.size.prod()), VoxelState::kFree);
+  std::unordered_set<Eigen::Vector2i, Hash2i> obstacles;
+  for (int y = 0; y < 40; ++y)
+    if (y < 16 || y > 22) obstacles.insert({40, y});  // wall at x = 4.0..4.1 m, door y = 1.6..2.3 m
+  const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37, 0.23});
+  const DistanceField field = Dijkstra(grid, grid.CellAt({1.0, 0.5}), 3.0);
+  const Eigen::Vector2i goal = grid.CellAt({7.0, 3.5});
+  ASSERT_NE(field.distance_m[grid.Index(goal)], DistanceField::kUnreachable);
+  const std::vector<Eigen::Vector2d> path = SimplifyPath(grid, TracePath(grid, field, goal));
+  ASSERT_GE(path.size(), 3u);
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    EXPECT_TRUE(grid.IsClear(grid.CellAt(path[i]))) << path[i].transpose();
+  for (std::size_t i = 1; i < path.size(); ++i) EXPECT_TRUE(SegmentTraversable(grid, path[i - 1], path[i]));
 }
 
 }  // namespace

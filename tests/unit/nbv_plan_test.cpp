@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "two_room_world.hpp"
+#include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
 
 namespace vantage::nbv {
@@ -17,15 +18,22 @@ void ScanAt(const testing::TwoRoomWorld& world, OccupancyMap& map, const Eigen::
   map.InsertScan(world.Scan(origin, 0.5, settings.fov_min_deg, settings.fov_max_deg), origin, kMaxRange);
 }
 
-NbvSettings Structural() {
+NbvSettings Structural(Strategy strategy = Strategy::kBimbot) {
   NbvSettings settings;
   settings.max_range_m = kMaxRange;
   settings.scanner_height_m = kScannerHeight;
+  settings.strategy = strategy;
+  settings.scan_step_deg = 0.5;  // the test world's scans
   return settings;
 }
 
-// Every point of the path, sampled every 2 cm, keeps the robot's footprint radius off the true solids.
+// Every point of the path, sampled every 2 cm, keeps the robot's half width off the true solids (it drives along
+// the path), and every corner, where it turns, its circumscribed radius.
 void ExpectCollisionFree(const testing::TwoRoomWorld& world, const NbvPlan& plan, const NbvSettings& settings) {
+  for (const Eigen::Vector2d& corner : plan.path) {
+    EXPECT_GE(world.ClearanceInBand(corner), settings.robot_radius_m)
+        << corner.transpose() << " in " << plan.path.size();
+  }
   for (std::size_t i = 1; i < plan.path.size(); ++i) {
     const Eigen::Vector2d from = plan.path[i - 1], to = plan.path[i];
     const int steps = std::max(1, static_cast<int>((to - from).norm() / 0.02));
@@ -33,7 +41,7 @@ void ExpectCollisionFree(const testing::TwoRoomWorld& world, const NbvPlan& plan
       const Eigen::Vector2d point = from + (to - from) * (static_cast<double>(step) / steps);
       EXPECT_TRUE(plan.grid.IsTraversable(plan.grid.CellAt(point))) << point.transpose();
       EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(point)) << point.transpose();
-      EXPECT_GE(world.ClearanceInBand(point), settings.robot_radius_m) << point.transpose();
+      EXPECT_GE(world.ClearanceInBand(point), settings.robot_half_width_m) << point.transpose();
     }
   }
 }
@@ -56,7 +64,6 @@ TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
   // Room B is what the first scan could not see: the best view is at the door or beyond it, and still overlaps
   // room A enough to be registered.
   EXPECT_GT(plan.next_pose.x, 7.0);
-  EXPECT_GE(plan.top_candidates.front().expected_overlap, settings.min_expected_overlap);
   EXPECT_GE(plan.gain, settings.stop_unknown_voxels);
   ASSERT_GE(plan.path.size(), 2u);
   EXPECT_LT((plan.path.front() - Eigen::Vector2d(2.0, 2.5)).norm(), 0.1);
@@ -69,17 +76,16 @@ TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
   for (std::size_t i = 0; i < plan.top_candidates.size(); ++i) {
     const ScoredCandidate& candidate = plan.top_candidates[i];
     EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(candidate.xy)) << candidate.xy.transpose();
-    const double registrability =
-        std::pow(std::min(1.0, candidate.expected_overlap / settings.min_expected_overlap), 4);
+    // BIMBot as published: distinct unknown voxels decayed by the straight-line distance.
     EXPECT_NEAR(candidate.score,
-                candidate.gain * std::exp(-settings.lambda_per_m * candidate.path_length_m) * registrability, 1e-9);
+                candidate.gain * std::exp(-settings.lambda_per_m * (candidate.xy - Eigen::Vector2d(2.0, 2.5)).norm()),
+                1e-6 * candidate.score);
     if (i > 0) {
       EXPECT_LE(candidate.score, plan.top_candidates[i - 1].score);
     }
   }
-  // No cell a robot may stand on lies outside the building.
-  for (std::size_t cell = 0; cell < plan.grid.cell_count(); ++cell) {
-    if (!plan.grid.traversable[cell]) continue;
+  // No cell the robot can reach lies outside the building.
+  for (std::size_t cell : ReachableCells(plan.grid, plan.grid.CellAt({2.0, 2.5}))) {
     const Eigen::Vector2d centre = plan.grid.CentreOf(plan.grid.CellOf(cell));
     EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(centre)) << centre.transpose();
   }
@@ -132,6 +138,68 @@ TEST(NbvPlan, MepPhaseRebuildsAtTenCentimetresAndLooksUp) {
     EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding({plan.next_pose.x, plan.next_pose.y}));
     ExpectCollisionFree(world, plan, settings);
   }
+}
+
+TEST(NbvPlan, VantageScoresSurfaceGainByPathLengthAndRegistrability) {
+  const testing::TwoRoomWorld world;
+  const NbvSettings settings = Structural(Strategy::kVantage);
+  OccupancyMap map;
+  ScanAt(world, map, {2.0, 2.5}, settings);
+  const NbvPlan plan = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+  ASSERT_FALSE(plan.stop) << plan.stop_reason;
+  EXPECT_GT(plan.captured_faces, 0.0);
+  ExpectCollisionFree(world, plan, settings);
+  // Room B is unseen: the best view looks into it, and still overlaps room A enough to be registered.
+  EXPECT_GT(plan.next_pose.x, 6.0);
+  EXPECT_GE(plan.top_candidates.front().expected_overlap, settings.min_expected_overlap);
+  for (std::size_t i = 0; i < plan.top_candidates.size(); ++i) {
+    const ScoredCandidate& candidate = plan.top_candidates[i];
+    EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding(candidate.xy)) << candidate.xy.transpose();
+    EXPECT_NEAR(candidate.value, candidate.surface_gain + candidate.unknown_gain, 1e-9);
+    EXPECT_DOUBLE_EQ(candidate.distance_m, candidate.path_length_m);
+    const double registrability =
+        std::pow(std::min(1.0, candidate.expected_overlap / settings.min_expected_overlap), 4);
+    EXPECT_NEAR(candidate.score,
+                candidate.value * std::exp(-settings.lambda_per_m * candidate.path_length_m) * registrability,
+                1e-9 * std::max(1.0, candidate.score));
+  }
+}
+
+TEST(NbvPlan, VantageStopsOnceTheSurfaceIsCaptured) {
+  const testing::TwoRoomWorld world;
+  const NbvSettings settings = Structural(Strategy::kVantage);
+  OccupancyMap map;
+  Eigen::Vector2d position(2.0, 2.5);
+  ScanAt(world, map, position, settings);
+  NbvPlan plan;
+  for (int scan = 1; scan <= 12; ++scan) {
+    plan = PlanNextView(map, {position.x(), position.y(), 0.0}, settings);
+    std::printf("vantage after scan %d: stop %d (%s) next (%.2f, %.2f) best %.1f / %.1f\n", scan, plan.stop,
+                plan.stop_reason.c_str(), plan.next_pose.x, plan.next_pose.y, plan.best_value, plan.stop_threshold);
+    if (plan.stop) break;
+    ExpectCollisionFree(world, plan, settings);
+    position = {plan.next_pose.x, plan.next_pose.y};
+    ScanAt(world, map, position, settings);
+  }
+  ASSERT_TRUE(plan.stop);
+  EXPECT_NE(plan.stop_reason.find("below stop_surface_fraction"), std::string::npos) << plan.stop_reason;
+  EXPECT_GE(map.scan_count(), 2u);
+}
+
+TEST(NbvPlan, RandomStrategyGoesToAReachableRoofedCellAndIsSeeded) {
+  const testing::TwoRoomWorld world;
+  NbvSettings settings = Structural(Strategy::kRandom);
+  OccupancyMap map;
+  ScanAt(world, map, {2.0, 2.5}, settings);
+  settings.random_seed = 7;
+  const NbvPlan first = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+  const NbvPlan again = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+  ASSERT_FALSE(first.stop);
+  EXPECT_EQ(first.next_pose.x, again.next_pose.x);
+  EXPECT_EQ(first.next_pose.y, again.next_pose.y);
+  EXPECT_TRUE(testing::TwoRoomWorld::InsideBuilding({first.next_pose.x, first.next_pose.y}));
+  EXPECT_TRUE(first.grid.IsClear(first.grid.CellAt({first.next_pose.x, first.next_pose.y})));
+  ExpectCollisionFree(world, first, settings);
 }
 
 TEST(NbvPlan, MaxScansStops) {

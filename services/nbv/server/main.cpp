@@ -18,7 +18,9 @@
 #include "vantage/common/logging.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/nbv/phases.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
+#include "vantage/nbv/strategy.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 
 namespace vantage {
@@ -68,29 +70,37 @@ class MissionMaps {
   std::list<std::string> recency_;
 };
 
-// The phase's defaults (BIMBot: structural 0.4 m, -60..90 deg; MEP 0.1 m, 30..90 deg), overridden by every
-// non-zero field of the request.
-nbv::NbvSettings SettingsOf(const v1::PlanRequest& request, const ServiceLimits& limits) {
-  nbv::NbvSettings settings;
-  if (request.phase() == v1::PHASE_MEP) {
-    settings.resolution_m = 0.1;
-    settings.fov_min_deg = 30.0;
-    settings.fov_max_deg = 90.0;
-    // Upward rays see the same ceiling from neighbouring cells: a coarser candidate sub-grid keeps a 0.1 m step
-    // within seconds, and the refinement around the best candidates restores the fine placement.
-    settings.candidate_spacing_m = 0.8;
+// Overrides the phase's defaults with every non-zero field of the request's settings.
+void ApplyGiven(const v1::PlannerSettings& given, nbv::PhaseSettings& phase, nbv::NbvSettings& common) {
+  if (given.resolution_m() > 0.0) phase.resolution_m = given.resolution_m();
+  if (given.fov_min_deg() != 0.0 || given.fov_max_deg() != 0.0) {
+    phase.fov_min_deg = given.fov_min_deg();
+    phase.fov_max_deg = given.fov_max_deg();
   }
-  const v1::PlannerSettings& given = request.settings();
-  if (given.resolution_m() > 0.0) settings.resolution_m = given.resolution_m();
-  if (given.fov_min_deg() != 0.0) settings.fov_min_deg = given.fov_min_deg();
-  if (given.fov_max_deg() != 0.0) settings.fov_max_deg = given.fov_max_deg();
-  if (given.lambda_per_m() > 0.0) settings.lambda_per_m = given.lambda_per_m();
-  if (given.stop_unknown_voxels() > 0) settings.stop_unknown_voxels = given.stop_unknown_voxels();
-  if (given.max_scans() > 0) settings.max_scans = given.max_scans();
-  settings.max_range_m = request.max_range_m() > 0.0 ? request.max_range_m() : limits.default_max_range_m;
-  settings.scanner_height_m = request.scanner_height_m() > 0.0 ? request.scanner_height_m()
-                              : request.robot_pose().z() > 0.0 ? request.robot_pose().z()
-                                                               : limits.default_scanner_height_m;
+  if (given.lambda_per_m() > 0.0) common.lambda_per_m = given.lambda_per_m();
+  if (given.stop_unknown_voxels() > 0) phase.stop_unknown_voxels = given.stop_unknown_voxels();
+  if (given.max_scans() > 0) common.max_scans = given.max_scans();
+}
+
+// The phases' defaults (BIMBot: structural 0.4 m, -60..90 deg; MEP 0.1 m, 30..90 deg), overridden by the request:
+// `settings` for the requested phase, `mep_settings` for the MEP phase an advance switches to.
+nbv::PhasedSettings SettingsOf(const v1::PlanRequest& request, nbv::Strategy strategy, const ServiceLimits& limits) {
+  nbv::PhasedSettings settings;
+  settings.common.strategy = strategy;
+  settings.common.random_seed = request.random_seed();
+  if (request.scan_step_deg() > 0.0) settings.common.scan_step_deg = request.scan_step_deg();
+  ApplyGiven(request.settings(), request.phase() == v1::PHASE_MEP ? settings.mep : settings.structural,
+             settings.common);
+  if (request.has_mep_settings()) ApplyGiven(request.mep_settings(), settings.mep, settings.common);
+  if (request.stop_surface_fraction() > 0.0) {
+    settings.structural.stop_surface_fraction = request.stop_surface_fraction();
+    settings.mep.stop_surface_fraction = request.stop_surface_fraction();
+  }
+  settings.mep_phase = request.advance_phase();
+  settings.common.max_range_m = request.max_range_m() > 0.0 ? request.max_range_m() : limits.default_max_range_m;
+  settings.common.scanner_height_m = request.scanner_height_m() > 0.0 ? request.scanner_height_m()
+                                     : request.robot_pose().z() > 0.0 ? request.robot_pose().z()
+                                                                      : limits.default_scanner_height_m;
   return settings;
 }
 
@@ -102,9 +112,9 @@ v1::Pose2D ToPose2D(double x, double y, double yaw_rad) {
   return pose;
 }
 
-void FillPlan(const nbv::NbvPlan& result, const v1::PlanRequest& request, v1::Plan& plan) {
+void FillPlan(const nbv::NbvPlan& result, v1::Phase phase, const v1::PlanRequest& request, v1::Plan& plan) {
   plan.set_after_scan(request.after_scan());
-  plan.set_phase(request.phase() == v1::PHASE_UNSPECIFIED ? v1::PHASE_STRUCTURAL : request.phase());
+  plan.set_phase(phase);
   plan.set_stop(result.stop);
   plan.set_stop_reason(result.stop_reason);
   *plan.mutable_next_pose() = ToPose2D(result.next_pose.x, result.next_pose.y, result.next_pose.yaw_rad);
@@ -129,6 +139,29 @@ void FillPlan(const nbv::NbvPlan& result, const v1::PlanRequest& request, v1::Pl
   }
   plan.set_planning_time_s(result.planning_time_s);
   plan.set_path_length_m(result.path_length_m);
+}
+
+void FillDetails(const nbv::PhasedPlan& phased, v1::Phase phase, v1::PlanResponse& response) {
+  const nbv::NbvPlan& result = phased.plan;
+  response.set_phase(phase);
+  response.set_scan_fov_min_deg(result.fov_min_deg);
+  response.set_scan_fov_max_deg(result.fov_max_deg);
+  response.set_phase_advanced(phased.phase_advanced);
+  response.set_mission_complete(phased.mission_complete);
+  response.set_strategy(std::string(nbv::StrategyName(result.strategy)));
+  response.set_resolution_m(result.resolution_m);
+  for (const nbv::ScoredCandidate& candidate : result.top_candidates) {
+    v1::CandidateDetail* out = response.add_candidates();
+    out->set_x(candidate.xy.x());
+    out->set_y(candidate.xy.y());
+    out->set_unknown_voxels(candidate.gain);
+    out->set_value(candidate.value);
+    out->set_surface_gain(candidate.surface_gain);
+    out->set_unknown_gain(candidate.unknown_gain);
+    out->set_path_length_m(candidate.path_length_m);
+    out->set_expected_overlap(candidate.expected_overlap);
+    out->set_score(candidate.score);
+  }
 }
 
 // Synchronous service: a plan is up to seconds of CPU work, which would stall the callback API's shared executor.
@@ -176,12 +209,19 @@ class PlannerService final : public v1::Planner::Service {
 
   grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
     if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
-    const nbv::NbvSettings settings = SettingsOf(*request, limits_);
-    if (!(settings.resolution_m >= 0.02 && settings.resolution_m <= 2.0)) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "resolution_m must be within 0.02..2 m"};
+    const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(request->strategy());
+    if (!strategy) {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              "unknown strategy '" + request->strategy() + "' (known: vantage, bimbot, random)"};
     }
-    if (!(settings.fov_min_deg < settings.fov_max_deg) || settings.fov_min_deg < -90.0 || settings.fov_max_deg > 90.0) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, "the field of view must satisfy -90 <= fov_min < fov_max <= 90"};
+    const nbv::PhasedSettings phased_settings = SettingsOf(*request, *strategy, limits_);
+    for (const nbv::PhaseSettings& phase : {phased_settings.structural, phased_settings.mep}) {
+      if (!(phase.resolution_m >= 0.02 && phase.resolution_m <= 2.0)) {
+        return {grpc::StatusCode::INVALID_ARGUMENT, "resolution_m must be within 0.02..2 m"};
+      }
+      if (!(phase.fov_min_deg < phase.fov_max_deg) || phase.fov_min_deg < -90.0 || phase.fov_max_deg > 90.0) {
+        return {grpc::StatusCode::INVALID_ARGUMENT, "the field of view must satisfy -90 <= fov_min < fov_max <= 90"};
+      }
     }
     const std::shared_ptr<MissionMap> mission = maps_.Get(request->mission_id());
     const std::lock_guard lock(mission->mutex);
@@ -199,18 +239,24 @@ class PlannerService final : public v1::Planner::Service {
     if (mission->scan_ids.empty()) return {grpc::StatusCode::FAILED_PRECONDITION, "the occupancy map holds no scans"};
 
     // The phase decides the resolution; switching phases rebuilds the octree from the stored scans.
-    mission->map.SetResolution(settings.resolution_m);
     const Eigen::Isometry3d robot = ToIsometry(request->robot_pose());
-    const nbv::NbvPlan result =
-        nbv::PlanNextView(mission->map, {robot.translation().x(), robot.translation().y(), YawOf(robot)}, settings);
-    FillPlan(result, *request, *response->mutable_plan());
+    const nbv::Phase requested = request->phase() == v1::PHASE_MEP ? nbv::Phase::kMep : nbv::Phase::kStructural;
+    const nbv::PhasedPlan phased = nbv::PlanPhased(
+        mission->map, {robot.translation().x(), robot.translation().y(), YawOf(robot)}, requested, phased_settings);
+    const nbv::NbvPlan& result = phased.plan;
+    const v1::Phase phase = phased.phase == nbv::Phase::kMep ? v1::PHASE_MEP : v1::PHASE_STRUCTURAL;
+    FillPlan(result, phase, *request, *response->mutable_plan());
+    FillDetails(phased, phase, *response);
+    const nbv::NbvSettings settings = nbv::SettingsFor(phased_settings, phased.phase);
     spdlog::info(
-        "event=planned mission={} after_scan={} phase={} resolution_m={} stop={} reason=\"{}\" next_x={:.2f} "
+        "event=planned mission={} after_scan={} strategy={} phase={} resolution_m={} stop={} reason=\"{}\" "
+        "next_x={:.2f} "
         "next_y={:.2f} gain={} unknown_voxels={} candidates={} reachable_cells={} path_length_m={:.2f} "
         "planning_time_s={:.3f}",
-        request->mission_id(), request->after_scan(), v1::Phase_Name(response->plan().phase()), settings.resolution_m,
-        result.stop, result.stop_reason, result.next_pose.x, result.next_pose.y, result.gain, result.unknown_voxels,
-        result.candidates_evaluated, result.reachable_cells, result.path_length_m, result.planning_time_s);
+        request->mission_id(), request->after_scan(), nbv::StrategyName(result.strategy),
+        v1::Phase_Name(response->plan().phase()), settings.resolution_m, result.stop, result.stop_reason,
+        result.next_pose.x, result.next_pose.y, result.gain, result.unknown_voxels, result.candidates_evaluated,
+        result.reachable_cells, result.path_length_m, result.planning_time_s);
     return grpc::Status::OK;
   }
 

@@ -52,19 +52,24 @@ Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vect
   }
 
   // Inflate: a robot centre may not lie within the radius of an obstacle cell.
-  for (std::size_t i = 0; i < grid.cell_count(); ++i) grid.traversable[i] = grid.states[i] == CellState::kFree;
-  const double reach = settings.inflation_radius_m + 0.5 * obstacle_cell_m;
-  const int reach_cells = static_cast<int>(std::ceil(reach / obstacle_cell_m));
-  std::vector<Eigen::Vector2i> disc;
-  for (int dy = -reach_cells; dy <= reach_cells; ++dy)
-    for (int dx = -reach_cells; dx <= reach_cells; ++dx)
-      if (std::hypot(dx, dy) * obstacle_cell_m <= reach) disc.emplace_back(dx, dy);
-  for (const Eigen::Vector2i& obstacle : obstacles) {
-    for (const Eigen::Vector2i& offset : disc) {
-      const Eigen::Vector2i cell = obstacle + offset;
-      if (grid.Contains(cell)) grid.traversable[grid.Index(cell)] = 0;
+  const auto inflate = [&](double radius_m, std::vector<std::uint8_t>& allowed) {
+    for (std::size_t i = 0; i < grid.cell_count(); ++i) allowed[i] = grid.states[i] == CellState::kFree;
+    const double reach = radius_m + 0.5 * obstacle_cell_m;
+    const int reach_cells = static_cast<int>(std::ceil(reach / obstacle_cell_m));
+    std::vector<Eigen::Vector2i> disc;
+    for (int dy = -reach_cells; dy <= reach_cells; ++dy)
+      for (int dx = -reach_cells; dx <= reach_cells; ++dx)
+        if (std::hypot(dx, dy) * obstacle_cell_m <= reach) disc.emplace_back(dx, dy);
+    for (const Eigen::Vector2i& obstacle : obstacles) {
+      for (const Eigen::Vector2i& offset : disc) {
+        const Eigen::Vector2i cell = obstacle + offset;
+        if (grid.Contains(cell)) allowed[grid.Index(cell)] = 0;
+      }
     }
-  }
+  };
+  grid.clear.assign(grid.cell_count(), 0);
+  inflate(std::min(settings.passage_radius_m, settings.inflation_radius_m), grid.traversable);
+  inflate(settings.inflation_radius_m, grid.clear);
   return grid;
 }
 

@@ -21,7 +21,13 @@ void OccupancyMap::InsertScan(const PointCloud& mission_points, const Eigen::Vec
   StoredScan scan;
   const PointCloud kept = VoxelDownsample(mission_points, settings_.stored_point_voxel_m);
   scan.points.reserve(kept.size());
+  // The scan's vertical field of view, as its points show it (what the surface estimate needs to know it saw).
+  double low = 90.0, high = -90.0;
   for (const Eigen::Vector3d& point : kept.points) {
+    const Eigen::Vector3d ray = point - origin;
+    const double elevation_deg = std::atan2(ray.z(), ray.head<2>().norm()) * 180.0 / M_PI;
+    low = std::min(low, elevation_deg);
+    high = std::max(high, elevation_deg);
     scan.points.push_back(static_cast<float>(point.x()), static_cast<float>(point.y()), static_cast<float>(point.z()));
     if (point.z() >= settings_.obstacle_min_z_m && point.z() <= settings_.obstacle_max_z_m) {
       obstacle_cells_.insert((point.head<2>() / settings_.obstacle_cell_m).array().floor().cast<int>().matrix());
@@ -30,6 +36,8 @@ void OccupancyMap::InsertScan(const PointCloud& mission_points, const Eigen::Vec
   scan.origin =
       octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()), static_cast<float>(origin.z()));
   scan.max_range_m = max_range_m > 0.0 ? max_range_m : -1.0;
+  scan.min_elevation_deg = kept.points.empty() ? 0.0 : low;
+  scan.max_elevation_deg = kept.points.empty() ? 0.0 : high;
   Insert(scan);
   scans_.push_back(std::move(scan));
 }
@@ -45,6 +53,16 @@ void OccupancyMap::SetResolution(double resolution_m) {
   settings_.resolution_m = resolution_m;
   tree_ = std::make_unique<octomap::OcTree>(resolution_m);
   for (const StoredScan& scan : scans_) Insert(scan);
+}
+
+std::vector<ScanViewpoint> OccupancyMap::Viewpoints() const {
+  std::vector<ScanViewpoint> viewpoints;
+  for (const StoredScan& scan : scans_) {
+    viewpoints.push_back({Eigen::Vector3d(scan.origin.x(), scan.origin.y(), scan.origin.z()),
+                          scan.max_range_m > 0.0 ? scan.max_range_m : 1e9, scan.min_elevation_deg,
+                          scan.max_elevation_deg});
+  }
+  return viewpoints;
 }
 
 RegionOfInterest OccupancyMap::ComputeRegionOfInterest() const {

@@ -4,43 +4,30 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <unordered_set>
 
+#include "vantage/nbv/candidate_scoring.hpp"
 #include "vantage/nbv/connectivity.hpp"
-#include "vantage/nbv/gain.hpp"
 #include "vantage/nbv/path.hpp"
 #include "vantage/nbv/stopping.hpp"
 
 namespace vantage::nbv {
 namespace {
 
-GainSettings GainSettingsOf(const NbvSettings& settings) {
-  return {settings.fov_min_deg, settings.fov_max_deg, settings.min_range_m, settings.max_range_m,
-          settings.ray_step_deg};
+// A scan position must lie inside the building: under a sensed roof (an occupied voxel above the scanner in the
+// cell's column). Free floor seen through a window or an open gate has none, so the robot is never sent outside.
+bool Roofed(const VoxelGrid& voxels, const Eigen::Vector2d& xy, double scanner_height_m) {
+  const Eigen::Vector3i low = voxels.VoxelAt({xy.x(), xy.y(), scanner_height_m});
+  if (low.x() < 0 || low.y() < 0 || low.x() >= voxels.size.x() || low.y() >= voxels.size.y()) return false;
+  for (int z = std::max(low.z(), 0); z < voxels.size.z(); ++z) {
+    if (voxels.At({low.x(), low.y(), z}) == VoxelState::kOccupied) return true;
+  }
+  return false;
 }
 
-// Scores the given cells (gain of a scan there, decayed by the path length to it) and appends them to `scored`.
-void ScoreCells(const VoxelGrid& voxels, const Grid2D& grid, const DistanceField& field,
-                const std::vector<std::size_t>& cells, const NbvSettings& settings,
-                std::vector<ScoredCandidate>& scored) {
-  std::vector<Eigen::Vector3d> origins;
-  origins.reserve(cells.size());
-  for (std::size_t cell : cells) {
-    const Eigen::Vector2d xy = grid.CentreOf(grid.CellOf(cell));
-    origins.emplace_back(xy.x(), xy.y(), settings.scanner_height_m);
-  }
-  const std::vector<ViewEstimate> views = EstimateViewsParallel(voxels, origins, GainSettingsOf(settings));
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const double path_length = field.distance_m[cells[i]];
-    const double overlap = views[i].expected_overlap();
-    double score = views[i].gain * std::exp(-settings.lambda_per_m * path_length);
-    // Vantage: a view the scan could not be registered from is worth little, whatever it would reveal. The penalty
-    // is steep but soft, so a map with no well-overlapping candidate still yields its most registrable view.
-    if (overlap < settings.min_expected_overlap) score *= std::pow(overlap / settings.min_expected_overlap, 4);
-    scored.push_back({origins[i].head<2>(), views[i].gain, path_length, score, overlap});
-  }
-}
+const auto kByScore = [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score > b.score; };
 
 }  // namespace
 
@@ -52,6 +39,10 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   NbvPlan plan;
   plan.scanner_height_m = settings.scanner_height_m;
   plan.next_pose = robot_pose;
+  plan.strategy = settings.strategy;
+  plan.resolution_m = settings.resolution_m;
+  plan.fov_min_deg = settings.fov_min_deg;
+  plan.fov_max_deg = settings.fov_max_deg;
   const auto finish = [&](StopDecision decision) {
     plan.stop = decision.stop;
     plan.stop_reason = decision.reason;
@@ -68,68 +59,97 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
 
   // Line 5: down-project the floor..ceiling slice to 2D and inflate obstacles by the footprint plus safety margin.
   const OccupancyMapSettings& map_settings = map.settings();
-  plan.grid = DownProject(voxels, map.obstacle_cells(), map_settings.obstacle_cell_m,
-                          {map_settings.obstacle_min_z_m, map_settings.obstacle_max_z_m,
-                           settings.robot_radius_m + settings.safety_margin_m});
+  plan.grid = DownProject(
+      voxels, map.obstacle_cells(), map_settings.obstacle_cell_m,
+      {map_settings.obstacle_min_z_m, map_settings.obstacle_max_z_m, settings.robot_radius_m + settings.safety_margin_m,
+       settings.robot_half_width_m + settings.safety_margin_m});
   const Grid2D& grid = plan.grid;
 
   // Connectivity map: the cells reachable from the robot's (current scan position's) cell.
   const std::optional<Eigen::Vector2i> start =
       StartCell(grid, {robot_pose.x, robot_pose.y}, settings.start_search_radius_m);
-  if (!start)
-    return finish(DecideStop(std::nullopt, settings.stop_unknown_voxels, map.scan_count(), settings.max_scans));
+  if (!start) return finish(DecideStop(std::nullopt, 0.0, "", map.scan_count(), settings.max_scans));
   const std::vector<std::size_t> reachable = ReachableCells(grid, *start);
   plan.reachable_cells = reachable.size();
-  // Path lengths to every reachable cell: the Dist of line 8, measured along the way the robot can drive.
-  const DistanceField field = Dijkstra(grid, *start);
+  // Path lengths to every reachable cell: measured along the way the robot can drive.
+  const DistanceField field = Dijkstra(grid, *start, settings.narrow_cost_factor);
 
-  // Lines 6-11: distance-adjusted information gain of each candidate, coarse to fine: a sub-grid of the reachable
-  // cells first, then the fine cells around the best few.
+  // kVantage judges candidates by what they add to the surface the scans have captured so far.
+  std::optional<SurfaceField> surface;
+  if (settings.strategy == Strategy::kVantage) {
+    surface = EstimateSurfaceField(voxels, map.Viewpoints(), SurfaceGainSettingsOf(settings));
+    for (float captured : surface->captured) plan.captured_faces += captured;
+  }
+  const ScoringContext context{
+      voxels, grid, field, surface ? &*surface : nullptr, Eigen::Vector2d(robot_pose.x, robot_pose.y), settings};
+
+  // Lines 6-11: the gain of each candidate, coarse to fine: a sub-grid of the reachable roofed cells first, then
+  // the fine cells around the best few.
   const int stride = std::max(1, static_cast<int>(std::lround(settings.candidate_spacing_m / grid.cell_m)));
+  const std::vector<ScanViewpoint> viewpoints = map.Viewpoints();
+  const auto candidate = [&](std::size_t cell) {
+    const Eigen::Vector2d xy = grid.CentreOf(grid.CellOf(cell));
+    if (grid.clear[cell] == 0 || !Roofed(voxels, xy, settings.scanner_height_m)) return false;
+    if (settings.strategy != Strategy::kVantage) return true;
+    for (const ScanViewpoint& viewpoint : viewpoints)
+      if ((viewpoint.origin.head<2>() - xy).norm() < settings.revisit_radius_m) return false;
+    return true;
+  };
   std::vector<std::size_t> coarse;
   for (std::size_t cell : reachable) {
     const Eigen::Vector2i xy = grid.CellOf(cell);
-    if (xy.x() % stride == 0 && xy.y() % stride == 0) coarse.push_back(cell);
+    if (xy.x() % stride == 0 && xy.y() % stride == 0 && candidate(cell)) coarse.push_back(cell);
   }
   if (coarse.empty()) coarse.push_back(grid.Index(*start));
-  std::vector<ScoredCandidate> scored;
-  ScoreCells(voxels, grid, field, coarse, settings, scored);
-  const auto by_score = [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score > b.score; };
-  std::sort(scored.begin(), scored.end(), by_score);
+  std::vector<ScoredCandidate> scored = ScoreCells(context, coarse);
+  std::sort(scored.begin(), scored.end(), kByScore);
 
   std::unordered_set<std::size_t> evaluated(coarse.begin(), coarse.end());
   std::vector<std::size_t> refine;
   const int half = stride / 2;
   const int refine_step = std::max(1, half);
   const std::size_t refine_count = std::min<std::size_t>(settings.refine_top_candidates, scored.size());
-  for (std::size_t i = 0; i < refine_count && half > 0; ++i) {
+  for (std::size_t i = 0; i < refine_count && half > 0 && settings.strategy != Strategy::kRandom; ++i) {
     const Eigen::Vector2i centre = grid.CellAt(scored[i].xy);
     for (int dy = -half; dy <= half; dy += refine_step) {
       for (int dx = -half; dx <= half; dx += refine_step) {
         const Eigen::Vector2i cell = centre + Eigen::Vector2i(dx, dy);
         if (!grid.Contains(cell) || field.distance_m[grid.Index(cell)] == DistanceField::kUnreachable) continue;
+        if (!candidate(grid.Index(cell))) continue;
         if (evaluated.insert(grid.Index(cell)).second) refine.push_back(grid.Index(cell));
       }
     }
   }
-  ScoreCells(voxels, grid, field, refine, settings, scored);
-  std::sort(scored.begin(), scored.end(), by_score);
+  const std::vector<ScoredCandidate> refined = ScoreCells(context, refine);
+  scored.insert(scored.end(), refined.begin(), refined.end());
+  std::sort(scored.begin(), scored.end(), kByScore);
   plan.candidates_evaluated = scored.size();
   plan.top_candidates.assign(scored.begin(), scored.begin() + static_cast<long>(std::min<std::size_t>(
                                                                   scored.size(), settings.top_candidates_reported)));
 
-  // Stopping criterion, on the most any reachable scan could still resolve.
+  // Stopping criterion, on the most any reachable scan could still add.
   std::uint32_t best_gain = 0;
-  for (const ScoredCandidate& candidate : scored) best_gain = std::max(best_gain, candidate.gain);
-  const StopDecision decision =
-      DecideStop(best_gain, settings.stop_unknown_voxels, map.scan_count(), settings.max_scans);
-  if (decision.stop) {
-    plan.gain = best_gain;
-    return finish(decision);
+  double best_value = 0.0;
+  for (const ScoredCandidate& scored_candidate : scored) {
+    best_gain = std::max(best_gain, scored_candidate.gain);
+    best_value = std::max(best_value, scored_candidate.value);
   }
+  plan.gain = best_gain;
+  const bool surface_stop = settings.strategy == Strategy::kVantage;
+  plan.best_value = surface_stop ? best_value : best_gain;
+  plan.stop_threshold = surface_stop ? settings.stop_surface_fraction * plan.captured_faces
+                                     : static_cast<double>(settings.stop_unknown_voxels);
+  const StopDecision decision =
+      DecideStop(plan.best_value, plan.stop_threshold, surface_stop ? "stop_surface_fraction" : "stop_unknown_voxels",
+                 map.scan_count(), settings.max_scans);
+  if (decision.stop) return finish(decision);
 
-  // Line 12: the next scan position, and the path to it over the inflated grid.
-  const ScoredCandidate& best = scored.front();
+  // Line 12: the next scan position (kRandom: any coarse candidate), and the path to it over the inflated grid.
+  ScoredCandidate best = scored.front();
+  if (settings.strategy == Strategy::kRandom) {
+    std::mt19937_64 random(settings.random_seed * 1000003u + map.scan_count());
+    best = scored[std::uniform_int_distribution<std::size_t>(0, scored.size() - 1)(random)];
+  }
   plan.gain = best.gain;
   plan.path = SimplifyPath(grid, TracePath(grid, field, grid.CellAt(best.xy)));
   plan.path_length_m = PathLength(plan.path);

@@ -14,13 +14,16 @@ namespace vantage::nbv {
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
 // The down-projected 2D map of the slice between floor and ceiling (BIMBot Algorithm 2, line 5), with MoPATD's
-// safety inflation: `traversable` marks the cells a robot centre may occupy.
+// safety inflation: `traversable` marks the cells a robot centre may pass, driving along its length (its half width
+// plus margin from every obstacle); `clear` the cells where it may also turn on the spot and stand to scan (its
+// circumscribed radius plus margin). A 0.9 m door is traversable but nowhere clear.
 struct Grid2D {
   Eigen::Vector2d min_corner = Eigen::Vector2d::Zero();
   double cell_m = 0.1;
   Eigen::Vector2i size = Eigen::Vector2i::Zero();
   std::vector<CellState> states;  // x fastest
   std::vector<std::uint8_t> traversable;
+  std::vector<std::uint8_t> clear;
 
   std::size_t cell_count() const { return static_cast<std::size_t>(size.x()) * static_cast<std::size_t>(size.y()); }
   bool Contains(const Eigen::Vector2i& cell) const {
@@ -40,18 +43,21 @@ struct Grid2D {
     return min_corner + (cell.cast<double>().array() + 0.5).matrix() * cell_m;
   }
   bool IsTraversable(const Eigen::Vector2i& cell) const { return Contains(cell) && traversable[Index(cell)] != 0; }
+  bool IsClear(const Eigen::Vector2i& cell) const { return Contains(cell) && clear[Index(cell)] != 0; }
 };
 
 struct DownProjectionSettings {
   double band_min_z_m = 0.1;         // obstacle slice: a little above the floor ...
   double band_max_z_m = 1.5;         // ... to robot height
-  double inflation_radius_m = 0.37;  // robot radius + safety margin
+  double inflation_radius_m = 0.37;  // robot's circumscribed radius + safety margin: where it may turn
+  double passage_radius_m = 0.23;    // robot's half width + safety margin: where it may drive straight
 };
 
 // Builds the 2D grid over the voxel grid's xy extent at the obstacle cell size of the map:
 // occupied where a measured point lies in the height band (the 2D projection of occupied voxels, at a finer cell
 // than the 0.4 m octree so doors stay open); free where the octree column is known free in the band; else unknown.
-// Obstacles are then inflated by `inflation_radius_m` (+ half a cell, for where in its cell the obstacle lies).
+// Obstacles are then inflated by `passage_radius_m` (traversable) and `inflation_radius_m` (clear), each + half a
+// cell, for where in its cell the obstacle lies.
 Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vector2i, Hash2i>& obstacle_cells,
                    double obstacle_cell_m, const DownProjectionSettings& settings);
 

@@ -28,12 +28,14 @@ struct GainScratch {
   std::vector<std::uint32_t> stamps;
   std::uint32_t current = 0;
 };
+// A fresh stamp for one view (sizes the scratch to the grid on first use).
+std::uint32_t NextStamp(const VoxelGrid& grid, GainScratch& scratch);
 
 // What a scan from one origin would see.
 struct ViewEstimate {
-  std::uint32_t gain = 0;              // distinct unknown voxels resolved (BIMBot's unknown_estimator)
-  std::uint32_t rays_on_map = 0;       // rays whose first non-free voxel is occupied: surface already in the map
-  std::uint32_t rays_into_unknown = 0; // rays whose first non-free voxel is unknown: surface new to the map
+  std::uint32_t gain = 0;               // distinct unknown voxels resolved (BIMBot's unknown_estimator)
+  std::uint32_t rays_on_map = 0;        // rays whose first non-free voxel is occupied: surface already in the map
+  std::uint32_t rays_into_unknown = 0;  // rays whose first non-free voxel is unknown: surface new to the map
 
   // The share of the scan expected to overlap the map, which is what registration needs (its gate measures the
   // same share on the real scan). A view that sees mostly new space cannot be registered, however high its gain.

@@ -4,6 +4,13 @@
 
 namespace vantage::nbv {
 
+// How candidates are judged (all share the map, the reachable candidates, the path and the stopping test):
+// kBimbot is BIMBot Algorithm 2 as published: distinct unknown voxels * exp(-lambda * straight-line distance).
+// kVantage values what a scan adds to the captured surface (sampling density from range and incidence, faces seen
+// poorly or not at all, frontier voxels next to surfaces), decays it by the driven path length and penalizes views
+// that could not be registered. kRandom goes to a random reachable candidate: the baseline any planner must beat.
+enum class Strategy : std::uint8_t { kVantage, kBimbot, kRandom };
+
 // BIMBot Algorithm 2's parameters (paper defaults) plus the robot and scanner limits Vantage respects. The caller
 // chooses the phase through these: structural = 0.4 m and -60..90 deg, MEP = 0.1 m and 30..90 deg.
 struct NbvSettings {
@@ -14,11 +21,13 @@ struct NbvSettings {
   double fov_min_deg = -60.0;    // scanner's vertical field of view, elevation from the horizon
   double fov_max_deg = 90.0;
   double max_range_m = 70.0;
-  double min_range_m = 0.6;          // voxels closer than this are not resolved by a scan
-  double scanner_height_m = 1.5;     // above the floor (z = 0 in the mission frame)
-  double ray_step_deg = 0.0;         // angular spacing of gain rays; 0 = from the resolution (see gain.hpp)
-  double robot_radius_m = 0.32;      // circumscribed radius of the 0.52 x 0.365 m base
-  double safety_margin_m = 0.05;     // MoPATD's safety region around obstacles
+  double min_range_m = 0.6;            // voxels closer than this are not resolved by a scan
+  double scanner_height_m = 1.5;       // above the floor (z = 0 in the mission frame)
+  double ray_step_deg = 0.0;           // angular spacing of gain rays; 0 = from the resolution (see gain.hpp)
+  double robot_radius_m = 0.32;        // circumscribed radius of the 0.52 x 0.365 m base: it turns and scans there
+  double robot_half_width_m = 0.1825;  // it drives through passages wider than twice this (+ margins)
+  double narrow_cost_factor = 3.0;     // path cost per metre through cells where it could not turn
+  double safety_margin_m = 0.05;       // MoPATD's safety region around obstacles
   // Registrability: the share of a candidate's rays that should end on surface already in the map. Registration's
   // gate needs overlap >= 0.2 of the real scan; aiming at 0.4 leaves room for what the 0.4 m map misjudges.
   double min_expected_overlap = 0.4;
@@ -26,6 +35,19 @@ struct NbvSettings {
   std::uint32_t refine_top_candidates = 4;
   std::uint32_t top_candidates_reported = 20;
   double start_search_radius_m = 1.0;  // robot cell blocked by inflation: start from the nearest free cell this near
+
+  Strategy strategy = Strategy::kVantage;
+  std::uint64_t random_seed = 0;  // kRandom's draws: seed and scan count decide the pick
+  // kVantage's surface model (see surface_gain.hpp).
+  double scan_step_deg = 0.25;        // the scanner's angular step the next scan is taken with
+  double coverage_distance_m = 0.02;  // captured = within this of a measured point (the evaluation's 2 cm)
+  double unknown_interior_weight = 0.2;
+  double unknown_transmittance = 0.7;
+  // kVantage stops when the best view adds less than this share of the surface captured so far (and, as every
+  // strategy, when it would resolve fewer than stop_unknown_voxels).
+  double stop_surface_fraction = 0.015;
+  // kVantage: a scan from (nearly) where one was taken repeats it and adds nothing the estimate may still promise.
+  double revisit_radius_m = 0.5;
 };
 
 }  // namespace vantage::nbv

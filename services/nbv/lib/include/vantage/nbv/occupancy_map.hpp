@@ -38,6 +38,14 @@ struct RegionOfInterest {
   bool empty() const { return (max.array() <= min.array()).any(); }
 };
 
+// Where a scan was taken from and what it could see: its range limit and the elevations its points span.
+struct ScanViewpoint {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double max_range_m = 70.0;
+  double min_elevation_deg = -90.0;
+  double max_elevation_deg = 90.0;
+};
+
 // The mission's occupancy map (BIMBot Algorithm 2, lines 1-4): an OctoMap OcTree fed with every registered scan from
 // its scanner origin. Unknown = `search()` returns null. Keeps the scans so it can be rebuilt at another resolution.
 class OccupancyMap {
@@ -53,6 +61,7 @@ class OccupancyMap {
   const octomap::OcTree& tree() const { return *tree_; }
   double resolution_m() const { return settings_.resolution_m; }
   std::size_t scan_count() const { return scans_.size(); }
+  std::vector<ScanViewpoint> Viewpoints() const;
   const OccupancyMapSettings& settings() const { return settings_; }
   // 2D cells (edge `obstacle_cell_m`, cell = floor(xy / edge)) holding a measured point within the robot's height band.
   const std::unordered_set<Eigen::Vector2i, Hash2i>& obstacle_cells() const { return obstacle_cells_; }
@@ -69,6 +78,8 @@ class OccupancyMap {
     octomap::Pointcloud points;
     octomap::point3d origin;
     double max_range_m;
+    double min_elevation_deg;
+    double max_elevation_deg;
   };
   void Insert(const StoredScan& scan);
 

@@ -20,9 +20,13 @@ struct PlanarPose {
 
 struct ScoredCandidate {
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();
-  std::uint32_t gain = 0;
+  std::uint32_t gain = 0;  // distinct unknown voxels a scan here would resolve (BIMBot's count)
+  double value = 0.0;      // the strategy's gain: `gain` for kBimbot/kRandom, surface gain + unknown gain for kVantage
+  double surface_gain = 0.0;  // kVantage's parts of `value`, in voxel faces
+  double unknown_gain = 0.0;
   double path_length_m = 0.0;
-  double score = 0.0;  // gain * exp(-lambda * path length), lowered when the view would overlap the map too little
+  double distance_m = 0.0;  // what the decay used: path length (kVantage) or straight line (kBimbot)
+  double score = 0.0;       // value * exp(-lambda * distance), lowered (kVantage) when the view would not register
   double expected_overlap = 0.0;
 };
 
@@ -41,10 +45,18 @@ struct NbvPlan {
   RegionOfInterest region_of_interest;
   Grid2D grid;  // the inflated down-projection the path was planned on
   double planning_time_s = 0.0;
+  Strategy strategy = Strategy::kVantage;
+  double resolution_m = 0.0;  // the map resolution planned at
+  double fov_min_deg = 0.0;   // the field of view the next scan should be taken with (the planning one)
+  double fov_max_deg = 0.0;
+  double best_value = 0.0;      // the most any candidate would add (what stopping is decided on)
+  double stop_threshold = 0.0;  // ... and the threshold it was compared with
+  double captured_faces = 0.0;  // kVantage: surface captured so far, in voxel faces
 };
 
 // BIMBot Algorithm 2 (UFOMap-based NBV) on an OctoMap map, with Vantage's changes: distinct-voxel gain bounded to the
-// region of interest, footprint inflation, path length instead of straight-line distance, parallel gain, a path.
+// region of interest, footprint inflation, candidates only under a sensed roof, parallel gain, coarse-to-fine
+// candidates, a path; the strategy decides the gain and the distance (see Strategy).
 // The map must already be at `settings.resolution_m` (see OccupancyMap::SetResolution).
 NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, const NbvSettings& settings);
 

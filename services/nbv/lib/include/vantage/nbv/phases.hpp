@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+
+#include "vantage/nbv/nbv_settings.hpp"
+#include "vantage/nbv/occupancy_map.hpp"
+#include "vantage/nbv/plan_next_view.hpp"
+
+namespace vantage::nbv {
+
+// BIMBot 4.2: structural scanning first; when it stops, the MEP phase (finer map, upward field of view, and the
+// scanner set the same way); when that stops too, the mission is complete.
+enum class Phase : std::uint8_t { kStructural, kMep };
+
+struct PhaseSettings {
+  double resolution_m = 0.4;
+  double fov_min_deg = -60.0;
+  double fov_max_deg = 90.0;
+  // Upward rays see the same ceiling from neighbouring cells: a coarser candidate sub-grid in the MEP phase keeps a
+  // 0.1 m step within seconds, and the refinement around the best candidates restores the fine placement.
+  double candidate_spacing_m = 0.4;
+  std::uint32_t stop_unknown_voxels = 20;
+  double stop_surface_fraction = 0.005;
+};
+
+struct PhasedSettings {
+  NbvSettings common;  // strategy, robot, scanner and decay; the phase fields of it are overwritten per phase
+  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015};
+  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002};
+  bool mep_phase = true;  // false: the mission completes when the structural phase stops
+};
+
+NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase);
+
+struct PhasedPlan {
+  NbvPlan plan;
+  Phase phase = Phase::kStructural;  // the phase the plan was made in: the robot scans next with its field of view
+  bool phase_advanced = false;       // the structural phase stopped and this plan is the MEP phase's first
+  bool mission_complete = false;     // the last phase stopped
+};
+
+// Plans in `phase`; when the structural phase stops (for any reason but the scan cap), rebuilds the map at the MEP
+// resolution and plans the MEP phase's first view in the same call.
+PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase phase, const PhasedSettings& settings);
+
+}  // namespace vantage::nbv

@@ -1,0 +1,37 @@
+#include "vantage/nbv/phases.hpp"
+
+namespace vantage::nbv {
+
+NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase) {
+  const PhaseSettings& chosen = phase == Phase::kMep ? settings.mep : settings.structural;
+  NbvSettings out = settings.common;
+  out.resolution_m = chosen.resolution_m;
+  out.fov_min_deg = chosen.fov_min_deg;
+  out.fov_max_deg = chosen.fov_max_deg;
+  out.candidate_spacing_m = chosen.candidate_spacing_m;
+  out.stop_unknown_voxels = chosen.stop_unknown_voxels;
+  out.stop_surface_fraction = chosen.stop_surface_fraction;
+  return out;
+}
+
+PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase phase, const PhasedSettings& settings) {
+  PhasedPlan phased;
+  phased.phase = phase;
+  NbvSettings nbv = SettingsFor(settings, phase);
+  map.SetResolution(nbv.resolution_m);
+  phased.plan = PlanNextView(map, robot_pose, nbv);
+  const bool capped = nbv.max_scans > 0 && map.scan_count() >= nbv.max_scans;
+  if (phased.plan.stop && phase == Phase::kStructural && settings.mep_phase && !capped) {
+    const double structural_time_s = phased.plan.planning_time_s;
+    nbv = SettingsFor(settings, Phase::kMep);
+    map.SetResolution(nbv.resolution_m);
+    phased.plan = PlanNextView(map, robot_pose, nbv);
+    phased.plan.planning_time_s += structural_time_s;
+    phased.phase = Phase::kMep;
+    phased.phase_advanced = true;
+  }
+  phased.mission_complete = phased.plan.stop;
+  return phased;
+}
+
+}  // namespace vantage::nbv
