@@ -30,3 +30,7 @@ vantage_unit_test(nbv_server_test vantage_common vantage_proto)
 target_include_directories(nbv_server_test PRIVATE testing)
 target_compile_definitions(nbv_server_test PRIVATE VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(nbv_server_test vantage-nbv)
+
+# Short simulated missions against the ground-truth world (reachability and collision-free paths).
+vantage_unit_test(nbv_sim_mission_test vantage_nbv vantage_sim)
+target_include_directories(nbv_sim_mission_test PRIVATE testing)

@@ -1,0 +1,188 @@
+// nbv_mission_bench: whole simulated missions (sim world -> simulated scan at the true pose -> occupancy map -> plan
+// -> drive the planned path -> ...), per world, planner strategy and seed. Prints the headline table (scans, coverage
+// of the visible surface per class group, path length, planning and insertion times per phase) and writes a CSV of
+// coverage against scans. Run by hand: nbv_mission_bench --worlds=lab --strategies=vantage,bimbot,random --seeds=1,2,3
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "eval/coverage.hpp"
+#include "eval/sampled_surface.hpp"
+#include "eval/visibility.hpp"
+#include "sim/surface_sampling.hpp"
+#include "sim_mission.hpp"
+#include "vantage/common/flags.hpp"
+#include "vantage/nbv/strategy.hpp"
+
+namespace vantage {
+namespace {
+
+std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');)
+    if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+constexpr int kStructural = static_cast<int>(sim::ClassGroup::kStructural);
+constexpr int kMep = static_cast<int>(sim::ClassGroup::kMep);
+constexpr int kFurniture = static_cast<int>(sim::ClassGroup::kFurniture);
+
+struct Timing {
+  double sum = 0.0, max = 0.0;
+  int count = 0;
+  void Add(double value) {
+    sum += value;
+    max = std::max(max, value);
+    ++count;
+  }
+  std::string Text() const { return count == 0 ? "-" : fmt::format("{:.2f}/{:.2f}", sum / count, max); }
+};
+
+struct RunSummary {
+  std::string world, strategy;
+  std::uint64_t seed = 0;
+  int scans = 0, structural_scans = 0;
+  eval::CoverageResult visible, all;
+  double path_m = 0.0;
+  Timing plan_coarse, plan_fine, insert_coarse, insert_fine;
+  int target_scan = 0;  // first scan with >= 95 % structural and >= 90 % MEP of the visible surface; 0 = never
+  int collisions = 0;   // path samples where the footprint would touch the ground truth
+  std::string stop_reason;
+};
+
+}  // namespace
+}  // namespace vantage
+
+int main(int argc, char** argv) {
+  using namespace vantage;
+  using vantage::FlagSpec;
+  const Flags flags(argc, argv, "nbv_mission_bench: whole simulated NBV missions per world, strategy and seed",
+                    {
+                        FlagSpec{"worlds", "lab", "comma-separated sim worlds", ""},
+                        FlagSpec{"strategies", "vantage,bimbot,random", "comma-separated planner strategies", ""},
+                        FlagSpec{"seeds", "1,2,3", "comma-separated world seeds", ""},
+                        FlagSpec{"max-scans", "30", "scan cap per mission", ""},
+                        FlagSpec{"step-deg", "0.25", "scanner angular step (horizontal and vertical)", ""},
+                        FlagSpec{"sample-spacing", "0.03", "ground-truth surface sample spacing, m", ""},
+                        FlagSpec{"mep", "1", "run the MEP phase after the structural one", ""},
+                        FlagSpec{"csv", "nbv_coverage.csv", "coverage-vs-scans CSV to write", ""},
+                    });
+  nbv::testing::SimMissionSettings settings;
+  settings.max_scans = static_cast<std::uint32_t>(flags.GetInt("max-scans"));
+  settings.scan.horizontal_step_deg = settings.scan.vertical_step_deg = flags.GetDouble("step-deg");
+  settings.planner.mep_phase = flags.GetInt("mep") != 0;
+
+  std::ofstream csv(flags.Get("csv"));
+  csv << "world,strategy,seed,scan,phase,structural_visible,mep_visible,furniture_visible,overall_visible,"
+         "structural_all,mep_all,path_m,plan_s,insert_s,plan_resolution_m,stop\n";
+  std::vector<RunSummary> runs;
+  for (const std::string& world_name : Split(flags.Get("worlds"))) {
+    for (const std::string& seed_text : Split(flags.Get("seeds"))) {
+      const std::uint64_t seed = std::stoull(seed_text);
+      const sim::World world = sim::MakeWorld(world_name, seed);
+      const sim::RayCaster caster(world.mesh);
+      const eval::SampledSurface surface = eval::SampleSurfaceWithNormals(world.mesh, flags.GetDouble("sample-spacing"));
+      const std::vector<sim::SurfaceSample>& samples = surface.samples;
+      auto visible_start = std::chrono::steady_clock::now();
+      eval::VisibilitySettings visibility;
+      visibility.scanner_height_m = settings.scan.scanner_height_m;
+      const eval::VisibleSurface visible = eval::ComputeVisibleSurface(world, surface, visibility);
+      std::printf("# %s seed %lu: %zu samples, %zu viewpoints for the visible surface (%.1f s)\n", world_name.c_str(),
+                  static_cast<unsigned long>(seed), samples.size(), visible.viewpoints.size(),
+                  nbv::testing::SecondsSince(visible_start));
+      for (const std::string& strategy_name : Split(flags.Get("strategies"))) {
+        const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(strategy_name);
+        if (!strategy) {
+          std::fprintf(stderr, "unknown strategy %s\n", strategy_name.c_str());
+          return 2;
+        }
+        settings.planner.common.strategy = *strategy;
+        settings.planner.common.random_seed = seed;
+        settings.scanner_seed = seed;
+        RunSummary run;
+        run.world = world_name;
+        run.strategy = strategy_name;
+        run.seed = seed;
+        std::vector<std::uint8_t> covered(samples.size(), 0);
+        nbv::testing::RunSimMission(world, caster, settings, [&](nbv::testing::SimStep& step) {
+          const std::vector<std::uint8_t> now = eval::CoveredSamples(samples, step.world_points.points);
+          for (std::size_t i = 0; i < covered.size(); ++i) covered[i] |= now[i];
+          step.world_points = {};
+          run.visible = eval::TallyCoverage(samples, covered, visible.visible);
+          run.all = eval::TallyCoverage(samples, covered);
+          const bool fine = step.insert_resolution_m < 0.2;
+          (fine ? run.insert_fine : run.insert_coarse).Add(step.insert_time_s);
+          (step.plan.plan.resolution_m < 0.2 ? run.plan_fine : run.plan_coarse).Add(step.plan_time_s);
+          run.scans = step.scan;
+          if (step.phase == nbv::Phase::kStructural) run.structural_scans = step.scan;
+          run.path_m += step.leg_length_m;
+          if (run.target_scan == 0 && run.visible.by_group[kStructural].share() >= 0.95 &&
+              run.visible.by_group[kMep].share() >= 0.90)
+            run.target_scan = step.scan;
+          for (const auto& sample : nbv::testing::SamplePath(step.plan.plan.path, 0.02))
+            if (!step.plan.plan.stop && !sim::FootprintFree(world, sample.xy.x(), sample.xy.y(), sample.yaw_rad))
+              ++run.collisions;
+          run.stop_reason = step.plan.plan.stop_reason;
+          csv << fmt::format(
+              "{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.3f},{},{}\n", world_name,
+              strategy_name, seed, step.scan, step.phase == nbv::Phase::kMep ? "mep" : "structural",
+              run.visible.by_group[kStructural].share(), run.visible.by_group[kMep].share(),
+              run.visible.by_group[kFurniture].share(), run.visible.overall.share(),
+              run.all.by_group[kStructural].share(), run.all.by_group[kMep].share(), run.path_m, step.plan_time_s,
+              step.insert_time_s, step.plan.plan.resolution_m, step.plan.mission_complete ? 1 : 0);
+          std::printf(
+              "  %s %s seed %lu scan %2d %-10s struct %5.1f%% mep %5.1f%% furn %5.1f%%  plan %.2f s (%.1f m) "
+              "best %.1f / %.1f  next (%.2f, %.2f)%s\n",
+              world_name.c_str(), strategy_name.c_str(), static_cast<unsigned long>(seed), step.scan,
+              step.phase == nbv::Phase::kMep ? "mep" : "structural", 100 * run.visible.by_group[kStructural].share(),
+              100 * run.visible.by_group[kMep].share(), 100 * run.visible.by_group[kFurniture].share(),
+              step.plan_time_s, step.plan.plan.resolution_m, step.plan.plan.best_value, step.plan.plan.stop_threshold,
+              step.plan.plan.next_pose.x, step.plan.plan.next_pose.y, step.plan.phase_advanced ? "  -> MEP" : "");
+          std::fflush(stdout);
+        });
+        runs.push_back(run);
+      }
+    }
+  }
+
+  std::printf(
+      "\n| world | strategy | seed | scans (struct+MEP) | structural | MEP | furniture | all-surface struct | "
+      "scans to 95/90 | path m | plan s 0.4 m (mean/max) | plan s 0.1 m | insert s 0.4 m | insert s 0.1 m | "
+      "collisions |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const RunSummary& run : runs) {
+    std::printf(
+        "| %s | %s | %lu | %d (%d+%d) | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %s | %.1f | %s | %s | %s | %s | %d |\n",
+        run.world.c_str(), run.strategy.c_str(), static_cast<unsigned long>(run.seed), run.scans, run.structural_scans,
+        run.scans - run.structural_scans, 100 * run.visible.by_group[kStructural].share(),
+        100 * run.visible.by_group[kMep].share(), 100 * run.visible.by_group[kFurniture].share(),
+        100 * run.all.by_group[kStructural].share(),
+        run.target_scan > 0 ? std::to_string(run.target_scan).c_str() : "never", run.path_m,
+        run.plan_coarse.Text().c_str(), run.plan_fine.Text().c_str(), run.insert_coarse.Text().c_str(),
+        run.insert_fine.Text().c_str(), run.collisions);
+  }
+  std::printf("\nvisible-surface coverage per class at the end (%%):\n| world | strategy | seed |");
+  for (int c = 0; c < sim::kSurfaceClassCount; ++c)
+    std::printf(" %s |", std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c))).c_str());
+  std::printf("\n");
+  for (const RunSummary& run : runs) {
+    std::printf("| %s | %s | %lu |", run.world.c_str(), run.strategy.c_str(), static_cast<unsigned long>(run.seed));
+    for (int c = 0; c < sim::kSurfaceClassCount; ++c) {
+      const eval::AreaShare& share = run.visible.by_class[c];
+      if (share.total_m2 > 0.0) {
+        std::printf(" %.1f (%.0f m2) |", 100 * share.share(), share.total_m2);
+      } else {
+        std::printf(" - |");
+      }
+    }
+    std::printf(" stop: %s\n", run.stop_reason.c_str());
+  }
+  std::printf("\nCSV: %s\n", flags.Get("csv").c_str());
+  return 0;
+}
