@@ -23,10 +23,13 @@ RUN_DIR="$PWD/runs/demo-$(date +%Y%m%d-%H%M%S)-seed$seed"
 export RUN_DIR
 source scripts/stack.sh
 
+out=""
 cleanup() {
   trap - INT TERM EXIT
   echo "demo: stopping the stack"
   stack_stop
+  # The run folder (database, spool, pids) is scratch once the results are written; kept when they are not.
+  if [ -n "$out" ] && [ -f "$out/summary.json" ]; then rm -rf "$RUN_DIR"; fi
 }
 trap cleanup EXIT
 trap 'echo; echo "demo: interrupted"; exit 130' INT TERM

@@ -13,6 +13,7 @@ vantage_warnings(vantage_mission_store)
 add_library(vantage_mission_service STATIC
   mission_settings.cpp
   task_pose.cpp
+  rescan_route.cpp
   service_calls.cpp
   change_notifier.cpp
   robot_gateway.cpp

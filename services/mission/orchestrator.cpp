@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "mission/rescan_route.hpp"
 #include "mission/state_machine.hpp"
 #include "mission/store/proto_json.hpp"
 #include "mission/task_pose.hpp"
@@ -327,7 +328,22 @@ void Orchestrator::Rescan(const v1::Mission& mission, const LastRegistration& la
   plan.set_phase(mission.phase());
   plan.set_scanner_height_m(mission.settings().scanner_height_m());
   const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
+  std::vector<v1::Pose2D> route;
   if (!registered.empty()) {
+    const std::optional<StoredPlan> away = store_.FindPlan(mission_id, registered.back().sequence, mission.phase());
+    if (away && away->kind == "nbv") {
+      route = RetreatAlongPath({away->plan.path().begin(), away->plan.path().end()}, failures);
+    }
+  }
+  if (!route.empty()) {
+    for (const v1::Pose2D& waypoint : route) *plan.add_path() = waypoint;
+    *plan.mutable_next_pose() = route.back();
+    double length_m = 0.0;
+    for (std::size_t i = 1; i < route.size(); ++i) {
+      length_m += std::hypot(route[i].x() - route[i - 1].x(), route[i].y() - route[i - 1].y());
+    }
+    plan.set_path_length_m(length_m);
+  } else if (!registered.empty()) {
     // Step sideways from where odometry says the failed scan was (its pose estimate is not to be trusted),
     // alternating directions so repeated failures do not walk off in one direction.
     const Eigen::Isometry3d prior = PriorFromOdometry(registered.back(), last.header.odometry_pose());
@@ -344,7 +360,8 @@ void Orchestrator::Rescan(const v1::Mission& mission, const LastRegistration& la
   store_.SavePlan(mission_id, plan, "rescan");
   store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING,
                            "scan " + std::to_string(last.header.sequence()) + " failed registration (" +
-                               last.quality.reason() + "); rescanning from a nudged pose");
+                               last.quality.reason() + "); rescanning " +
+                               (route.empty() ? "from a nudged pose" : "back along the path, nearer the map"));
   spdlog::warn("mission={} scan={} event=rescan reason=\"{}\"", mission_id, last.header.scan_id(),
                last.quality.reason());
   notifier_.Notify();

@@ -199,7 +199,7 @@ v1::Task RobotGateway::CurrentTask(const std::string& robot_id) {
   if (const std::optional<StoredPlan> plan = store_.LatestPlan(mission->mission_id());
       plan && plan->plan.after_scan() + 1 == sequence && !plan->plan.stop()) {
     *task.mutable_path() = plan->plan.path();
-    if (plan->kind == "rescan") task.set_reason("the last scan failed registration; rescan from a nudged pose");
+    if (plan->kind == "rescan") task.set_reason("the last scan failed registration; rescan nearer the registered map");
   }
   const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission->mission_id());
   if (!registered.empty()) *task.mutable_odom_from_mission() = OdomFromMission(registered.back());

@@ -34,7 +34,7 @@ bool IsAllowed(S from, S to) {
     case v1::MISSION_STATE_SCANNING:
       return to == v1::MISSION_STATE_REGISTERING;
     case v1::MISSION_STATE_REGISTERING:
-      // moving: the scan failed its quality gate and the robot rescans from a nudged pose.
+      // moving: the scan failed its quality gate and the robot rescans from another pose.
       return OneOf(to, {v1::MISSION_STATE_PLANNING, v1::MISSION_STATE_MOVING});
     case v1::MISSION_STATE_PLANNING:
       return OneOf(to, {v1::MISSION_STATE_MOVING, v1::MISSION_STATE_COMPLETED});
