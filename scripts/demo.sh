@@ -24,8 +24,10 @@ export RUN_DIR
 source scripts/stack.sh
 
 out=""
+watch_pid=""
 cleanup() {
   trap - INT TERM EXIT
+  [ -n "$watch_pid" ] && kill "$watch_pid" 2>/dev/null
   echo "demo: stopping the stack"
   stack_stop
   # The run folder (database, spool, pids) is scratch once the results are written; kept when they are not.
@@ -44,8 +46,13 @@ mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSI
   --name "demo-$world-seed$seed" --timeout-s 60)
 echo "demo: mission $mission_id started on world '$world' (seed $seed); following its events"
 
+# In the background with `wait`, so an INT or TERM sent to this script alone (not only a terminal's Ctrl-C to the
+# whole group) runs the trap at once instead of after the watch ends.
 status=0
-"$VANTAGE_BIN/vantage-ctl" watch --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --timeout-s 3600 || status=$?
+"$VANTAGE_BIN/vantage-ctl" watch --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --timeout-s 3600 &
+watch_pid=$!
+wait "$watch_pid" || status=$?
+watch_pid=""
 
 out="$PWD/runs/$mission_id"
 mkdir -p "$out"
