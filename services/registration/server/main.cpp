@@ -1,6 +1,7 @@
 // vantage-registration: binds services/registration/lib to vantage.v1.Registration, with a per-mission cache of the
 // combined map (rebuilt by callers through PutScan after a restart; the service itself stores nothing durable).
 
+#include <chrono>
 #include <deque>
 #include <list>
 #include <map>
@@ -16,6 +17,7 @@
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/logging.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
 
@@ -43,6 +45,13 @@ struct MissionCache {
   registration::CombinedMap map;
   std::map<std::string, PendingScan> pending;
   std::deque<std::string> pending_order;
+  registration::PairEdgeCache pairs;  // pose-graph edges measured so far
+
+  // A scan put again (new points or a new registration) invalidates the pairs it was measured in.
+  void ForgetPairs(const std::string& scan_id) {
+    std::erase_if(pairs,
+                  [&](const auto& entry) { return entry.first.first == scan_id || entry.first.second == scan_id; });
+  }
 };
 
 // Least-recently-used set of mission caches; an evicted mission is rebuilt by its caller's PutScan calls.
@@ -116,6 +125,7 @@ class RegistrationService final : public v1::Registration::Service {
       cache->pending.erase(found);
     }
     cache->map.Put(request->scan_id(), preprocessed, pose);
+    cache->ForgetPairs(request->scan_id());
     response->set_scans_in_map(static_cast<std::uint32_t>(cache->map.size()));
     spdlog::info("event=scan_put mission={} scan={} points={} resent={} scans_in_map={}", request->mission_id(),
                  request->scan_id(), preprocessed.size(), sent_points, cache->map.size());
@@ -138,10 +148,7 @@ class RegistrationService final : public v1::Registration::Service {
     const std::lock_guard lock(cache->mutex);
     const std::vector<std::string> map_scan_ids(request->map_scan_ids().begin(), request->map_scan_ids().end());
     if (!request->first_scan()) {
-      std::vector<std::string> missing;
-      for (const std::string& id : map_scan_ids) {
-        if (!cache->map.Has(id)) missing.push_back(id);
-      }
+      const std::vector<std::string> missing = Missing(cache->map, map_scan_ids);
       if (!missing.empty()) {
         for (const std::string& id : missing) response->add_missing_scan_ids(id);
         // A non-OK status carries no response body, so the ids are in the message and, as a serialized
@@ -183,7 +190,51 @@ class RegistrationService final : public v1::Registration::Service {
     return grpc::Status::OK;
   }
 
+  grpc::Status RefineMission(grpc::ServerContext*, const v1::RefineMissionRequest* request,
+                             v1::RefineMissionResponse* response) override {
+    if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
+    const auto start = std::chrono::steady_clock::now();
+    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const std::lock_guard lock(cache->mutex);
+    const std::vector<std::string> ids(request->map_scan_ids().begin(), request->map_scan_ids().end());
+    const std::vector<std::string> missing = Missing(cache->map, ids);
+    if (!missing.empty()) {
+      for (const std::string& id : missing) response->add_missing_scan_ids(id);
+      return {grpc::StatusCode::FAILED_PRECONDITION,
+              fmt::format("the combined map lacks scans: {}", fmt::join(missing, ",")), response->SerializeAsString()};
+    }
+    const registration::RefinedPoses refined = registration::RefinePoses(cache->map, cache->pairs, refinement_, ids);
+    double largest_change_m = 0.0;
+    for (std::size_t i = 0; i < refined.scan_ids.size(); ++i) {
+      const std::string& id = refined.scan_ids[i];
+      largest_change_m = std::max(largest_change_m, TranslationDistance(cache->map.Get(id).pose, refined.poses[i]));
+      cache->map.SetPose(id, refined.poses[i]);
+      v1::ScanPose* pose = response->add_poses();
+      pose->set_scan_id(id);
+      *pose->mutable_pose() = ToProto(refined.poses[i], kMissionFrame);
+    }
+    response->set_edges(static_cast<std::uint32_t>(refined.edges));
+    response->set_new_pairs(static_cast<std::uint32_t>(refined.new_edges));
+    response->set_iterations(static_cast<std::uint32_t>(refined.iterations));
+    response->set_largest_change_m(largest_change_m);
+    response->set_time_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    spdlog::info(
+        "event=mission_refined mission={} scans={} edges={} new_pairs={} iterations={} largest_change_m={:.4f} "
+        "time_s={:.3f}",
+        request->mission_id(), refined.scan_ids.size(), refined.edges, refined.new_edges, refined.iterations,
+        largest_change_m, response->time_s());
+    return grpc::Status::OK;
+  }
+
  private:
+  static std::vector<std::string> Missing(const registration::CombinedMap& map, const std::vector<std::string>& ids) {
+    std::vector<std::string> missing;
+    for (const std::string& id : ids) {
+      if (!map.Has(id)) missing.push_back(id);
+    }
+    return missing;
+  }
+
   void Remember(MissionCache& cache, const std::string& scan_id, PendingScan pending) {
     // Forget order entries of scans already committed, then bound what stays.
     std::erase_if(cache.pending_order, [&](const std::string& id) { return !cache.pending.count(id); });
@@ -196,6 +247,7 @@ class RegistrationService final : public v1::Registration::Service {
   }
 
   registration::RegistrationSettings settings_;
+  registration::RefinementSettings refinement_;
   ServiceLimits limits_;
   MissionCaches caches_;
 };
