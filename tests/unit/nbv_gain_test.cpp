@@ -140,5 +140,24 @@ TEST(NbvOccupancyMap, RebuildsAtAnotherResolutionFromStoredScans) {
   EXPECT_EQ(map.scan_count(), 1u);
 }
 
+TEST(NbvOccupancyMap, APreparedResolutionMatchesARebuild) {
+  const testing::TwoRoomWorld world;
+  OccupancyMap prepared, rebuilt;
+  prepared.PrepareResolution(0.1);
+  for (const Eigen::Vector3d& origin : {Eigen::Vector3d(2.0, 2.5, 1.5), Eigen::Vector3d(11.0, 2.5, 1.5)}) {
+    const PointCloud scan = world.Scan(origin, 1.0);
+    prepared.InsertScan(scan, origin, 30.0);
+    rebuilt.InsertScan(scan, origin, 30.0);
+  }
+  prepared.SetResolution(0.1);
+  rebuilt.SetResolution(0.1);
+  const RegionOfInterest roi = rebuilt.ComputeRegionOfInterest();
+  EXPECT_EQ(prepared.Snapshot(roi).states, rebuilt.Snapshot(roi).states);
+  // And back: the structural tree was kept.
+  prepared.SetResolution(0.4);
+  rebuilt.SetResolution(0.4);
+  EXPECT_EQ(prepared.Snapshot(roi).states, rebuilt.Snapshot(roi).states);
+}
+
 }  // namespace
 }  // namespace vantage::nbv

@@ -38,21 +38,36 @@ void OccupancyMap::InsertScan(const PointCloud& mission_points, const Eigen::Vec
   scan.max_range_m = max_range_m > 0.0 ? max_range_m : -1.0;
   scan.min_elevation_deg = kept.points.empty() ? 0.0 : low;
   scan.max_elevation_deg = kept.points.empty() ? 0.0 : high;
-  Insert(scan);
+  Insert(*tree_, scan);
+  if (prepared_) Insert(*prepared_, scan);
   scans_.push_back(std::move(scan));
 }
 
-void OccupancyMap::Insert(const StoredScan& scan) {
+void OccupancyMap::Insert(octomap::OcTree& tree, const StoredScan& scan) {
   // discretize = true ray-casts once per end voxel, not once per point; no bounding-box limit (broken in 1.9.7).
-  tree_->insertPointCloud(scan.points, scan.origin, scan.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
+  tree.insertPointCloud(scan.points, scan.origin, scan.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
 }
 
 void OccupancyMap::SetResolution(double resolution_m) {
   if (resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
   if (resolution_m == settings_.resolution_m) return;
+  if (prepared_ && prepared_resolution_m_ == resolution_m) {
+    std::swap(tree_, prepared_);
+    prepared_resolution_m_ = settings_.resolution_m;
+    settings_.resolution_m = resolution_m;
+    return;
+  }
   settings_.resolution_m = resolution_m;
   tree_ = std::make_unique<octomap::OcTree>(resolution_m);
-  for (const StoredScan& scan : scans_) Insert(scan);
+  for (const StoredScan& scan : scans_) Insert(*tree_, scan);
+}
+
+void OccupancyMap::PrepareResolution(double resolution_m) {
+  if (resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+  if (resolution_m == settings_.resolution_m || (prepared_ && prepared_resolution_m_ == resolution_m)) return;
+  prepared_ = std::make_unique<octomap::OcTree>(resolution_m);
+  prepared_resolution_m_ = resolution_m;
+  for (const StoredScan& scan : scans_) Insert(*prepared_, scan);
 }
 
 std::vector<ScanViewpoint> OccupancyMap::Viewpoints() const {

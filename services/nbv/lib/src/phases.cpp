@@ -19,6 +19,7 @@ PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase pha
   phased.phase = phase;
   NbvSettings nbv = SettingsFor(settings, phase);
   map.SetResolution(nbv.resolution_m);
+  if (phase == Phase::kStructural && settings.prepare_mep_map) map.PrepareResolution(settings.mep.resolution_m);
   phased.plan = PlanNextView(map, robot_pose, nbv);
   const bool capped = nbv.max_scans > 0 && map.scan_count() >= nbv.max_scans;
   if (phased.plan.stop && phase == Phase::kStructural && settings.mep_phase && !capped) {

@@ -55,8 +55,12 @@ class OccupancyMap {
   // Inserts mission-frame points measured from `origin` (the scanner centre, mission frame). Rays longer than
   // `max_range_m` only clear space up to that range.
   void InsertScan(const PointCloud& mission_points, const Eigen::Vector3d& origin, double max_range_m);
-  // Rebuilds the octree from the stored scans when the resolution changes (structural -> MEP phase).
+  // Rebuilds the octree from the stored scans when the resolution changes (structural -> MEP phase), or switches to
+  // the prepared one at once.
   void SetResolution(double resolution_m);
+  // Keeps a second octree at `resolution_m` up to date beside the current one (each scan goes into both), so the
+  // switch to the MEP phase costs nothing then instead of a rebuild from every stored scan.
+  void PrepareResolution(double resolution_m);
 
   const octomap::OcTree& tree() const { return *tree_; }
   double resolution_m() const { return settings_.resolution_m; }
@@ -81,10 +85,12 @@ class OccupancyMap {
     double min_elevation_deg;
     double max_elevation_deg;
   };
-  void Insert(const StoredScan& scan);
+  static void Insert(octomap::OcTree& tree, const StoredScan& scan);
 
   OccupancyMapSettings settings_;
   std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<octomap::OcTree> prepared_;  // null, or at prepared_resolution_m_
+  double prepared_resolution_m_ = 0.0;
   std::vector<StoredScan> scans_;
   std::unordered_set<Eigen::Vector2i, Hash2i> obstacle_cells_;
 };

@@ -28,6 +28,8 @@ struct PhasedSettings {
   PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015};
   PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002};
   bool mep_phase = true;  // false: the mission completes when the structural phase stops
+  // Keep the MEP map up to date during the structural phase, so the switch is immediate (costs insertion time).
+  bool prepare_mep_map = true;
 };
 
 NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase);
