@@ -8,6 +8,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "sim/huge_pages.hpp"
+#include <Eigen/Geometry>
+
 namespace vantage::sim {
 namespace {
 
@@ -40,6 +43,11 @@ RayHit ToHit(const RTCRayHit& ray) {
 }  // namespace
 
 RayCaster::RayCaster(const TriangleMesh& mesh) : classes_(mesh.classes) {
+  unit_normals_.reserve(mesh.triangle_count());
+  for (const auto& triangle : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[triangle[0]];
+    unit_normals_.push_back((mesh.vertices[triangle[1]] - a).cross(mesh.vertices[triangle[2]] - a).normalized());
+  }
   device_ = rtcNewDevice(nullptr);
   if (!device_)
     throw std::runtime_error("embree: cannot create a device (error " +
@@ -77,44 +85,48 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir
   return ToHit(ray);
 }
 
-std::vector<RayHit> RayCaster::CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
-                                       double max_distance_m) const {
-  std::vector<RayHit> hits(directions.size());
+std::vector<BatchHit> RayCaster::CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
+                                         double max_distance_m) const {
+  std::vector<BatchHit> hits;
+  hits.reserve(directions.size());
+  AdviseHugePages(hits.data(), directions.size() * sizeof(BatchHit));
+  hits.resize(directions.size());
   constexpr std::size_t kChunk = 4096;
   const std::size_t chunks = (directions.size() + kChunk - 1) / kChunk;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t chunk = range.begin(); chunk < range.end(); ++chunk) {
       const std::size_t begin = chunk * kChunk;
-      CastSerial(origin, directions.data() + begin, std::min(kChunk, directions.size() - begin), max_distance_m,
-                 hits.data() + begin);
+      CastBatch(origin, directions.data() + begin, std::min(kChunk, directions.size() - begin), max_distance_m,
+                hits.data() + begin);
     }
   });
   return hits;
 }
 
-void RayCaster::CastSerial(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
-                           double max_distance_m, RayHit* hits) const {
+void RayCaster::CastBatch(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
+                          double max_distance_m, BatchHit* hits) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  // Neighbours in the sweep are coherent: trace them as 16-wide packets.
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   constexpr std::size_t kPacket = 16;
+  const float org_x = static_cast<float>(origin.x()), org_y = static_cast<float>(origin.y()),
+              org_z = static_cast<float>(origin.z()), tfar = static_cast<float>(max_distance_m);
+  alignas(64) RTCRayHit16 rays;
+  alignas(64) int valid[kPacket];
   for (std::size_t begin = 0; begin < count; begin += kPacket) {
     const std::size_t active_count = std::min(kPacket, count - begin);
-    alignas(64) int valid[kPacket];
-    alignas(64) RTCRayHit16 rays;
     for (std::size_t k = 0; k < kPacket; ++k) {
       const bool active = k < active_count;
       valid[k] = active ? -1 : 0;
       const Eigen::Vector3f& direction = directions[active ? begin + k : begin];
-      rays.ray.org_x[k] = static_cast<float>(origin.x());
-      rays.ray.org_y[k] = static_cast<float>(origin.y());
-      rays.ray.org_z[k] = static_cast<float>(origin.z());
+      rays.ray.org_x[k] = org_x;
+      rays.ray.org_y[k] = org_y;
+      rays.ray.org_z[k] = org_z;
       rays.ray.dir_x[k] = direction.x();
       rays.ray.dir_y[k] = direction.y();
       rays.ray.dir_z[k] = direction.z();
       rays.ray.tnear[k] = 0.0f;
-      rays.ray.tfar[k] = static_cast<float>(max_distance_m);
+      rays.ray.tfar[k] = tfar;
       rays.ray.mask[k] = 0xFFFFFFFFu;
       rays.ray.time[k] = 0.0f;
       rays.ray.flags[k] = 0;
@@ -123,21 +135,19 @@ void RayCaster::CastSerial(const Eigen::Vector3d& origin, const Eigen::Vector3f*
     }
     rtcIntersect16(valid, scene_, &context, &rays);
     for (std::size_t k = 0; k < active_count; ++k) {
-      RayHit& hit = hits[begin + k];
-      if (rays.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-        // The packet kernel is not watertight on shared edges (about 1 ray in 7000 slips through); the single-ray
-        // kernel with the robust scene flag is, so misses get a second look.
-        RTCIntersectContext single;
-        rtcInitIntersectContext(&single);
-        RTCRayHit ray = MakeRay(origin, directions[begin + k], max_distance_m);
-        rtcIntersect1(scene_, &single, &ray);
-        hit = ToHit(ray);
+      BatchHit& hit = hits[begin + k];
+      if (rays.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) {
+        hit = {rays.ray.tfar[k], rays.hit.primID[k], true};
         continue;
       }
-      hit.hit = true;
-      hit.distance_m = rays.ray.tfar[k];
-      hit.triangle = rays.hit.primID[k];
-      hit.normal = Eigen::Vector3d(rays.hit.Ng_x[k], rays.hit.Ng_y[k], rays.hit.Ng_z[k]).normalized();
+      // The packet kernel is not watertight on shared edges (about 1 ray in 7000 slips through); the single-ray
+      // kernel with the robust scene flag is, so misses get a second look.
+      RTCIntersectContext single;
+      rtcInitIntersectContext(&single);
+      RTCRayHit ray = MakeRay(origin, directions[begin + k], max_distance_m);
+      rtcIntersect1(scene_, &single, &ray);
+      const bool again = ray.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      hit = {again ? ray.ray.tfar : 0.0f, again ? ray.hit.primID : 0u, again};
     }
   }
 }

@@ -21,6 +21,14 @@ struct RayHit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of the triangle hit
 };
 
+// One ray of a batch. Small (12 bytes) because a sweep casts millions of rays and writing the records costs more than
+// tracing them; the triangle's normal is in RayCaster::unit_normals().
+struct BatchHit {
+  float distance_m;
+  std::uint32_t triangle;
+  bool hit;
+};
+
 // Embree 3 scene over a world's mesh, built once; casting is thread-safe.
 class RayCaster {
  public:
@@ -31,18 +39,22 @@ class RayCaster {
 
   RayHit Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_distance_m) const;
   // Casts one ray per direction (unit vectors) from a common origin, in parallel.
-  std::vector<RayHit> CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
-                              double max_distance_m) const;
-  // Casts `count` rays from a common origin on the calling thread, in coherent packets, into `hits`.
-  void CastSerial(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
-                  double max_distance_m, RayHit* hits) const;
+  std::vector<BatchHit> CastFan(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3f>& directions,
+                                double max_distance_m) const;
+  // Casts `count` rays from a common origin on the calling thread, in coherent packets, into `hits`. Neighbouring
+  // directions should be neighbours in the array: packets of 16 consecutive rays are traced together.
+  void CastBatch(const Eigen::Vector3d& origin, const Eigen::Vector3f* directions, std::size_t count,
+                 double max_distance_m, BatchHit* hits) const;
   // The class of each triangle of the mesh the scene was built from, so a hit's class is known without the mesh.
   const std::vector<SurfaceClass>& classes() const { return classes_; }
+  // The unit normal of each triangle, towards the side its vertices turn counter-clockwise on (the exposed side).
+  const std::vector<Eigen::Vector3d>& unit_normals() const { return unit_normals_; }
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<SurfaceClass> classes_;
+  std::vector<Eigen::Vector3d> unit_normals_;
 };
 
 }  // namespace vantage::sim

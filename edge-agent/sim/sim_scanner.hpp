@@ -3,10 +3,12 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <random>
 
 #include "drivers/scanner.hpp"
 #include "sim/ray_caster.hpp"
+#include "sim/sweep.hpp"
 
 namespace vantage::sim {
 
@@ -36,10 +38,10 @@ class SimScanner : public drivers::Scanner {
   std::function<Eigen::Isometry3d()> true_base_pose_;
   std::mt19937_64 rng_;
   SimScannerSettings settings_;
+  // The hits of the last sweep, kept so the next sweep at the same resolution reuses the memory instead of
+  // faulting in fresh pages (which costs more than the ray casting).
+  std::unique_ptr<BatchHit[]> hits_;
+  std::size_t hits_capacity_ = 0;
 };
-
-// The sweep's ray directions in the scanner frame: azimuth-major (one vertical profile after another), elevation
-// from fov_min to fov_max within each profile.
-std::vector<Eigen::Vector3f> SweepDirections(const drivers::ScanSettings& settings);
 
 }  // namespace vantage::sim

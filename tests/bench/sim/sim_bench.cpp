@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <string>
 #include <thread>
@@ -41,37 +42,59 @@ void WorldTable() {
   }
 }
 
+// The machine is shared: the 1-minute load average says how much of it the figures below had.
+std::string LoadAverage() {
+  std::FILE* file = std::fopen("/proc/loadavg", "r");
+  if (!file) return "unknown";
+  char buffer[64] = {};
+  const bool read = std::fgets(buffer, sizeof buffer, file) != nullptr;
+  std::fclose(file);
+  std::string text = read ? buffer : "unknown";
+  return text.substr(0, text.find(' '));
+}
+
 void ScannerTable(const std::string& world_name, int repeats) {
   const vantage::sim::World world = vantage::sim::MakeWorld(world_name, 1);
   const vantage::sim::RayCaster caster(world.mesh);
   const auto& start = world.default_start;
   const Eigen::Isometry3d base = vantage::PlanarPose(start.x, start.y, start.yaw_rad);
-  std::printf("\nTLS in %s from (%.2f, %.2f) at 1.4 m, %u hardware threads, best of %d\n", world_name.c_str(), start.x,
-              start.y, std::thread::hardware_concurrency(), repeats);
-  std::printf("%-6s %9s %10s %10s %10s %11s %10s %11s %12s\n", "preset", "step_deg", "rays", "points", "sim_s",
-              "cast_s", "Mrays/s", "capture_s", "Mrays/s cap");
+  std::printf("\nTLS in %s from (%.2f, %.2f) at 1.4 m, %u hardware threads, best of %d, load average %s\n",
+              world_name.c_str(), start.x, start.y, std::thread::hardware_concurrency(), repeats,
+              LoadAverage().c_str());
+  // cast: CastFan alone; first: the first capture of a fresh scanner (its scratch memory is new); capture: the best
+  // later one, as a mission's scanner sweeps again and again; cpu: CPU seconds of that capture, all threads.
+  std::printf("%-6s %9s %10s %10s %6s %8s %8s %8s %8s %8s %9s %9s\n", "preset", "step_deg", "rays", "points", "sim_s",
+              "cast_s", "Mrays/s", "first_s", "capt_s", "cpu_s", "Mrays/s", "Mrays/cpu");
   using vantage::drivers::ResolutionPreset;
   for (ResolutionPreset preset :
        {ResolutionPreset::kOneThirtySecond, ResolutionPreset::kOneSixteenth, ResolutionPreset::kOneEighth}) {
     const vantage::drivers::ScanSettings settings = vantage::drivers::WithPreset({}, preset);
     const auto directions = vantage::sim::SweepDirections(settings);
     const Eigen::Vector3d origin(start.x, start.y, settings.scanner_height_m);
-    double cast_s = 1e9, capture_s = 1e9;
+    double cast_s = 1e9, first_s = 0, capture_s = 1e9, cpu_s = 0;
     vantage::drivers::Scan scan;
-    for (int r = 0; r < repeats; ++r) {
+    vantage::sim::SimScanner scanner(
+        caster, [&] { return base; }, 1);
+    for (int r = 0; r <= repeats; ++r) {
       auto t0 = Clock::now();
       const auto hits = caster.CastFan(origin, directions, settings.max_range_m);
       cast_s = std::min(cast_s, Seconds(t0));
-      vantage::sim::SimScanner scanner(
-          caster, [&] { return base; }, 1);
+      const std::clock_t cpu0 = std::clock();
       t0 = Clock::now();
       scan = scanner.Capture(settings);
-      capture_s = std::min(capture_s, Seconds(t0));
+      const double seconds = Seconds(t0);
+      if (r == 0) {
+        first_s = seconds;
+      } else if (seconds < capture_s) {
+        capture_s = seconds;
+        cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+      }
     }
     const double rays = static_cast<double>(directions.size());
-    std::printf("%-6s %9.6f %10zu %10zu %10.0f %11.3f %10.2f %11.3f %12.2f\n", vantage::drivers::PresetName(preset),
-                settings.horizontal_step_deg, directions.size(), scan.points.size(), scan.duration_s, cast_s,
-                rays / cast_s / 1e6, capture_s, rays / capture_s / 1e6);
+    std::printf("%-6s %9.6f %10zu %10zu %6.0f %8.3f %8.2f %8.3f %8.3f %8.3f %9.2f %9.2f\n",
+                vantage::drivers::PresetName(preset), settings.horizontal_step_deg, directions.size(),
+                scan.points.size(), scan.duration_s, cast_s, rays / cast_s / 1e6, first_s, capture_s, cpu_s,
+                rays / capture_s / 1e6, rays / cpu_s / 1e6);
   }
 }
 
