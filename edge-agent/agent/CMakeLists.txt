@@ -5,8 +5,9 @@ target_link_libraries(vantage_agent PUBLIC vantage_common vantage_proto gRPC::gr
 vantage_warnings(vantage_agent)
 
 add_executable(vantage-agent ${PROJECT_SOURCE_DIR}/edge-agent/tools/agent_main.cpp)
-target_link_libraries(vantage-agent PRIVATE vantage_agent vantage_sim vantage_common)
+target_link_libraries(vantage-agent PRIVATE vantage_agent vantage_sim vantage_replay vantage_common)
 vantage_warnings(vantage-agent)
 
 vantage_unit_test(agent_spool_test vantage_agent)
 vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
+vantage_unit_test(agent_replay_test vantage_agent vantage_replay)

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "agent/step_times.hpp"
 #include "agent/uuid.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/pose.hpp"
@@ -37,12 +38,17 @@ bool IsTransient(grpc::StatusCode code) {
 
 double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
+void SleepSeconds(double seconds) {
+  if (seconds > 0) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long long>(seconds * 1e6)));
+}
+
 }  // namespace
 
 Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base,
              drivers::Scanner& scanner, Spool& spool, StateFile& state, std::function<void()> after_drive)
     : settings_(std::move(settings)),
-      stub_(v1::RobotGateway::NewStub(std::move(channel))),
+      stub_(v1::RobotGateway::NewStub(channel)),
+      fleet_(v1::Fleet::NewStub(channel)),
       base_(base),
       scanner_(scanner),
       spool_(spool),
@@ -96,12 +102,15 @@ int Agent::Run() {
     switch (task.kind()) {
       case v1::Task::KIND_DONE:
         spdlog::info("event=mission_done mission={} reason=\"{}\"", task.mission_id(), task.reason());
-      std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
+        std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
         std::fflush(stdout);
         return 0;
       case v1::Task::KIND_SCAN:
         MarkProgress();
-        ExecuteScan(task);
+        if (!ExecuteScan(task)) {
+          EndMissionWithoutData(task.mission_id());
+          return 0;
+        }
         break;
       case v1::Task::KIND_WAIT:
       case v1::Task::KIND_UNSPECIFIED:
@@ -148,7 +157,7 @@ bool Agent::FlushSpool() {
   return true;
 }
 
-void Agent::ExecuteScan(const v1::Task& task) {
+bool Agent::ExecuteScan(const v1::Task& task) {
   // 1. Drive: the path is in the mission frame; the base takes odometry-frame waypoints.
   const Eigen::Isometry3d odom_from_mission = ToIsometry(task.odom_from_mission());
   const double yaw_offset = YawOf(odom_from_mission);
@@ -161,7 +170,8 @@ void Agent::ExecuteScan(const v1::Task& task) {
   const drivers::DriveResult drive = base_.Drive(path);
   if (!drive.reached) spdlog::warn("mission={} the base stopped short of the last waypoint", task.mission_id());
   if (after_drive_) after_drive_();
-  const double drive_s = Seconds(Clock::now() - drive_start);
+  const double drive_wall_s = Seconds(Clock::now() - drive_start);
+  if (settings_.realtime) SleepSeconds(drive.duration_s);
   {
     std::lock_guard lock(mutex_);
     odometry_pose_ = base_.OdometryPose();
@@ -170,8 +180,17 @@ void Agent::ExecuteScan(const v1::Task& task) {
   // 2. Scan with the task's settings.
   const drivers::ScanSettings scan_settings = EffectiveScanSettings(task.scanner());
   const auto scan_start = Clock::now();
-  const drivers::Scan scan = scanner_.Capture(scan_settings);
-  const double scan_s = Seconds(Clock::now() - scan_start);
+  drivers::Scan scan;
+  try {
+    scan = scanner_.Capture(scan_settings);
+  } catch (const std::out_of_range& exhausted) {
+    // A replay scanner past its last recording: there is nothing more this robot can scan.
+    spdlog::info("event=scanner_exhausted mission={} sequence={} reason=\"{}\"", task.mission_id(),
+                 task.scan_sequence(), exhausted.what());
+    return false;
+  }
+  const double scan_wall_s = Seconds(Clock::now() - scan_start);
+  if (settings_.realtime) SleepSeconds(scan.duration_s);
 
   // 3. Header and chunks, spooled before the first byte goes out.
   SpooledScan spooled;
@@ -195,15 +214,56 @@ void Agent::ExecuteScan(const v1::Task& task) {
   header.set_chunk_count(static_cast<std::uint32_t>(spooled.chunks.size()));
   header.set_point_count(scan.points.size());
   const std::filesystem::path path_on_disk = spool_.Write(spooled);
-  spdlog::info("event=scan_spooled scan={} mission={} sequence={} points={} drove_m={:.3f} reached={}",
-               header.scan_id(), header.mission_id(), header.sequence(), header.point_count(), drive.distance_m,
-               drive.reached);
-  std::printf("scan %u: %zu points in %.2f s, drove %.2f m in %.2f s%s\n", task.scan_sequence(), scan.points.size(),
-              scan_s, drive.distance_m, drive_s, drive.reached ? "" : " (stopped short)");
+  // Durations: *_s are the drivers' simulated times (what the robot would spend), *_wall_s what the computer took.
+  spdlog::info(
+      "event=scan_spooled scan={} mission={} sequence={} points={} drove_m={:.3f} reached={} drive_s={:.1f} "
+      "scan_s={:.1f} drive_wall_s={:.3f} scan_wall_s={:.3f}",
+      header.scan_id(), header.mission_id(), header.sequence(), header.point_count(), drive.distance_m, drive.reached,
+      drive.duration_s, scan.duration_s, drive_wall_s, scan_wall_s);
+  std::printf("scan %u: %zu points, %.1f s simulated (%.2f s computed); drove %.2f m, %.1f s simulated%s\n",
+              task.scan_sequence(), scan.points.size(), scan.duration_s, scan_wall_s, drive.distance_m,
+              drive.duration_s, drive.reached ? "" : " (stopped short)");
   std::fflush(stdout);
+  if (!settings_.step_times_path.empty()) {
+    try {
+      AppendStepTimes(settings_.step_times_path,
+                      {task.scan_sequence(), header.scan_id(), header.point_count(), drive.distance_m, drive.duration_s,
+                       drive.reached, scan.duration_s, drive_wall_s, scan_wall_s});
+    } catch (const std::exception& error) {
+      spdlog::warn("{}", error.what());  // a report file must not stop the mission
+    }
+  }
 
   // 4. Upload until acknowledged.
   UploadUntilAcknowledged(path_on_disk);
+  return true;
+}
+
+void Agent::EndMissionWithoutData(const std::string& mission_id) {
+  // The robot gateway has no call for "this robot can scan no more", so the mission is ended through the fleet API
+  // of the same server: aborted, with everything taken so far stored and registered.
+  spdlog::info("event=mission_end_requested mission={} reason=\"the scanner has no scan left\"", mission_id);
+  double delay_s = settings_.backoff_initial_s;
+  for (int attempt = 0; attempt < settings_.permanent_failure_attempts; ++attempt) {
+    v1::GetMissionRequest request;
+    request.set_mission_id(mission_id);
+    v1::Mission mission;
+    grpc::ClientContext context;
+    context.set_deadline(DeadlineIn(settings_.call_deadline_s));
+    const grpc::Status status = fleet_->AbortMission(&context, request, &mission);
+    if (status.ok()) {
+      std::printf("mission %s ended: the scanner has no scan left (state %s)\n", mission_id.c_str(),
+                  v1::MissionState_Name(mission.state()).c_str());
+      std::fflush(stdout);
+      return;
+    }
+    spdlog::warn("mission={} AbortMission failed: {}", mission_id, status.error_message());
+    if (!IsTransient(status.error_code())) break;
+    Backoff(delay_s);
+  }
+  std::printf("mission %s: the scanner has no scan left; the mission could not be ended from here\n",
+              mission_id.c_str());
+  std::fflush(stdout);
 }
 
 bool Agent::UploadUntilAcknowledged(const std::filesystem::path& path) {
@@ -286,6 +346,8 @@ drivers::ScanSettings Agent::EffectiveScanSettings(const v1::ScannerSettings& re
   take(requested.min_range_m(), settings.min_range_m);
   take(requested.max_range_m(), settings.max_range_m);
   take(requested.scanner_height_m(), settings.scanner_height_m);
+  if (settings_.preset) settings = drivers::WithPreset(settings, *settings_.preset);
+  if (settings_.scanner_height_m) settings.scanner_height_m = *settings_.scanner_height_m;
   // A field of view is given as a pair; 0…0 means unset, while e.g. 0…90 is a real request.
   if (requested.fov_min_deg() != 0.0 || requested.fov_max_deg() != 0.0) {
     settings.fov_min_deg = requested.fov_min_deg();

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -15,7 +16,9 @@
 #include "agent/spool.hpp"
 #include "agent/state_file.hpp"
 #include "drivers/base.hpp"
+#include "drivers/scan_presets.hpp"
 #include "drivers/scanner.hpp"
+#include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/v1/robot_gateway.grpc.pb.h"
 
 namespace vantage::agent {
@@ -31,6 +34,14 @@ struct AgentSettings {
   double backoff_max_s = 5.0;
   int permanent_failure_attempts = 5;  // a scan the cloud refuses this often for a non-transient reason is set aside
   drivers::ScanSettings default_scan;  // what a 0 in a task's scanner settings stands for
+  // A resolution preset replaces the angular steps the task asks for; unset: the task's steps.
+  std::optional<drivers::ResolutionPreset> preset;
+  // Replayed scans were taken at one mast height whatever a task asks, and their priors round-trip only at it.
+  std::optional<double> scanner_height_m;
+  // Sleep the drivers' simulated drive and scan durations, as the real robot would take them; off: run flat out.
+  bool realtime = false;
+  // Simulated step durations, one CSV row per scan taken (agent/step_times.hpp); empty: not written.
+  std::filesystem::path step_times_path;
 };
 
 // The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans, spools, uploads.
@@ -41,7 +52,8 @@ class Agent {
         Spool& spool, StateFile& state, std::function<void()> after_drive = {});
   ~Agent();
 
-  // Runs until the mission is done (returns 0) or nothing happened for max_idle_s (returns 3).
+  // Runs until the mission is done (returns 0), the scanner has nothing left to scan (ends the mission, returns 0) or
+  // nothing happened for max_idle_s (returns 3).
   int Run();
 
  private:
@@ -51,7 +63,9 @@ class Agent {
   bool FlushSpool();
   bool UploadUntilAcknowledged(const std::filesystem::path& path);
   UploadOutcome TryUpload(const SpooledScan& scan, std::string& error);
-  void ExecuteScan(const v1::Task& task);
+  // False when the scanner has no scan left to give (a replay past its last recording).
+  bool ExecuteScan(const v1::Task& task);
+  void EndMissionWithoutData(const std::string& mission_id);
   drivers::ScanSettings EffectiveScanSettings(const v1::ScannerSettings& requested) const;
 
   void HeartbeatLoop();
@@ -61,6 +75,7 @@ class Agent {
 
   AgentSettings settings_;
   std::unique_ptr<v1::RobotGateway::Stub> stub_;
+  std::unique_ptr<v1::Fleet::Stub> fleet_;  // same server; only to end a mission the robot cannot continue
   drivers::Base& base_;
   drivers::Scanner& scanner_;
   Spool& spool_;

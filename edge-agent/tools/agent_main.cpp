@@ -1,12 +1,18 @@
-// vantage-agent: the edge agent on a simulated robot — a ray-cast TLS on a differential-drive base in a built-in
-// world, talking to the mission service's RobotGateway.
+// vantage-agent: the edge agent, talking to the mission service's RobotGateway, on one of two drivers: `sim`, a
+// ray-cast TLS on a differential-drive base in a built-in or mesh-file world; `replay`, real scans from a folder with
+// a pose prior each, the base moving from one recorded position to the next.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <spdlog/spdlog.h>
 
 #include "agent/agent.hpp"
+#include "drivers/scan_presets.hpp"
+#include "replay/replay_drivers.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_base.hpp"
 #include "sim/sim_scanner.hpp"
@@ -38,17 +44,163 @@ vantage::sim::SimBase::State LoadBaseState(const vantage::agent::StateFile& stat
           {get("sim.true.x"), get("sim.true.y"), get("sim.true.yaw")}};
 }
 
+// A command line the agent cannot run with: the message goes to stderr and the exit code is 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+vantage::agent::AgentSettings SettingsFrom(const vantage::Flags& flags, const vantage::agent::Spool& spool) {
+  vantage::agent::AgentSettings settings;
+  settings.robot_name = flags.Get("robot-name");
+  settings.max_idle_s = flags.GetDouble("max-idle-s");
+  settings.heartbeat_period_s = flags.GetDouble("heartbeat-s");
+  settings.realtime = flags.GetBool("realtime");
+  if (!flags.Get("preset").empty()) {
+    try {
+      settings.preset = vantage::drivers::ParsePreset(flags.Get("preset"));
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
+  }
+  settings.step_times_path = flags.Get("step-times").empty() ? spool.directory() / "step_times.csv"
+                                                             : std::filesystem::path(flags.Get("step-times"));
+  return settings;
+}
+
+void PrintScanSettings(const vantage::agent::AgentSettings& settings) {
+  if (settings.preset) {
+    std::printf("scanner preset %s: %.6f deg steps, %.0f s per scan\n", vantage::drivers::PresetName(*settings.preset),
+                vantage::drivers::PresetStepDeg(*settings.preset),
+                vantage::drivers::ScanDurationS(vantage::drivers::WithPreset({}, *settings.preset)));
+  } else {
+    std::printf("scanner steps as each task asks\n");
+  }
+}
+
+int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::agent::StateFile& state) {
+  const auto seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  vantage::sim::World world;
+  try {
+    world = vantage::sim::MakeWorld(flags.Get("world"), seed);
+  } catch (const std::exception& error) {
+    throw UsageError(std::string("cannot use the world: ") + error.what());
+  }
+  vantage::drivers::Waypoint start = world.default_start;
+  if (!flags.Get("start-x").empty()) start.x = flags.GetDouble("start-x");
+  if (!flags.Get("start-y").empty()) start.y = flags.GetDouble("start-y");
+  if (!flags.Get("start-yaw").empty()) start.yaw_rad = flags.GetDouble("start-yaw");
+  if (!vantage::sim::FootprintFree(world, start.x, start.y, start.yaw_rad)) {
+    throw UsageError("the start pose (" + std::to_string(start.x) + ", " + std::to_string(start.y) + ", " +
+                     std::to_string(start.yaw_rad) + ") collides with the world '" + world.name + "'");
+  }
+
+  const std::string world_key = world.name + "/" + std::to_string(seed);
+  vantage::sim::SimBase base(world, start, seed);
+  if (state.Get("sim.world") == world_key && state.Has("sim.true.x")) {
+    base.SetState(LoadBaseState(state));
+    std::printf("resuming at the saved simulator pose (%.2f, %.2f)\n", base.GetState().truth.x,
+                base.GetState().truth.y);
+  } else {
+    state.Set("sim.world", world_key);
+    SaveBaseState(state, base.GetState());
+    state.Save();
+  }
+
+  const vantage::sim::RayCaster caster(world.mesh);
+  vantage::sim::SimScanner scanner(
+      caster, [&base] { return base.TruePose(); }, seed ^ 0x5ca11e5ull);
+
+  const vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
+  std::printf("world %s seed %llu (%zu triangles), start (%.2f, %.2f, %.2f rad), gateway %s\n", world.name.c_str(),
+              static_cast<unsigned long long>(seed), world.mesh.triangles.size(), start.x, start.y, start.yaw_rad,
+              flags.Get("gateway").c_str());
+  PrintScanSettings(settings);
+  std::fflush(stdout);
+  vantage::agent::Agent agent(settings, vantage::MakeChannel(flags.Get("gateway")), base, scanner, spool, state, [&] {
+    SaveBaseState(state, base.GetState());
+    state.Save();
+  });
+  return agent.Run();
+}
+
+// The replay scanner that also records in the state file which recording comes next, so a restarted agent carries on
+// after the last scan it took instead of sending the first recordings again.
+class ResumableReplayScanner : public vantage::drivers::Scanner {
+ public:
+  ResumableReplayScanner(vantage::replay::ReplaySession& session, vantage::agent::StateFile& state)
+      : session_(session), scanner_(session), state_(state) {}
+  vantage::drivers::Scan Capture(const vantage::drivers::ScanSettings& settings) override {
+    vantage::drivers::Scan scan = scanner_.Capture(settings);
+    state_.Set("replay.next", std::to_string(session_.position() + 1));
+    state_.Save();
+    return scan;
+  }
+
+ private:
+  vantage::replay::ReplaySession& session_;
+  vantage::replay::ReplayScanner scanner_;
+  vantage::agent::StateFile& state_;
+};
+
+int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::agent::StateFile& state) {
+  vantage::replay::ReplaySettings replay;
+  replay.folder = flags.Get("replay-dir");
+  replay.poses_csv = flags.Get("replay-poses");
+  replay.scanner_height_m = flags.GetDouble("replay-scanner-height-m");
+  if (replay.folder.empty()) throw UsageError("--driver replay needs --replay-dir");
+  std::unique_ptr<vantage::replay::ReplaySession> session;
+  try {
+    session = std::make_unique<vantage::replay::ReplaySession>(replay);
+  } catch (const std::runtime_error& error) {
+    throw UsageError(std::string("cannot replay: ") + error.what());
+  }
+  const std::string replay_key = replay.folder + "|" + replay.poses_csv;
+  if (state.Get("replay.source") != replay_key) {
+    state.Set("replay.source", replay_key);
+    state.Set("replay.next", "0");
+    state.Save();
+  }
+  // The session can only step through its recordings, reading each; archives replayed here are small enough.
+  const std::size_t resume_at = std::stoul(state.Get("replay.next", "0"));
+  for (std::size_t i = 0; i < resume_at && !session->finished(); ++i) {
+    session->CaptureHere();
+    session->DriveToNext();
+  }
+  ResumableReplayScanner scanner(*session, state);
+  vantage::replay::ReplayBase base(*session);
+
+  vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
+  settings.scanner_height_m = replay.scanner_height_m;
+  std::printf("replay of %zu scans from %s (mast %.2f m), starting at scan %zu, gateway %s\n",
+              session->entries().size(), replay.folder.c_str(), replay.scanner_height_m, session->position() + 1,
+              flags.Get("gateway").c_str());
+  if (settings.preset) std::printf("the preset does not apply to recorded scans; ignored\n");
+  settings.preset.reset();
+  std::fflush(stdout);
+  vantage::agent::Agent agent(settings, vantage::MakeChannel(flags.Get("gateway")), base, scanner, spool, state);
+  return agent.Run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const vantage::Flags flags(
-      argc, argv, "vantage-agent: simulated robot (TLS + base) running the scan-upload-move loop",
+      argc, argv, "vantage-agent: a robot (simulated or replaying real scans) running the scan-upload-move loop",
       {{"gateway", "127.0.0.1:50060", "address of the vantage.v1.RobotGateway service", "VANTAGE_GATEWAY"},
-       {"world", "two_rooms", "simulated world", "VANTAGE_WORLD"},
-       {"seed", "1", "seed of the world and of the simulated sensors", "VANTAGE_SEED"},
-       {"start-x", "", "true start x in the world (m); empty: the world's free start spot", ""},
-       {"start-y", "", "true start y in the world (m)", ""},
-       {"start-yaw", "", "true start heading (rad)", ""},
+       {"driver", "sim", "sim: simulated TLS and base in --world; replay: recorded scans from --replay-dir", ""},
+       {"world", "two_rooms", "sim: a built-in world (two_rooms, lab, basement, narrow, hall) or a .obj/.ply/.stl file",
+        "VANTAGE_WORLD"},
+       {"seed", "1", "sim: seed of the world and of the simulated sensors", "VANTAGE_SEED"},
+       {"preset", "", "sim: scanner resolution preset 1/32, 1/16, 1/8 or 1/4; empty: the steps each task asks for", ""},
+       {"start-x", "", "sim: true start x in the world (m); empty: the world's free start spot", ""},
+       {"start-y", "", "sim: true start y in the world (m)", ""},
+       {"start-yaw", "", "sim: true start heading (rad)", ""},
+       {"replay-dir", "", "replay: folder of scans (.ply, .pcd, .xyz ...) with a .pose file each or a poses.csv", ""},
+       {"replay-poses", "", "replay: a CSV of pose priors that also orders the scans; empty: see --replay-dir", ""},
+       {"replay-scanner-height-m", "1.4", "replay: mast height the priors are lowered by to give the base pose", ""},
+       {"realtime", "false", "sleep the simulated drive and scan durations instead of only reporting them", ""},
+       {"step-times", "", "CSV of simulated drive and scan durations, a row per scan; empty: in --spool-dir", ""},
        {"spool-dir", "agent-spool", "directory for spooled scans and the agent's state", "VANTAGE_SPOOL_DIR"},
        {"robot-name", "sim-1", "name to register the robot under", ""},
        {"max-idle-s", "600", "exit (code 3) after this long without a task or an acknowledged upload", ""},
@@ -57,48 +209,15 @@ int main(int argc, char** argv) {
   vantage::SetupLogging("vantage-agent", flags.Get("log-level"));
 
   try {
-    const auto seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
-    const vantage::sim::World world = vantage::sim::MakeWorld(flags.Get("world"), seed);
-    vantage::drivers::Waypoint start = world.default_start;
-    if (!flags.Get("start-x").empty()) start.x = flags.GetDouble("start-x");
-    if (!flags.Get("start-y").empty()) start.y = flags.GetDouble("start-y");
-    if (!flags.Get("start-yaw").empty()) start.yaw_rad = flags.GetDouble("start-yaw");
-    if (!vantage::sim::FootprintFree(world, start.x, start.y, start.yaw_rad)) {
-      std::cerr << "vantage-agent: the start pose (" << start.x << ", " << start.y << ", " << start.yaw_rad
-                << ") collides with the world '" << world.name << "'\n";
-      return 2;
-    }
-
     vantage::agent::Spool spool(flags.Get("spool-dir"));
     vantage::agent::StateFile state(spool.directory() / "state.txt");
-    const std::string world_key = world.name + "/" + std::to_string(seed);
-    vantage::sim::SimBase base(world, start, seed);
-    if (state.Get("sim.world") == world_key && state.Has("sim.true.x")) {
-      base.SetState(LoadBaseState(state));
-      std::printf("resuming at the saved simulator pose (%.2f, %.2f)\n", base.GetState().truth.x,
-                  base.GetState().truth.y);
-    } else {
-      state.Set("sim.world", world_key);
-      SaveBaseState(state, base.GetState());
-      state.Save();
-    }
-
-    const vantage::sim::RayCaster caster(world.mesh);
-    vantage::sim::SimScanner scanner(
-        caster, [&base] { return base.TruePose(); }, seed ^ 0x5ca11e5ull);
-
-    vantage::agent::AgentSettings settings;
-    settings.robot_name = flags.Get("robot-name");
-    settings.max_idle_s = flags.GetDouble("max-idle-s");
-    settings.heartbeat_period_s = flags.GetDouble("heartbeat-s");
-    std::printf("world %s seed %llu, start (%.2f, %.2f, %.2f rad), gateway %s\n", world.name.c_str(),
-                static_cast<unsigned long long>(seed), start.x, start.y, start.yaw_rad, flags.Get("gateway").c_str());
-    std::fflush(stdout);
-    vantage::agent::Agent agent(settings, vantage::MakeChannel(flags.Get("gateway")), base, scanner, spool, state, [&] {
-      SaveBaseState(state, base.GetState());
-      state.Save();
-    });
-    return agent.Run();
+    const std::string& driver = flags.Get("driver");
+    if (driver == "sim") return RunSim(flags, spool, state);
+    if (driver == "replay") return RunReplay(flags, spool, state);
+    throw UsageError("unknown driver '" + driver + "' (known: sim, replay)");
+  } catch (const UsageError& error) {
+    std::cerr << "vantage-agent: " << error.what() << "\n";
+    return 2;
   } catch (const std::exception& error) {
     spdlog::error("vantage-agent: {}", error.what());
     return 1;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/agent.hpp"
+#include "agent/step_times.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_base.hpp"
 #include "sim/sim_scanner.hpp"
@@ -200,6 +201,56 @@ TEST(AgentLoop, RestartUploadsTheSpooledScanFirstAndKeepsTheRobotId) {
   EXPECT_EQ(gateway.received_[0].cloud.size(), 500u);
   EXPECT_EQ(gateway.received_[1].header.sequence(), 2u);
   EXPECT_TRUE(spool.Pending().empty());
+  std::filesystem::remove_all(directory);
+}
+
+TEST(AgentLoop, APresetReplacesTheTaskStepsAndStepTimesAreTheSimulatedOnes) {
+  FlakyGateway gateway;
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&gateway);
+  const auto server = builder.BuildAndStart();
+
+  const sim::World world = sim::MakeTwoRooms(1);
+  const sim::RayCaster caster(world.mesh);
+  sim::SimBase base(world, world.default_start, 1);
+  sim::SimScanner scanner(
+      caster, [&] { return base.TruePose(); }, 1);
+  const auto directory =
+      std::filesystem::temp_directory_path() / ("vantage_agent_preset_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  Spool spool(directory);
+  StateFile state(directory / "state.txt");
+  AgentSettings settings;
+  settings.backoff_initial_s = 0.01;
+  settings.max_idle_s = 20;
+  settings.preset = drivers::ResolutionPreset::kOneThirtySecond;  // the task asks for 2° steps
+  settings.step_times_path = directory / "step_times.csv";
+  {
+    Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
+                base, scanner, spool, state);
+    EXPECT_EQ(agent.Run(), 0);
+  }
+  server->Shutdown();
+
+  drivers::ScanSettings expected = drivers::WithPreset({}, drivers::ResolutionPreset::kOneThirtySecond);
+  ASSERT_EQ(gateway.received_.size(), 2u);
+  for (const auto& [header, cloud] : gateway.received_) {
+    EXPECT_DOUBLE_EQ(header.scanner().horizontal_step_deg(), 0.28125);
+    EXPECT_DOUBLE_EQ(header.scanner().vertical_step_deg(), 0.28125);
+    EXPECT_EQ(cloud.size(), sim::SweepDirections(expected).size());  // every ray hits inside the rooms
+  }
+  const std::vector<StepTimes> steps = ReadStepTimes(settings.step_times_path);
+  ASSERT_EQ(steps.size(), 2u);
+  for (const StepTimes& step : steps) EXPECT_DOUBLE_EQ(step.scan_s, 30.0);  // BIMBot's 30 s at 1/32
+  EXPECT_EQ(steps[0].drive_s, 0.0);
+  // The second leg as odometry measured it: 2 m; in time, at most 2 m at 0.4 m/s plus turning a quarter there and back
+  // at 30°/s (less when the base stopped short).
+  EXPECT_NEAR(steps[1].drive_m, 2.0, 1e-9);
+  EXPECT_GT(steps[1].drive_s, 0.0);
+  EXPECT_LE(steps[1].drive_s, 2.0 / 0.4 + 2 * 90.0 / 30.0);
+  EXPECT_EQ(steps[1].scan_id, gateway.received_[1].header.scan_id());
   std::filesystem::remove_all(directory);
 }
 
