@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(vantage_sim STATIC
   surface_class.cpp mesh.cpp floor_grid.cpp world.cpp two_rooms.cpp surface_sampling.cpp thermal_field.cpp
   box_model.cpp building.cpp corridor_building.cpp lab.cpp basement.cpp narrow.cpp hall.cpp
-  sweep.cpp huge_pages.cpp mesh_file.cpp obj_reader.cpp ply_reader.cpp stl_reader.cpp mesh_world.cpp
+  sweep.cpp huge_pages.cpp mesh_file.cpp obj_reader.cpp ply_mesh.cpp stl_reader.cpp mesh_world.cpp
   ray_caster.cpp sim_scanner.cpp sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)

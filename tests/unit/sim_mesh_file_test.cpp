@@ -178,21 +178,29 @@ TEST_F(MeshFileTest, BrokenFilesNameTheFileAndLineOrElement) {
   EXPECT_NE(error_of("b.obj", "v 0 0 zero\n").find("b.obj:1: 'zero' is not a number"), std::string::npos);
   EXPECT_NE(error_of("c.obj", "v 0 0 0\n").find("c.obj: no faces"), std::string::npos);
   EXPECT_NE(error_of("d.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flaot x\n")
-                .find("d.ply:4: unknown property type 'flaot'"),
+                .find("d.ply: header line 4: unknown property type 'flaot'"),
             std::string::npos);
   EXPECT_NE(
       error_of("e.ply",
                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
-          .find("e.ply:13: element face 0: vertex index 7 out of range (3 vertices)"),
+          .find("e.ply: element 'face' 0: vertex index 7 is out of range (3 vertices)"),
       std::string::npos);
   World narrow = MakeWorld("narrow", 1);
   std::string truncated = PlyOf(narrow.mesh, "binary_little_endian");
   truncated.resize(truncated.size() - 30);
   EXPECT_NE(error_of("f.ply", truncated)
-                .find("f.ply: element face " + std::to_string(narrow.mesh.triangle_count() - 2) + ": file ends early"),
+                .find("f.ply: element 'face' " + std::to_string(narrow.mesh.triangle_count() - 2) + " of " +
+                      std::to_string(narrow.mesh.triangle_count()) + ": the file is truncated"),
             std::string::npos);
-  EXPECT_NE(error_of("g.ply", "plx\n").find("g.ply:1: not a PLY file"), std::string::npos);
+  EXPECT_NE(error_of("g.ply", "plx\n").find("g.ply: not a PLY file"), std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "i.ply",
+          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+          "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n2 0 1\n")
+          .find("i.ply: element 'face' 1: a face needs at least three vertices"),
+      std::string::npos);
   EXPECT_NE(
       error_of("h.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n  endloop\n")
           .find("h.stl:6: a facet has 2 vertices, not 3"),
