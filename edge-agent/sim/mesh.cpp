@@ -61,6 +61,11 @@ void Append(TriangleMesh& mesh, const TriangleMesh& other) {
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), other.vertices.begin(), other.vertices.end());
   for (const auto& t : other.triangles) mesh.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  if (!other.reflectance.empty()) {
+    mesh.reflectance.resize(mesh.classes.size(), -1.0f);
+    mesh.reflectance.insert(mesh.reflectance.end(), other.reflectance.begin(), other.reflectance.end());
+    mesh.reflectance.resize(mesh.classes.size() + other.classes.size(), -1.0f);
+  }
   mesh.classes.insert(mesh.classes.end(), other.classes.begin(), other.classes.end());
 }
 

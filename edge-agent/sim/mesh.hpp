@@ -15,6 +15,9 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from the exposed side
   std::vector<SurfaceClass> classes;                    // one per triangle
+  // The diffuse reflectance at the laser's wavelength of single triangles whose material is not their class's (a
+  // retro-reflective target: above 1). Empty, or indexed by triangle; a missing or negative entry means the class's.
+  std::vector<float> reflectance;
 
   std::size_t triangle_count() const { return triangles.size(); }
 };

@@ -4,12 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "sim/huge_pages.hpp"
-#include <Eigen/Geometry>
 
 namespace vantage::sim {
 namespace {
@@ -42,7 +42,7 @@ RayHit ToHit(const RTCRayHit& ray) {
 
 }  // namespace
 
-RayCaster::RayCaster(const TriangleMesh& mesh) : classes_(mesh.classes) {
+RayCaster::RayCaster(const TriangleMesh& mesh) : classes_(mesh.classes), reflectance_(mesh.reflectance) {
   unit_normals_.reserve(mesh.triangle_count());
   for (const auto& triangle : mesh.triangles) {
     const Eigen::Vector3d& a = mesh.vertices[triangle[0]];

@@ -49,12 +49,15 @@ class RayCaster {
   const std::vector<SurfaceClass>& classes() const { return classes_; }
   // The unit normal of each triangle, towards the side its vertices turn counter-clockwise on (the exposed side).
   const std::vector<Eigen::Vector3d>& unit_normals() const { return unit_normals_; }
+  // The mesh's own reflectance of single triangles (TriangleMesh::reflectance).
+  const std::vector<float>& reflectance() const { return reflectance_; }
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<SurfaceClass> classes_;
   std::vector<Eigen::Vector3d> unit_normals_;
+  std::vector<float> reflectance_;
 };
 
 }  // namespace vantage::sim

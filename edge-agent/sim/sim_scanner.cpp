@@ -11,25 +11,9 @@
 #include "drivers/base.hpp"
 #include "drivers/scan_presets.hpp"
 #include "sim/huge_pages.hpp"
+#include "sim/keyed_noise.hpp"
 
 namespace vantage::sim {
-namespace {
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// A standard normal value that depends on (key, index) only: Box–Muller on two hashed uniforms in (0, 1).
-double StandardNormal(std::uint64_t key, std::uint64_t index) {
-  const std::uint64_t a = SplitMix64(key ^ SplitMix64(2 * index)), b = SplitMix64(key ^ SplitMix64(2 * index + 1));
-  const double u1 = (static_cast<double>(a >> 11) + 0.5) * 0x1.0p-53, u2 = static_cast<double>(b >> 11) * 0x1.0p-53;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-}  // namespace
 
 SimScanner::SimScanner(const RayCaster& caster, std::function<Eigen::Isometry3d()> true_base_pose, std::uint64_t seed,
                        SimScannerSettings settings)
@@ -46,6 +30,7 @@ drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
   const Eigen::Vector3d origin = scanner_pose_world.translation();
   const std::vector<SurfaceClass>& classes = caster_.classes();
   const std::vector<Eigen::Vector3d>& normals = caster_.unit_normals();
+  const std::vector<float>& surface_reflectance = caster_.reflectance();
   // One draw from the seeded stream per scan keys the noise of all its rays: ray i's noise depends on the key and i
   // only, so blocks can run on any thread in any order and the scan is still the same bit for bit.
   const std::uint64_t noise_key = rng_();
@@ -111,7 +96,9 @@ drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
           const double incidence_cos = std::abs(normals[hit.triangle].dot(rotation * local));
           const double relative_range = hit.distance_m / settings_.intensity_falloff_m;
           const double falloff = 1.0 / (1.0 + relative_range * relative_range);
-          const double reflectance = settings_.reflectance[static_cast<int>(classes[hit.triangle])];
+          const double reflectance = hit.triangle < surface_reflectance.size() && surface_reflectance[hit.triangle] >= 0
+                                         ? surface_reflectance[hit.triangle]
+                                         : settings_.reflectance[static_cast<int>(classes[hit.triangle])];
           scan.points.intensities[out] =
               static_cast<float>(std::clamp(reflectance * incidence_cos * falloff, 0.0, 1.0));
           ++out;

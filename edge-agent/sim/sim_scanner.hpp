@@ -21,7 +21,8 @@ struct SimScannerSettings {
 };
 
 // A ray-cast terrestrial laser scanner. The scan pose comes from the base's true pose (through `true_base_pose`)
-// and the mast height of the scan settings. Intensity is reflectance × cos(incidence) × a range falloff; the scan's
+// and the mast height of the scan settings. Intensity is reflectance × cos(incidence) × a range falloff, clamped to
+// [0, 1], with the reflectance of the triangle's class unless the mesh gives the triangle its own; the scan's
 // duration is the FARO's for its steps (scan_presets.hpp). The same seed gives the same scans bit for bit, however
 // many threads cast the rays.
 class SimScanner : public drivers::Scanner {

@@ -2,8 +2,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "drivers/base.hpp"
+#include "sim/calibration_target.hpp"
 #include "sim/floor_grid.hpp"
 #include "sim/mesh.hpp"
 #include "sim/thermal_field.hpp"
@@ -16,8 +18,9 @@ struct World {
   std::uint64_t seed = 0;
   TriangleMesh mesh;
   FloorGrid floor;
-  ThermalField thermal;             // surface temperatures, per triangle of the mesh
-  drivers::Waypoint default_start;  // a free spot for the base
+  ThermalField thermal;                                // surface temperatures, per triangle of the mesh
+  drivers::Waypoint default_start;                     // a free spot for the base
+  std::vector<CalibrationTarget> calibration_targets;  // placed by PlaceCalibrationTarget; none in the built-in worlds
 };
 
 // The base's footprint (a Volta: 0.52 m long, 0.365 m wide) plus a safety margin around it.
