@@ -19,6 +19,7 @@
 #include "sim/world.hpp"
 #include "vantage/common/point_cloud.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/registration/imu_integration.hpp"
 
 namespace vantage::registration::testing {
 
@@ -118,6 +119,73 @@ inline std::vector<SimScan> MakeSimSequence(const sim::World& world, const sim::
     scans.push_back(std::move(scan));
   }
   return scans;
+}
+
+// A simulated IMU on the scanner (the simulator's driver does not exist yet): readings of the true motion of a leg
+// between two scan poses, with constant biases and white noise, and a stretch at rest before the leg (the robot
+// stands still for its scan) from which the biases are estimated.
+struct SimImuSettings {
+  double rate_hz = 100.0;
+  double rest_s = 10.0;
+  double speed_m_s = 0.3;
+  double turn_rate_rad_s = 0.4;
+  // A consumer MEMS unit: ≈ 0.2–0.3 °/s gyro bias, ≈ 5 mg accelerometer bias.
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d(0.004, -0.003, 0.005);
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d(0.05, -0.04, 0.03);
+  double gyro_noise_rad_s = 0.003;  // per sample
+  double accel_noise_m_s2 = 0.02;   // per sample
+};
+
+struct SimImuLeg {
+  std::vector<ImuReading> at_rest;  // before the leg, at `from`
+  std::vector<ImuReading> leg;      // from `from` to `to`, starting and ending at rest
+  double duration_s = 0.0;
+};
+
+// Planar legs (the truth poses differ by a yaw and a translation): position and yaw follow a minimum-jerk profile,
+// so velocity and acceleration are zero at both ends and the readings have closed forms.
+inline SimImuLeg SimulateImuLeg(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                                const SimImuSettings& settings, std::mt19937_64& random) {
+  const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
+  const Eigen::Vector3d travel = to.translation() - from.translation();
+  const Eigen::AngleAxisd turn(to.linear() * from.linear().transpose());
+  const double yaw = turn.angle() * (turn.axis().z() < 0 ? -1.0 : 1.0);
+  // A minimum-jerk profile peaks at 1.875 × its mean rate.
+  const double duration_s =
+      std::max(1.0, 1.875 * std::max(travel.norm() / settings.speed_m_s, std::abs(yaw) / settings.turn_rate_rad_s));
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const auto noisy = [&](const Eigen::Vector3d& v, const Eigen::Vector3d& bias, double sigma) {
+    return Eigen::Vector3d(v + bias + sigma * Eigen::Vector3d(unit(random), unit(random), unit(random)));
+  };
+  const auto reading = [&](double t, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& omega_world,
+                           const Eigen::Vector3d& acceleration_world) {
+    ImuReading r;
+    r.time_s = t;
+    r.angular_velocity_rad_s =
+        noisy(rotation.transpose() * omega_world, settings.gyro_bias_rad_s, settings.gyro_noise_rad_s);
+    r.specific_force_m_s2 = noisy(rotation.transpose() * (acceleration_world - gravity), settings.accel_bias_m_s2,
+                                  settings.accel_noise_m_s2);
+    return r;
+  };
+  SimImuLeg out;
+  out.duration_s = duration_s;
+  const double dt = 1.0 / settings.rate_hz;
+  const int rest_samples = static_cast<int>(settings.rest_s * settings.rate_hz);
+  for (int i = 0; i < rest_samples; ++i) {
+    out.at_rest.push_back(
+        reading(i * dt - settings.rest_s, from.linear(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
+  }
+  const int samples = static_cast<int>(std::ceil(duration_s * settings.rate_hz));
+  for (int i = 0; i <= samples; ++i) {
+    const double t = std::min(duration_s, i * dt);
+    const double x = t / duration_s;
+    const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+    const double s_dot = 30.0 * x * x * (1.0 - x) * (1.0 - x) / duration_s;
+    const double s_ddot = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (duration_s * duration_s);
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(yaw * s, Eigen::Vector3d::UnitZ()) * from.linear();
+    out.leg.push_back(reading(t, rotation, Eigen::Vector3d(0.0, 0.0, yaw * s_dot), travel * s_ddot));
+  }
+  return out;
 }
 
 }  // namespace vantage::registration::testing

@@ -158,10 +158,26 @@ class RegistrationService final : public v1::Registration::Service {
                 response->SerializeAsString()};
       }
     }
+    registration::RegistrationSettings settings = settings_;
+    if (request->method() == "ndt") {
+      settings.method = registration::RegistrationMethod::kNdt;
+    } else if (!request->method().empty() && request->method() != "icp") {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              fmt::format("unknown method '{}' (known: icp, ndt)", request->method())};
+    }
+    Eigen::Isometry3d prior = ToIsometry(request->prior());
+    if (request->has_relative_motion() && !request->first_scan()) {
+      if (!cache->map.Has(request->motion_from_scan_id())) {
+        return {grpc::StatusCode::INVALID_ARGUMENT,
+                fmt::format("relative_motion is from scan '{}', which the combined map lacks",
+                            request->motion_from_scan_id())};
+      }
+      prior = cache->map.Get(request->motion_from_scan_id()).pose * ToIsometry(request->relative_motion());
+    }
     const double height_m =
         request->scanner_height_m() > 0.0 ? request->scanner_height_m() : limits_.default_scanner_height_m;
-    const registration::ScanToRegister scan{points, request->first_scan(), ToIsometry(request->prior()), height_m};
-    registration::RegistrationResult result = registration::RegisterScan(scan, cache->map, map_scan_ids, settings_);
+    const registration::ScanToRegister scan{points, request->first_scan(), prior, height_m};
+    registration::RegistrationResult result = registration::RegisterScan(scan, cache->map, map_scan_ids, settings);
     if (result.preprocessed.empty()) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "no scan points left after range and outlier filtering"};
     }
@@ -178,11 +194,13 @@ class RegistrationService final : public v1::Registration::Service {
     quality->set_reason(q.reason);
     quality->set_min_hessian_eigenvalue(q.min_hessian_eigenvalue);
     spdlog::info(
-        "event=registered mission={} scan={} first={} passed={} fitness={:.3f} inlier_rmse_m={:.4f} overlap={:.3f} "
+        "event=registered mission={} scan={} first={} method={} passed={} fitness={:.3f} inlier_rmse_m={:.4f} "
+        "overlap={:.3f} "
         "iterations={} time_s={:.3f} min_hessian_eigenvalue={:.3g} points={} map_scans={} x={:.3f} y={:.3f} z={:.3f} "
         "yaw_deg={:.2f} reason=\"{}\"",
-        request->mission_id(), request->scan_id(), request->first_scan(), q.passed, q.fitness, q.inlier_rmse_m,
-        q.overlap, q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
+        request->mission_id(), request->scan_id(), request->first_scan(),
+        request->method().empty() ? "icp" : request->method(), q.passed, q.fitness, q.inlier_rmse_m, q.overlap,
+        q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
         result.pose.translation().x(), result.pose.translation().y(), result.pose.translation().z(),
         YawOf(result.pose) * 180.0 / M_PI, q.reason);
 

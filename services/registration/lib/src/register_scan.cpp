@@ -67,28 +67,43 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   result.timings.kdtree_s = SecondsSince(step);
   const std::vector<Eigen::Vector3d> source = WithinHorizontalRange(result.preprocessed, settings.crop_radius_m);
 
-  // Lines 4–7: ICP at radii [0.3, 0.1, 0.05, 0.02, 0.01] m, each stage seeded by the previous.
+  // Lines 4–7: ICP at radii [0.3, 0.1, 0.05, 0.02, 0.01] m, each stage seeded by the previous; or NDT, then the fine
+  // ICP stages.
   step = std::chrono::steady_clock::now();
-  const IcpResult icp = AlignCoarseToFine(source, target, result.pose, settings.icp);
+  const bool ndt_first = settings.method == RegistrationMethod::kNdt;
+  const IcpSettings& icp_settings = ndt_first ? settings.ndt_refinement : settings.icp;
+  int iterations = 0;
+  Eigen::Isometry3d icp_initial = result.pose;
+  bool aligned = true;
+  if (ndt_first) {
+    const NdtResult ndt = AlignNdt(source, target.points(), result.pose, settings.ndt);
+    icp_initial = ndt.pose;
+    iterations += ndt.iterations;
+    aligned = ndt.ok;
+  }
+  const IcpResult icp = AlignCoarseToFine(source, target, icp_initial, icp_settings);
   result.pose = icp.pose;
+  iterations += icp.iterations;
   result.timings.icp_s = SecondsSince(step);
   step = std::chrono::steady_clock::now();
 
-  // Quality figures at the final pose, on the final stage's source sampling; then the gate.
+  // Quality figures at the final pose, on the final stage's source sampling; then the gate. The overlap radius is
+  // BIMBot's first (0.3 m) whichever method ran, so the figures compare.
   PointCloud final_source;
   final_source.points = source;
-  if (!settings.icp.source_voxel_m.empty())
-    final_source = VoxelDownsample(final_source, settings.icp.source_voxel_m.back());
-  result.quality = MeasureQuality(final_source.points, target, result.pose, settings.icp.radii_m.back(),
+  if (!icp_settings.source_voxel_m.empty())
+    final_source = VoxelDownsample(final_source, icp_settings.source_voxel_m.back());
+  result.quality = MeasureQuality(final_source.points, target, result.pose, icp_settings.radii_m.back(),
                                   settings.icp.radii_m.front());
-  result.quality.iterations = icp.iterations;
+  result.quality.iterations = iterations;
   ApplyGate(settings.gate, result.quality);
   result.timings.quality_s = SecondsSince(step);
-  if (!icp.ok) {
+  const auto fail = [&](const std::string& why) {
     result.quality.passed = false;
-    result.quality.reason = "ICP ran out of correspondences" +
-                            (result.quality.reason.empty() ? std::string() : "; " + result.quality.reason);
-  }
+    result.quality.reason = why + (result.quality.reason.empty() ? std::string() : "; " + result.quality.reason);
+  };
+  if (!icp.ok) fail("ICP ran out of correspondences");
+  if (!aligned) fail("NDT did not converge");
   result.quality.time_s = SecondsSince(start);
   return result;
 }

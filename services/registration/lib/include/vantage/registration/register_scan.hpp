@@ -8,16 +8,35 @@
 #include "vantage/common/point_cloud.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
+#include "vantage/registration/ndt.hpp"
 #include "vantage/registration/normalize_pose.hpp"
 #include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
 
 namespace vantage::registration {
 
+// How a scan is aligned to the map: BIMBot's coarse-to-fine ICP, or (wall-climbing paper, lidar-degraded spaces) NDT
+// from an IMU-integrated guess, finished by the fine ICP stages so the pose and the quality gate meet the same
+// millimetre standard as ICP's.
+enum class RegistrationMethod { kIcp, kNdt };
+
 struct RegistrationSettings {
   PreprocessSettings preprocess;
   NormalizePoseSettings normalize;
+  RegistrationMethod method = RegistrationMethod::kIcp;
   IcpSettings icp;
+  NdtSettings ndt;
+  // After NDT: the paper's last three radii only; NDT has already found the basin.
+  IcpSettings ndt_refinement = [] {
+    IcpSettings s;
+    s.radii_m = {0.05, 0.02, 0.01};
+    s.max_iterations = {40, 40, 30};
+    s.source_voxel_m = {0.05, 0.05, 0.05};
+    s.capture_radii_m = {};
+    s.capture_iterations = {};
+    s.capture_source_voxel_m = {};
+    return s;
+  }();
   QualityGateSettings gate;
   double crop_radius_m = 20.0;  // map volume around the robot; scan points beyond it are not matched either
 };
@@ -35,7 +54,7 @@ struct RegistrationTimings {
   double normalize_s = 0.0;
   double crop_s = 0.0;
   double kdtree_s = 0.0;
-  double icp_s = 0.0;
+  double icp_s = 0.0;  // the alignment: ICP, or NDT and its ICP refinement
   double quality_s = 0.0;
 };
 
