@@ -2,21 +2,40 @@
 # The main job: a complete autonomous scanning mission on a built-in simulated building.
 # Starts PostgreSQL and every service on loopback, runs one simulated robot through a whole mission with progress
 # on the terminal, then writes runs/<mission-id>/{summary.json,combined.ply,scans.csv} and prints the summary.
-# Usage: scripts/demo.sh [--world NAME] [--seed N] [--build DIR]       (make demo WORLD=... SEED=...)
+# Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--realtime] [--build DIR]
+#   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
+caller_dir=$PWD
 cd "$(dirname "$0")/.."
 
 world=two_rooms
 seed=1
 build=build
+agent_options=()
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --realtime --build DIR"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
+    --preset) agent_options+=(--preset "$2"); shift 2 ;;
+    --realtime) agent_options+=(--realtime true); shift ;;
     --build) build=$2; shift 2 ;;
-    *) echo "demo: unknown option $1 (use --world NAME --seed N --build DIR)" >&2; exit 2 ;;
+    *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
+# A mesh file is passed on as an absolute path: the services run from the repo root, the caller may not.
+case "$world" in
+  *.obj | *.OBJ | *.ply | *.PLY | *.stl | *.STL)
+    if [[ "$world" = /* ]]; then file=$world
+    elif [ -f "$caller_dir/$world" ]; then file=$caller_dir/$world
+    else file=$PWD/$world; fi
+    if [ ! -f "$file" ]; then
+      echo "demo: world file '$world' not found (looked relative to $caller_dir and the repo root)" >&2
+      exit 2
+    fi
+    world=$(realpath "$file") ;;
+esac
+world_label=$(basename "$world")
 
 export VANTAGE_BIN="$PWD/$build/bin"
 RUN_DIR="$PWD/runs/demo-$(date +%Y%m%d-%H%M%S)-seed$seed"
@@ -41,10 +60,22 @@ stack_start
 echo "demo: mission service on 127.0.0.1:$MISSION_PORT"
 
 stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
-  --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed"
+  --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
+  ${agent_options[@]+"${agent_options[@]}"}
+# A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
+agent_pid=$(cat "$RUN_DIR/pids/agent")
+for _ in $(seq 1 600); do
+  grep -q "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null && break
+  if ! kill -0 "$agent_pid" 2>/dev/null; then
+    echo "demo: the agent exited at start:" >&2
+    tail -5 "$RUN_DIR/logs/agent.log" >&2
+    exit 2
+  fi
+  sleep 0.1
+done
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
-  --name "demo-$world-seed$seed" --timeout-s 60)
-echo "demo: mission $mission_id started on world '$world' (seed $seed); following its events"
+  --name "demo-$world_label-seed$seed" --timeout-s 60)
+echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
 
 # In the background with `wait`, so an INT or TERM sent to this script alone (not only a terminal's Ctrl-C to the
 # whole group) runs the trap at once instead of after the watch ends.
@@ -56,8 +87,13 @@ watch_pid=""
 
 out="$PWD/runs/$mission_id"
 mkdir -p "$out"
+step_times=()
+if [ -s "$RUN_DIR/step_times.csv" ]; then
+  cp "$RUN_DIR/step_times.csv" "$out/step_times.csv"
+  step_times=(--step-times "$out/step_times.csv")
+fi
 "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --world "$world" --seed "$seed" \
-  --out "$out"
+  --out "$out" ${step_times[@]+"${step_times[@]}"}
 mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
-echo "demo: results in $out (summary.json, combined.ply, scans.csv, logs/)"
+echo "demo: results in $out (summary.json, combined.ply, scans.csv, step_times.csv, logs/)"
 exit $status

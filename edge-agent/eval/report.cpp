@@ -67,6 +67,37 @@ std::string ClassShares(const CoverageResult& coverage) {
   return out.str();
 }
 
+struct StepTotals {
+  double drive_m = 0.0, drive_s = 0.0, scan_s = 0.0;
+};
+
+StepTotals Totals(const std::vector<StepRow>& steps) {
+  StepTotals totals;
+  for (const StepRow& step : steps) {
+    totals.drive_m += step.drive_m;
+    totals.drive_s += step.drive_s;
+    totals.scan_s += step.scan_s;
+  }
+  return totals;
+}
+
+std::string SimulatedTimeJson(const std::vector<StepRow>& steps) {
+  const StepTotals totals = Totals(steps);
+  std::ostringstream out;
+  out << "{\"scans_taken\": " << steps.size() << ", \"scan_s\": " << Number(totals.scan_s)
+      << ", \"drive_s\": " << Number(totals.drive_s) << ", \"drive_m\": " << Number(totals.drive_m)
+      << ", \"total_s\": " << Number(totals.scan_s + totals.drive_s) << ",\n    \"steps\": [";
+  const char* separator = "";
+  for (const StepRow& step : steps) {
+    out << separator << "\n      {\"scan\": " << step.sequence << ", \"drive_m\": " << Number(step.drive_m)
+        << ", \"drive_s\": " << Number(step.drive_s) << ", \"reached\": " << (step.reached ? "true" : "false")
+        << ", \"scan_s\": " << Number(step.scan_s) << "}";
+    separator = ",";
+  }
+  out << "\n    ]}";
+  return out.str();
+}
+
 }  // namespace
 
 std::string SummaryJson(const EvalReport& report) {
@@ -125,7 +156,10 @@ std::string SummaryJson(const EvalReport& report) {
         << ", \"stop_reason\": " << Quoted(plan.stop_reason) << "}";
     separator = ",";
   }
-  out << "\n    ],\n    \"planning_total_s\": " << Number(planning_total) << "\n  }\n}\n";
+  out << "\n    ],\n    \"planning_total_s\": " << Number(planning_total) << "\n  }";
+  // The robot's time (drivers' simulated durations), as opposed to the computing times above.
+  if (!report.steps.empty()) out << ",\n  \"simulated_time\": " << SimulatedTimeJson(report.steps);
+  out << "\n}\n";
   return out.str();
 }
 
@@ -204,6 +238,14 @@ std::string SummaryTable(const EvalReport& report) {
   std::snprintf(line, sizeof line, "max registration error: %.5f m, %.4f deg\n", report.errors.max_translation_m,
                 report.errors.max_rotation_deg);
   out << line;
+  if (!report.steps.empty()) {
+    const StepTotals totals = Totals(report.steps);
+    std::snprintf(line, sizeof line,
+                  "simulated robot time: %zu scans %.1f s, driving %.2f m %.1f s; total %.1f s (%.1f min)\n",
+                  report.steps.size(), totals.scan_s, totals.drive_m, totals.drive_s, totals.scan_s + totals.drive_s,
+                  (totals.scan_s + totals.drive_s) / 60.0);
+    out << line;
+  }
   return out.str();
 }
 

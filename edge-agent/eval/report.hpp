@@ -32,6 +32,15 @@ struct PlanRow {
   std::string stop_reason;
 };
 
+// What one drive-and-scan step took in simulated time (the robot's time, not the computer's), as the agent reported.
+struct StepRow {
+  std::uint32_t sequence = 0;
+  double drive_m = 0.0;
+  double drive_s = 0.0;
+  bool reached = true;
+  double scan_s = 0.0;
+};
+
 // Coverage against the visible surface, and what that surface was computed from.
 struct VisibleCoverage {
   CoverageResult coverage;  // totals are the visible area
@@ -53,6 +62,7 @@ struct EvalReport {
   RegistrationErrors errors;
   std::vector<ScanRow> scans;
   std::vector<PlanRow> plans;
+  std::vector<StepRow> steps;  // every scan taken, rescans included; empty when the agent's figures were not given
 };
 
 std::string SummaryJson(const EvalReport& report);

@@ -11,6 +11,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "agent/step_times.hpp"
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
 #include "eval/raster_coverage.hpp"
@@ -127,6 +128,7 @@ int main(int argc, char** argv) {
        {"scanner-height-m", "1.4", "scanner height of the visible surface's viewpoints", ""},
        {"raster-cell-m", "0.1", "cell size of the top-down raster coverage", ""},
        {"cloud", "", "evaluate this PLY (world frame) instead of a mission; --fleet and --mission are not used", ""},
+       {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
        {"timeout-s", "120", "deadline of each call to the fleet service", ""},
        {"require-coverage", "-1", "exit 1 when overall coverage (0..1) is below this; negative: no check", ""},
        {"require-visible-coverage", "-1",
@@ -153,6 +155,15 @@ int main(int argc, char** argv) {
     if (const int code = FetchMission(flags, report, poses, cloud); code != 0) return code;
   }
   report.errors = vantage::eval::ComputeRegistrationErrors(poses);
+  if (!flags.Get("step-times").empty()) {
+    try {
+      for (const auto& step : vantage::agent::ReadStepTimes(flags.Get("step-times"))) {
+        report.steps.push_back({step.sequence, step.drive_m, step.drive_s, step.reached, step.scan_s});
+      }
+    } catch (const std::runtime_error& error) {
+      return Fail(error.what());
+    }
+  }
 
   vantage::sim::World world;
   try {
