@@ -4,10 +4,10 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <Eigen/Geometry>
 
 #include "sim/huge_pages.hpp"
 

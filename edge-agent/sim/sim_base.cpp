@@ -1,5 +1,6 @@
 #include "sim/sim_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -20,6 +21,7 @@ double WrapAngle(double angle) { return std::remainder(angle, 2 * std::numbers::
 struct PathSample {
   drivers::Waypoint odometry;
   double travelled_m;
+  int primitive;  // which turn or straight stretch of the path the sample belongs to
 };
 
 // The motion a differential drive makes for the path: turn to face each waypoint, drive to it, finally turn to the
@@ -29,13 +31,15 @@ std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::ve
   std::vector<PathSample> samples;
   drivers::Waypoint pose = start;
   double travelled = 0.0;
+  int primitive = -1;
   auto turn_to = [&](double yaw) {
     const double delta = WrapAngle(yaw - pose.yaw_rad);
     const int steps = static_cast<int>(std::ceil(std::abs(delta) / turn_step_rad));
     const double from = pose.yaw_rad;
+    if (steps > 0) ++primitive;
     for (int i = 1; i <= steps; ++i) {
       pose.yaw_rad = from + delta * i / steps;
-      samples.push_back({pose, travelled});
+      samples.push_back({pose, travelled, primitive});
     }
   };
   for (const drivers::Waypoint& target : path) {
@@ -44,10 +48,11 @@ std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::ve
       turn_to(std::atan2(dy, dx));
       const drivers::Waypoint from = pose;
       const int steps = static_cast<int>(std::ceil(length / step_m));
+      ++primitive;
       for (int i = 1; i <= steps; ++i) {
         pose.x = from.x + dx * i / steps;
         pose.y = from.y + dy * i / steps;
-        samples.push_back({pose, travelled + length * i / steps});
+        samples.push_back({pose, travelled + length * i / steps, primitive});
       }
       travelled += length;
     }
@@ -60,7 +65,7 @@ std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::ve
 }  // namespace
 
 SimBase::SimBase(const World& world, const drivers::Waypoint& true_start, std::uint64_t seed, SimBaseSettings settings)
-    : world_(world), rng_(seed), settings_(settings), state_{{0.0, 0.0, 0.0}, true_start} {}
+    : world_(world), rng_(seed), settings_(settings), state_{{0.0, 0.0, 0.0}, true_start}, timeline_(true_start) {}
 
 drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_in_odom) {
   drivers::DriveResult result;
@@ -94,17 +99,35 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
   auto free = [&](const drivers::Waypoint& pose) {
     return FootprintFree(world_, pose.x, pose.y, pose.yaw_rad, settings_.footprint);
   };
-  auto finish = [&](const drivers::Waypoint& odometry, const drivers::Waypoint& truth, double travelled_m,
-                    double turned_rad) {
-    state_.odometry = odometry;
-    state_.truth = truth;
-    result.distance_m = travelled_m;
-    result.duration_s = travelled_m / settings_.speed_m_s + turned_rad / (settings_.turn_rate_deg_s * kDegToRad);
+  // The base ends at the truth of the last accepted sample; the timeline gets one smooth move per turn or straight
+  // stretch, as long as the odometry says it takes.
+  std::vector<drivers::Waypoint> truths;  // of the accepted samples
+  const double turn_rate_rad_s = settings_.turn_rate_deg_s * kDegToRad;
+  auto finish = [&](std::size_t accepted) {
+    double time = clock_s_, travelled = 0.0, move_s = 0.0;
+    drivers::Waypoint from = state_.truth, odometry = state_.odometry;
+    for (std::size_t i = 0; i < accepted; ++i) {
+      const double step_m = samples[i].travelled_m - travelled;
+      const double step_rad = std::abs(WrapAngle(samples[i].odometry.yaw_rad - odometry.yaw_rad));
+      travelled = samples[i].travelled_m;
+      odometry = samples[i].odometry;
+      move_s += step_m / settings_.speed_m_s + step_rad / turn_rate_rad_s;
+      if (i + 1 == accepted || samples[i + 1].primitive != samples[i].primitive) {
+        timeline_.Add({time, move_s, from, truths[i]});
+        time += move_s;
+        move_s = 0.0;
+        from = truths[i];
+      }
+    }
+    if (accepted > 0) {
+      state_.odometry = samples[accepted - 1].odometry;
+      state_.truth = truths[accepted - 1];
+    }
+    result.distance_m = travelled;
+    result.duration_s = time - clock_s_;
+    clock_s_ = time;
   };
 
-  double turned_rad = 0.0;
-  drivers::Waypoint last_odometry = state_.odometry, last_truth = state_.truth;
-  double last_travelled = 0.0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const PathSample& sample = samples[i];
     const double fraction = length_m > 0 ? sample.travelled_m / length_m : static_cast<double>(i + 1) / samples.size();
@@ -113,15 +136,12 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     if (!free(truth)) {
       if (last) break;  // the goal itself: try a smaller error below
       result.reached = false;
-      finish(last_odometry, last_truth, last_travelled, turned_rad);
+      finish(i);
       return result;
     }
-    turned_rad += std::abs(WrapAngle(sample.odometry.yaw_rad - last_odometry.yaw_rad));
-    last_odometry = sample.odometry;
-    last_truth = truth;
-    last_travelled = sample.travelled_m;
+    truths.push_back(truth);
     if (last) {
-      finish(sample.odometry, truth, sample.travelled_m, turned_rad);
+      finish(samples.size());
       return result;
     }
   }
@@ -130,13 +150,22 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
   for (double scale : {0.8, 0.6, 0.4, 0.2, 0.0}) {
     const drivers::Waypoint truth = truth_at(samples.back().odometry, 1.0, scale);
     if (free(truth)) {
-      finish(samples.back().odometry, truth, length_m, turned_rad);
+      truths.push_back(truth);
+      finish(samples.size());
       return result;
     }
   }
   result.reached = false;
-  finish(last_odometry, last_truth, last_travelled, turned_rad);
+  finish(samples.size() - 1);
   return result;
+}
+
+void SimBase::Wait(double duration_s) { clock_s_ += std::max(0.0, duration_s); }
+
+void SimBase::SetState(const State& state) {
+  state_ = state;
+  timeline_ = MotionTimeline(state.truth);
+  clock_s_ = 0.0;
 }
 
 Eigen::Isometry3d SimBase::OdometryPose() const { return ToIsometry(state_.odometry); }

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "drivers/base.hpp"
+#include "sim/motion.hpp"
 #include "sim/world.hpp"
 
 namespace vantage::sim {
@@ -44,13 +45,23 @@ class SimBase : public drivers::Base {
     drivers::Waypoint truth;
   };
   State GetState() const { return state_; }
-  void SetState(const State& state) { state_ = state; }
+  // Also restarts the clock and the timeline at the new true pose.
+  void SetState(const State& state);
+
+  // Simulated time: each Drive moves along the timeline from the current clock and advances it by the drive's
+  // duration; Wait lets time pass at rest (a scan). Sensors riding on the base (SimImu, SimLidar) read the timeline,
+  // and should not be read past clock_s(): the motion after it is not decided yet.
+  double clock_s() const { return clock_s_; }
+  void Wait(double duration_s);
+  const MotionTimeline& true_motion() const { return timeline_; }
 
  private:
   const World& world_;
   std::mt19937_64 rng_;
   SimBaseSettings settings_;
   State state_;
+  MotionTimeline timeline_;
+  double clock_s_ = 0.0;
 };
 
 }  // namespace vantage::sim
