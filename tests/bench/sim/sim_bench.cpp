@@ -10,7 +10,9 @@
 
 #include "drivers/scan_presets.hpp"
 #include "sim/ray_caster.hpp"
+#include "sim/sim_lidar.hpp"
 #include "sim/sim_scanner.hpp"
+#include "sim/sim_thermal_camera.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/pose.hpp"
 
@@ -98,10 +100,39 @@ void ScannerTable(const std::string& world_name, int repeats) {
   }
 }
 
+// The other sensors on the same world and pose: a thermal shot and a lidar revolution, best of `repeats`.
+void SensorTable(const std::string& world_name, int repeats) {
+  const vantage::sim::World world = vantage::sim::MakeWorld(world_name, 1);
+  const vantage::sim::RayCaster caster(world.mesh);
+  const auto& start = world.default_start;
+  const Eigen::Isometry3d scanner_pose =
+      vantage::PlanarPose(start.x, start.y, start.yaw_rad) * Eigen::Translation3d(0, 0, 1.4);
+  vantage::sim::SimThermalCamera camera(
+      world, caster, [&] { return scanner_pose; }, 1);
+  vantage::sim::SimLidar lidar(
+      caster, [&](double) { return scanner_pose; }, 1);
+  double shot_s = 1e9, frame_s = 1e9;
+  std::size_t pixels = 0, returns = 0;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = Clock::now();
+    pixels = camera.Shoot(0.0, 0.0).kelvin.size();
+    shot_s = std::min(shot_s, Seconds(t0));
+    t0 = Clock::now();
+    returns = lidar.NextFrame().points.size();
+    frame_s = std::min(frame_s, Seconds(t0));
+  }
+  std::printf("\nother sensors in %s (%zu thermal lines and spots), load average %s\n", world_name.c_str(),
+              world.thermal.lines.size() + world.thermal.spots.size(), LoadAverage().c_str());
+  std::printf("thermal shot: %zu pixels in %.3f s (%.1f shots/s)\n", pixels, shot_s, 1.0 / shot_s);
+  std::printf("lidar revolution: %zu returns in %.4f s (%.0f revolutions/s, the sensor makes 10)\n", returns, frame_s,
+              1.0 / frame_s);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   WorldTable();
   ScannerTable(argc > 1 ? argv[1] : "lab", argc > 2 ? std::stoi(argv[2]) : 3);
+  SensorTable(argc > 1 ? argv[1] : "lab", argc > 2 ? std::stoi(argv[2]) : 3);
   return 0;
 }
