@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace vantage::sim {
@@ -18,6 +20,26 @@ struct CalibrationTarget {
   double reflectance = 3.0;
   int segments = 24;  // of the disc's polygon
 };
+
+// Where PlaceTargetsInView puts targets: on a grid of directions across part of a camera's field of view.
+struct TargetLayout {
+  double pan_deg = 0.0;     // of the view's centre, from the world's x axis
+  double tilt_deg = -15.0;  // down a little, so the lower rows land on the floor and the upper ones on walls
+  double horizontal_fov_deg = 45.0;
+  double vertical_fov_deg = 37.0;
+  double fov_fraction = 0.7;  // the grid spans this share of the field of view each way
+  int columns = 3;
+  int rows = 3;
+  double min_distance_m = 1.0;
+  double min_incidence_cos = 0.3;  // no target on a surface seen at a grazing angle
+  CalibrationTarget target;        // size, temperature and reflectance of every target
+};
+
+// MoPATD's calibration set-up: targets spread through one camera view at different depths, as the 3 × 4 projective
+// matrix needs points off a single plane. Each grid direction from `eye` places a target where it first hits a
+// surface that is not glass, far and square enough; returns the targets placed (fewer than the grid where rays miss).
+std::vector<CalibrationTarget> PlaceTargetsInView(World& world, const Eigen::Vector3d& eye,
+                                                  const TargetLayout& layout = {});
 
 // Adds the target's disc to the world's mesh (class furniture, its own reflectance, its own base temperature) and to
 // the world's list of targets. The disc faces `normal`.

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <Eigen/Eigenvalues>
+
+#include "drivers/scan_presets.hpp"
 #include "sim/calibration_target.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
@@ -144,6 +147,51 @@ TEST(SimThermalCamera, CalibrationTargetShowsInReflectanceAndThermalImageAtTheSa
   const drivers::CameraIntrinsics& k = image.intrinsics;
   EXPECT_NEAR(k.fx_px * in_camera.x() / in_camera.z() + k.cx_px, u_mean, 1.0);
   EXPECT_NEAR(k.fy_px * in_camera.y() / in_camera.z() + k.cy_px, v_mean, 1.0);
+}
+
+TEST(SimThermalCamera, TargetsSpreadThroughOneViewShowInBothImagesWhereTheyProject) {
+  World world = MakeWorld("lab", 1);
+  const Eigen::Isometry3d scanner_pose =
+      PlanarPose(world.default_start.x, world.default_start.y, 0.0) * Eigen::Translation3d(0, 0, 1.4);
+  TargetLayout layout;  // the camera's view at pan 0, tilt −15°
+  const std::vector<CalibrationTarget> targets = PlaceTargetsInView(world, scanner_pose.translation(), layout);
+  ASSERT_GE(targets.size(), 6u);
+  // Off a single plane, as the projective calibration needs: the spread's thinnest direction is still wide.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& target : targets) mean += target.centre / static_cast<double>(targets.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& target : targets) scatter += (target.centre - mean) * (target.centre - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(scatter / static_cast<double>(targets.size()));
+  EXPECT_GT(std::sqrt(spread.eigenvalues()[0]), 0.1);
+
+  const RayCaster caster(world.mesh);
+  SimScanner scanner(
+      caster, [&] { return PlanarPose(world.default_start.x, world.default_start.y, 0.0); }, 1);
+  drivers::ScanSettings scan_settings = drivers::WithPreset({}, drivers::ResolutionPreset::kOneSixteenth);
+  scan_settings.fov_min_deg = -45;
+  scan_settings.fov_max_deg = 15;
+  const drivers::Scan scan = scanner.Capture(scan_settings);
+  SimThermalCamera camera(
+      world, caster, [&] { return scanner_pose; }, 2);
+  const drivers::ThermalImage image = camera.Shoot(layout.pan_deg, layout.tilt_deg);
+  const drivers::CameraIntrinsics& k = image.intrinsics;
+  for (const CalibrationTarget& target : targets) {
+    const Eigen::Vector3d disc = target.centre + target.standoff_m * target.normal;
+    int near = 0, saturated = 0;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+      if ((*scan.true_pose_world * scan.points.points[i] - disc).norm() > 0.8 * target.radius_m) continue;
+      ++near;
+      saturated += scan.points.intensities[i] >= 0.999f ? 1 : 0;
+    }
+    EXPECT_GE(near, 3) << disc.transpose();
+    EXPECT_EQ(saturated, near) << disc.transpose();
+    const Eigen::Vector3d in_camera = (scanner_pose * *image.true_pose_in_scanner).inverse() * disc;
+    ASSERT_GT(in_camera.z(), 0.0);
+    const int u = static_cast<int>(std::floor(k.fx_px * in_camera.x() / in_camera.z() + k.cx_px));
+    const int v = static_cast<int>(std::floor(k.fy_px * in_camera.y() / in_camera.z() + k.cy_px));
+    ASSERT_TRUE(u >= 0 && u < image.width && v >= 0 && v < image.height) << u << " " << v;
+    EXPECT_LT(image.At(u, v), 276.0f) << disc.transpose();
+  }
 }
 
 TEST(SimThermalCamera, SameSeedSameImagesWhateverTheThreadsAndShotsAroundPan) {
