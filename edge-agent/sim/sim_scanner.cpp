@@ -84,13 +84,20 @@ drivers::Scan SimScanner::CaptureAt(const Eigen::Isometry3d& scanner_pose_world,
     for (std::size_t block = range.begin(); block < range.end(); ++block) {
       const auto [first, last] = block_azimuths(block);
       std::size_t out = offsets[block];
+      std::uint64_t noise_pair_index = ~std::uint64_t{0};
+      NormalPair noise_pair{0.0, 0.0};
       for (std::size_t a = first; a < last; ++a) {
         for (std::size_t e = 0; e < elevations; ++e) {
           const std::size_t ray = a * elevations + e;
           const BatchHit& hit = hits_[ray];
           if (!kept(hit)) continue;
           const Eigen::Vector3d local = grid.Direction(a, e);
-          const double noise = settings_.range_noise_sigma_m * StandardNormal(noise_key, ray);
+          // Neighbouring rays share a Box–Muller pair: half the logarithms and sines.
+          if (ray / 2 != noise_pair_index) {
+            noise_pair_index = ray / 2;
+            noise_pair = StandardNormalPair(noise_key, noise_pair_index);
+          }
+          const double noise = settings_.range_noise_sigma_m * (ray % 2 == 0 ? noise_pair.first : noise_pair.second);
           scan.points.points[out] = local * (hit.distance_m + noise);
           // Lambertian return, weaker with distance.
           const double incidence_cos = std::abs(normals[hit.triangle].dot(rotation * local));
