@@ -128,35 +128,40 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     clock_s_ = time;
   };
 
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const PathSample& sample = samples[i];
-    const double fraction = length_m > 0 ? sample.travelled_m / length_m : static_cast<double>(i + 1) / samples.size();
-    const drivers::Waypoint truth = truth_at(sample.odometry, fraction, 1.0);
-    const bool last = i + 1 == samples.size();
-    if (!free(truth)) {
-      if (last) break;  // the goal itself: try a smaller error below
-      result.reached = false;
-      finish(i);
-      return result;
+  auto can_turn_on_the_spot = [&](const drivers::Waypoint& pose) {
+    for (int step = 1; step < 24; ++step) {
+      if (!free({pose.x, pose.y, pose.yaw_rad + step * std::numbers::pi / 12.0})) return false;
     }
-    truths.push_back(truth);
-    if (last) {
-      finish(samples.size());
-      return result;
-    }
-  }
-  if (samples.empty()) return result;
-  // Only the goal collides: shrink the leg's error until it is free; if even the exact goal collides, stop before it.
-  for (double scale : {0.8, 0.6, 0.4, 0.2, 0.0}) {
-    const drivers::Waypoint truth = truth_at(samples.back().odometry, 1.0, scale);
-    if (free(truth)) {
+    return true;
+  };
+  // The leg's error is shrunk (to none at worst) where the full error would put the footprint into something or leave
+  // the base where it cannot turn on the spot for the next leg: the simulated base has no local obstacle avoidance,
+  // which a real one uses to the same end. Only a commanded path that itself collides stops the base short.
+  if (samples.empty()) return result;  // already there
+  for (double scale : {1.0, 0.8, 0.6, 0.4, 0.2, 0.0}) {
+    truths.clear();
+    std::size_t blocked = samples.size();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double fraction =
+          length_m > 0 ? samples[i].travelled_m / length_m : static_cast<double>(i + 1) / samples.size();
+      const drivers::Waypoint truth = truth_at(samples[i].odometry, fraction, scale);
+      if (!free(truth)) {
+        blocked = i;
+        break;
+      }
       truths.push_back(truth);
+    }
+    const bool clear = blocked == samples.size();
+    if (clear && (scale == 0.0 || can_turn_on_the_spot(truths.back()))) {
       finish(samples.size());
       return result;
     }
+    if (scale == 0.0) {
+      result.reached = false;
+      finish(blocked);
+      return result;
+    }
   }
-  result.reached = false;
-  finish(samples.size() - 1);
   return result;
 }
 

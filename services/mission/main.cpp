@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
           {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
           {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
           {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
+          {"refine-poses", "true", "refine every scan's pose with the registration service's pose graph",
+           "VANTAGE_REFINE_POSES"},
           {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
       });
   SetupLogging("mission", flags.Get("log-level"));
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
     orchestrator_settings.planner_deadline =
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("planner-deadline-s") * 1000));
     orchestrator_settings.mep_phase = flags.GetBool("mep-phase");
+    orchestrator_settings.refine_poses = flags.GetBool("refine-poses");
     mission::Orchestrator orchestrator(store, notifier,
                                        v1::Registration::NewStub(MakeChannel(flags.Get("registration"))),
                                        v1::Planner::NewStub(MakeChannel(flags.Get("planner"))), orchestrator_settings);

@@ -195,6 +195,11 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
   if (quality.passed()) {
     // Commit the registered points into the registration map (the cache holds them from RegisterScan).
     PutIntoRegistrationMap(mission_id, scan.scan_id(), pose, false);
+    if (settings_.refine_poses && !registered.empty()) {
+      std::vector<RegisteredScan> with_this = registered;
+      with_this.push_back(RegisteredScan{scan.scan_id(), scan.sequence(), scan.odometry_pose(), pose, scan.scanner()});
+      RefinePoses(mission_id, with_this);
+    }
     store_.TransitionMission(mission_id, v1::MISSION_STATE_PLANNING,
                              "scan " + std::to_string(scan.sequence()) + " registered");
   }
@@ -219,6 +224,45 @@ void Orchestrator::PutIntoRegistrationMap(const std::string& mission_id, const s
     return PutIntoRegistrationMap(mission_id, scan_id, pose, true);
   }
   CheckOk(status, "Registration.PutScan of scan " + scan_id);
+}
+
+void Orchestrator::RefinePoses(const std::string& mission_id, const std::vector<RegisteredScan>& registered) {
+  v1::RefineMissionRequest request;
+  request.set_mission_id(mission_id);
+  for (const RegisteredScan& scan : registered) request.add_map_scan_ids(scan.scan_id);  // the reference first
+  v1::RefineMissionResponse response;
+  grpc::Status status;
+  for (int round = 0; round <= settings_.max_resync_rounds; ++round) {
+    response.Clear();
+    status = CallWithRetry(
+        "Registration.RefineMission", settings_.registration_deadline, settings_.retry, calls_,
+        [&](grpc::ClientContext& context) { return registration_->RefineMission(&context, request, &response); });
+    if (status.error_code() != grpc::StatusCode::FAILED_PRECONDITION) break;
+    v1::RefineMissionResponse details;
+    details.ParseFromString(status.error_details());
+    const std::vector<std::string> missing = MissingScanIds(
+        status, {details.missing_scan_ids().begin(), details.missing_scan_ids().end()}, ScanIds(registered));
+    for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {
+      PutIntoRegistrationMap(mission_id, id, FindRegistered(registered, id)->estimated_pose, true);
+    }
+  }
+  if (!status.ok()) {
+    // Refinement improves poses that are already good; without it the sequential ones stand.
+    spdlog::warn("mission={} event=refinement_skipped reason=\"{}\"", mission_id, status.error_message());
+    return;
+  }
+  std::vector<std::pair<std::string, v1::Pose>> poses;
+  for (const v1::ScanPose& refined : response.poses()) {
+    v1::Pose pose = refined.pose();
+    pose.set_frame("mission");
+    poses.emplace_back(refined.scan_id(), pose);
+  }
+  store_.SaveRefinedPoses(mission_id, poses, response.largest_change_m());
+  spdlog::info(
+      "mission={} event=poses_refined scans={} edges={} new_pairs={} iterations={} largest_change_m={:.5f} "
+      "time_s={:.3f}",
+      mission_id, poses.size(), response.edges(), response.new_pairs(), response.iterations(),
+      response.largest_change_m(), response.time_s());
 }
 
 void Orchestrator::InsertIntoPlannerMap(const v1::Mission& mission, const std::string& scan_id, const v1::Pose& pose,

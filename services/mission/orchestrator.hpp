@@ -25,6 +25,10 @@ struct OrchestratorSettings {
   bool mep_phase = false;                    // after the structural stop, run the MEP phase (BIMBot 3.2.5)
   std::uint32_t max_consecutive_failed_scans = 3;
   double rescan_nudge_m = 0.3;  // how far a rescan moves away from a pose that failed registration
+  // After each registered scan, the registration service's pose graph over all overlapping scan pairs refines every
+  // scan's pose; the refined poses are stored and used from then on. The planner's occupancy map keeps the poses its
+  // scans were inserted with: refinement moves scans by millimetres, far below its voxels.
+  bool refine_poses = true;
   MissionDefaults defaults;
 };
 
@@ -49,6 +53,7 @@ class Orchestrator {
   void Plan(const v1::Mission& mission, const LastRegistration& last);
   void ApplyPlan(const v1::Mission& mission, const v1::Plan& plan);
   void Rescan(const v1::Mission& mission, const LastRegistration& last);
+  void RefinePoses(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
   void Fail(const std::string& mission_id, const std::string& reason);
 
   // Calls that keep the services' caches in line with the database (the cache/resync protocol).

@@ -155,6 +155,7 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
 
   // The mission frame is the first scan's normalized frame: world ← mission from the first scan's truth.
   const Eigen::Isometry3d world_from_mission = first_world * ToIsometry(scans[0].estimated_pose()).inverse();
+  const Eigen::Isometry3d first_world_in_mission = ToIsometry(scans[0].estimated_pose());
   const v1::Pose2D& next = plan->plan.next_pose();
   const Eigen::Isometry3d next_mission = PlanarPose(next.x(), next.y(), next.yaw_rad(), 1.4);
   // The robot arrives with the drift of one more leg (15 cm, 2°) which only registration can see.
@@ -188,6 +189,14 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
     EXPECT_LT(RotationAngleDeg(estimated, truth_mission), 0.2);
     ASSERT_TRUE(store_->FindPlan(mission_.mission_id(), 2, v1::PHASE_STRUCTURAL).has_value())
         << "the planner was resynced with scan 1 and planned after scan 2";
+    // The pose graph refined both scans (the reference stays where normalization put it); the listed poses above
+    // are the refined ones.
+    bool refined = false;
+    for (const v1::MissionEvent& event : store_->ListEvents(mission_.mission_id(), 0, 1000)) {
+      refined = refined || (event.type() == "poses.refined" && event.json().find("\"scans\": 2") != std::string::npos);
+    }
+    EXPECT_TRUE(refined) << "a poses.refined event for both scans";
+    EXPECT_LT(TranslationDistance(ToIsometry(scans[0].estimated_pose()), first_world_in_mission), 1e-6);
     EXPECT_TRUE(after.state() == v1::MISSION_STATE_MOVING || after.state() == v1::MISSION_STATE_COMPLETED);
   } else {
     // A failed gate is never merged: the robot is sent to rescan from a nudged pose.

@@ -4,6 +4,7 @@
 
 #include "mission/state_machine.hpp"
 #include "mission/store/store.hpp"
+#include "mission/store/migrations.hpp"
 #include "mission/testing/test_database.hpp"
 #include "vantage/common/codec.hpp"
 
@@ -78,9 +79,10 @@ TEST_F(MissionStoreTest, MigrationsRunOnceEvenWhenReplicasStartTogether) {
     });
   }
   for (std::thread& replica : replicas) replica.join();
-  EXPECT_EQ(applied.load(), 2);
+  const int migrations = static_cast<int>(Migrations().size());
+  EXPECT_EQ(applied.load(), migrations) << "each migration applied once among all replicas";
   EXPECT_EQ(store_->Migrate(), 0);
-  EXPECT_EQ(Count("SELECT count(*) FROM schema_migrations"), 2);
+  EXPECT_EQ(Count("SELECT count(*) FROM schema_migrations"), migrations);
   EXPECT_EQ(Count("SELECT count(*) FROM information_schema.tables WHERE table_name IN ('robots', 'missions', "
                   "'scans', 'scan_chunks', 'registrations', 'plans', 'events')"),
             7);

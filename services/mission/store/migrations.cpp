@@ -94,6 +94,8 @@ const std::vector<Migration>& Migrations() {
       {1, "robots, missions, scans, scan chunks, registrations, plans, events", kInitialSchema},
       {2, "scans awaiting processing are found by mission and order",
        "CREATE INDEX scans_mission_complete ON scans(mission_id, sequence) WHERE complete;"},
+      {3, "registrations keep the pose-graph refined pose beside the sequential one",
+       "ALTER TABLE registrations ADD COLUMN refined_pose jsonb, ADD COLUMN refined_at timestamptz;"},
   };
   return migrations;
 }

@@ -383,7 +383,7 @@ std::vector<v1::ScanRecord> Store::ListScans(const std::string& mission_id) {
     pqxx::work tx(connection);
     for (const pqxx::row& row : tx.exec_params(
              "SELECT " + kHeaderColumns +
-                 ", s.complete, coalesce(r.passed, false), coalesce(r.estimated_pose::text, ''), "
+                 ", s.complete, coalesce(r.passed, false), coalesce(coalesce(r.refined_pose, r.estimated_pose)::text, ''), "
                  "coalesce(r.quality::text, '') FROM scans s LEFT JOIN registrations r ON r.scan_id = s.scan_id "
                  "WHERE s.mission_id = $1 ORDER BY s.sequence, s.scan_id",
              mission_id)) {
@@ -419,7 +419,8 @@ std::vector<RegisteredScan> Store::RegisteredScans(const std::string& mission_id
     pqxx::work tx(connection);
     std::vector<RegisteredScan> scans;
     for (const pqxx::row& row : tx.exec_params(
-             "SELECT s.scan_id, s.sequence, s.odometry_pose::text, r.estimated_pose::text, s.scanner::text "
+             "SELECT s.scan_id, s.sequence, s.odometry_pose::text, coalesce(r.refined_pose, r.estimated_pose)::text, "
+             "s.scanner::text "
              "FROM scans s JOIN registrations r ON r.scan_id = s.scan_id WHERE s.mission_id = $1 AND r.passed "
              "ORDER BY s.sequence",
              mission_id)) {
@@ -436,7 +437,7 @@ std::optional<LastRegistration> Store::LastRegistered(const std::string& mission
     pqxx::work tx(connection);
     const pqxx::result rows = tx.exec_params(
         "SELECT " + kHeaderColumns +
-            ", r.estimated_pose::text, r.quality::text, r.passed FROM scans s "
+            ", coalesce(r.refined_pose, r.estimated_pose)::text, r.quality::text, r.passed FROM scans s "
             "JOIN registrations r ON r.scan_id = s.scan_id WHERE s.mission_id = $1 ORDER BY s.sequence DESC LIMIT 1",
         mission_id);
     if (rows.empty()) return std::nullopt;
@@ -458,6 +459,25 @@ std::uint32_t Store::ConsecutiveFailedRegistrations(const std::string& mission_i
             "0)",
             mission_id)[0]
         .as<std::uint32_t>();
+  });
+}
+
+void Store::SaveRefinedPoses(const std::string& mission_id, const std::vector<std::pair<std::string, v1::Pose>>& poses,
+                             double largest_change_m) {
+  pool_.Run([&](pqxx::connection& connection) {
+    pqxx::work tx(connection);
+    std::size_t updated = 0;
+    for (const auto& [scan_id, pose] : poses) {
+      updated += tx.exec_params(
+                       "UPDATE registrations SET refined_pose = $3::jsonb, refined_at = now() "
+                       "WHERE scan_id = $1 AND mission_id = $2 AND passed",
+                       scan_id, mission_id, ToJson(pose))
+                     .affected_rows();
+    }
+    InsertEvent(
+        tx, mission_id, "poses.refined",
+        "{\"scans\":" + std::to_string(updated) + ",\"largest_change_m\":" + std::to_string(largest_change_m) + "}");
+    tx.commit();
   });
 }
 

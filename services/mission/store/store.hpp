@@ -110,6 +110,11 @@ class Store {
   // Registrations and plans; both idempotent (a repeat after a restart stores nothing new). Return true if stored.
   bool SaveRegistration(const std::string& mission_id, const std::string& scan_id, const v1::Pose& estimated_pose,
                         const v1::RegistrationQuality& quality);
+  // The pose graph's refinement of registered scans (mission frame), in one transaction. From then on those poses
+  // are the scans' poses everywhere (priors, maps, listings, export); the sequential one stays in the scan.registered
+  // event and the estimated_pose column.
+  void SaveRefinedPoses(const std::string& mission_id, const std::vector<std::pair<std::string, v1::Pose>>& poses,
+                        double largest_change_m);
   bool SavePlan(const std::string& mission_id, const v1::Plan& plan, const std::string& kind);
   std::optional<StoredPlan> FindPlan(const std::string& mission_id, std::uint32_t after_scan, v1::Phase phase);
   std::optional<StoredPlan> LatestPlan(const std::string& mission_id);
