@@ -24,10 +24,14 @@ add_library(vantage_registration STATIC
   lib/src/register_scan.cpp
   lib/src/pose_graph.cpp
   lib/src/refine_poses.cpp
-  lib/src/imu_integration.cpp)
+  lib/src/imu_integration.cpp
+  lib/src/memory.cpp
+  lib/src/voxel_key.cpp)
 target_include_directories(vantage_registration PUBLIC lib/include)
+# Abseil (installed with gRPC) for its flat hash set: the voxel sets of map cropping and preprocessing.
+find_package(absl REQUIRED)
 target_link_libraries(vantage_registration PUBLIC vantage_common Eigen3::Eigen nanoflann::nanoflann TBB::tbb
-                                                  spdlog::spdlog vantage_registration_ndt)
+                                                  spdlog::spdlog absl::flat_hash_set vantage_registration_ndt)
 vantage_warnings(vantage_registration)
 
 add_executable(vantage-registration server/main.cpp)

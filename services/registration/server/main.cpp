@@ -17,6 +17,7 @@
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/logging.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/registration/memory.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
@@ -287,6 +288,7 @@ int main(int argc, char** argv) {
           FlagSpec{"crop-radius-m", "20", "combined map crop around the robot", ""},
       });
   vantage::SetupLogging("registration", flags.Get("log-level"));
+  vantage::registration::KeepFreedMemoryForReuse();
 
   vantage::registration::RegistrationSettings settings;
   settings.crop_radius_m = flags.GetDouble("crop-radius-m");

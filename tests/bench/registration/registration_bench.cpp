@@ -17,6 +17,7 @@
 #include "vantage/common/flags.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/registration/memory.hpp"
 #include "vantage/registration/register_scan.hpp"
 
 namespace vantage::bench {
@@ -97,12 +98,13 @@ double Seconds(std::chrono::steady_clock::time_point start) {
 // Angular step for a scan of about `points` rays over 360° × (−60…90°).
 double StepForPoints(double points) { return std::sqrt(360.0 * 150.0 / points); }
 
+void RunMethods(const Flags& flags, const sim::RayCaster& caster, const std::vector<SimScan>& mission);
+void RunScaling(const Flags& flags, const sim::RayCaster& caster,
+                const registration::testing::SimSequenceSettings& sequence, const std::vector<SimScan>& mission);
+
 int Run(const Flags& flags) {
   const std::string world_name = flags.Get("world");
-  const std::size_t scans = static_cast<std::size_t>(flags.GetInt("scans"));
-  const std::size_t pcl_icp_scans = static_cast<std::size_t>(flags.GetInt("pcl-icp-scans"));
-  const std::size_t pcl_gicp_scans = static_cast<std::size_t>(flags.GetInt("pcl-gicp-scans"));
-  const double pcl_icp_max_points = flags.GetDouble("pcl-icp-max-points");
+  const std::size_t scans = static_cast<std::size_t>(std::max(1L, flags.GetInt("scans")));
   const sim::World world = sim::MakeWorld(world_name, 1);
   const sim::RayCaster caster(world.mesh);
 
@@ -120,7 +122,17 @@ int Run(const Flags& flags) {
       world_name.c_str(), mission.size() - 1, step_deg, mission.front().points.size(), sequence.odometry_error_m * 100,
       sequence.odometry_error_deg, tbb::info::default_concurrency(), Seconds(start));
 
-  // Each scan registers against the map of all earlier scans at their true poses, so every method meets the same map.
+  if (flags.GetInt("methods") != 0) RunMethods(flags, caster, mission);
+  RunScaling(flags, caster, sequence, mission);
+  return 0;
+}
+
+// Each scan registers against the map of all earlier scans at their true poses, so every method meets the same map.
+void RunMethods(const Flags& flags, const sim::RayCaster&, const std::vector<SimScan>& mission) {
+  const std::size_t scans = mission.size() - 1;
+  const std::size_t pcl_icp_scans = static_cast<std::size_t>(flags.GetInt("pcl-icp-scans"));
+  const std::size_t pcl_gicp_scans = static_cast<std::size_t>(flags.GetInt("pcl-gicp-scans"));
+  auto start = std::chrono::steady_clock::now();
   const RegistrationSettings p2plane;
   RegistrationSettings p2point;
   p2point.icp.metric = registration::IcpMetric::kPointToPoint;
@@ -167,14 +179,26 @@ int Run(const Flags& flags) {
   if (pcl_gicp_scans < scans) rows[3].note += "; first " + std::to_string(pcl_gicp_scans) + " scan(s) only";
   std::printf("## Methods (%zu scans; PCL ICP's ratio compares the scans both ran)\n\n", scans);
   PrintRows(rows);
+}
 
-  // Scaling: scan 1 at several angular steps, against the map of scan 0.
-  std::printf("\n## Scan size (scan 1 against scan 0's map; raw points into RegisterScan)\n\n");
+void RunScaling(const Flags& flags, const sim::RayCaster& caster,
+                const registration::testing::SimSequenceSettings& sequence, const std::vector<SimScan>& mission) {
+  const double pcl_icp_max_points = flags.GetDouble("pcl-icp-max-points");
+  const RegistrationSettings p2plane;
+  // Scaling: scan 1 at several angular steps, against the map of every other scan of the mission at its true pose, so
+  // the crop is that of a mission under way.
   std::printf(
-      "| raw points | preprocessed | Vantage p2plane s (all) | s (align) | err mm | err deg | PCL ICP s (align) |"
-      " err mm | PCL ICP ÷ Vantage (align) |\n|---|---|---|---|---|---|---|---|---|\n");
+      "\n## Scan size (scan 1 against the map of the mission's %zu other scans; raw points into RegisterScan)\n\n",
+      mission.size() - 1);
+  std::printf(
+      "| raw points | preprocessed | Vantage p2plane s (all) | preprocess | crop | kd-tree | align | gate | err mm | "
+      "err deg | PCL ICP s (align) | err mm | PCL ICP ÷ Vantage (align) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   CombinedMap first;
-  first.Put("0", registration::Preprocess(mission[0].points, p2plane.preprocess), mission[0].truth);
+  for (std::size_t i = 0; i < mission.size(); ++i) {
+    if (i != 1)
+      first.Put(std::to_string(i), registration::Preprocess(mission[i].points, p2plane.preprocess), mission[i].truth);
+  }
   for (const double millions : {0.25, 0.5, 1.0, 2.0}) {
     drivers::ScanSettings settings = sequence.scan;
     settings.horizontal_step_deg = settings.vertical_step_deg = StepForPoints(millions * 1e6);
@@ -184,8 +208,10 @@ int Run(const Flags& flags) {
     const PointCloud raw = scanner.CaptureAt(scan.truth, settings).points;
     const RegistrationResult plane =
         RegisterScan({raw, false, scan.prior, scan.truth.translation().z()}, first, {}, p2plane);
-    std::printf("| %zu | %zu | %.3f | %.3f | %.3f | %.4f |", raw.size(), plane.preprocessed.size(),
-                plane.quality.time_s, plane.timings.icp_s, TranslationDistance(plane.pose, scan.truth) * 1000,
+    const registration::RegistrationTimings& t = plane.timings;
+    std::printf("| %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.4f |", raw.size(),
+                plane.preprocessed.size(), plane.quality.time_s, t.preprocess_s, t.crop_s, t.kdtree_s, t.icp_s,
+                t.quality_s, TranslationDistance(plane.pose, scan.truth) * 1000,
                 RotationAngleDeg(plane.pose, scan.truth));
     if (millions * 1e6 <= pcl_icp_max_points) {
       const registration::MapCrop crop = first.Crop(scan.prior.translation(), p2plane.crop_radius_m);
@@ -193,11 +219,10 @@ int Run(const Flags& flags) {
       std::printf(" %.2f | %.3f | %.1f× |\n", r.seconds, TranslationDistance(r.pose, scan.truth) * 1000,
                   r.seconds / plane.timings.icp_s);
     } else {
-      std::printf(" — | — | — (PCL ICP skipped above %.2g points) |\n", pcl_icp_max_points);
+      std::printf(" — | — | — (skipped above %.2g points) |\n", pcl_icp_max_points);
     }
     std::fflush(stdout);
   }
-  return 0;
 }
 
 }  // namespace
@@ -205,10 +230,13 @@ int Run(const Flags& flags) {
 
 int main(int argc, char** argv) {
   using vantage::FlagSpec;
+  // As the service does (server/main.cpp): freed scan-sized buffers stay in the heap for the next registration.
+  vantage::registration::KeepFreedMemoryForReuse();
   const vantage::Flags flags(argc, argv, "registration_bench: Vantage ICP vs PCL ICP/GICP/NDT on simulated TLS scans",
                              {
                                  FlagSpec{"world", "lab", "sim world", ""},
                                  FlagSpec{"scans", "4", "scans registered (after the one that starts the map)", ""},
+                                 FlagSpec{"methods", "1", "0: only the scan-size table", ""},
                                  FlagSpec{"pcl-icp-scans", "1", "scans PCL ICP registers (it is slow)", ""},
                                  FlagSpec{"pcl-gicp-scans", "2", "scans PCL GICP registers", ""},
                                  FlagSpec{"pcl-icp-max-points", "250000", "largest raw scan PCL ICP runs on", ""},

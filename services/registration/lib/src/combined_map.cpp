@@ -1,26 +1,63 @@
 #include "vantage/registration/combined_map.hpp"
 
 #include <algorithm>
-#include <unordered_set>
+
+#include <tbb/parallel_for.h>
 
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/registration/kdtree.hpp"
+#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
+namespace {
+
+constexpr std::size_t kCropBlock = 1 << 16;
+
+}  // namespace
 
 void CombinedMap::Put(const std::string& scan_id, const PointCloud& scanner_points,
                       const Eigen::Isometry3d& scanner_pose) {
-  const PointCloud sparse = VoxelDownsample(Transformed(scanner_points, scanner_pose), settings_.voxel_m);
   Scan scan;
-  scan.points = sparse.points;
+  scan.points = VoxelSample(Transformed(scanner_points, scanner_pose).points, settings_.voxel_m);
   scan.pose = scanner_pose;
   {
     const PointKdTree tree(scan.points);
     scan.normals = EstimateNormals(scan.points, tree, settings_.normals);
   }
   OrientTowardViewpoint(scan.points, scanner_pose.translation(), scan.normals);
-  if (!Has(scan_id)) order_.push_back(scan_id);
-  scans_[scan_id] = std::move(scan);
+  const bool added = !Has(scan_id);
+  if (added) order_.push_back(scan_id);
+  Scan& stored = scans_[scan_id] = std::move(scan);
+  if (!added) {
+    merged_valid_ = false;
+  } else if (merged_valid_) {
+    // A new scan comes last in insertion order, so merging it now gives what a rebuild would.
+    merged_ids_.push_back(scan_id);
+    Merge(stored, static_cast<std::uint32_t>(merged_ids_.size() - 1), merged_voxels_, merged_);
+  }
+}
+
+void CombinedMap::Merge(const Scan& scan, std::uint32_t slot, absl::flat_hash_set<std::uint64_t>& occupied,
+                        std::vector<MergedPoint>& merged) const {
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (scan.normals[i].isZero()) continue;  // ICP could not use it
+    if (!occupied.insert(PackedVoxelKey(scan.points[i], settings_.voxel_m)).second) continue;
+    merged.emplace_back(slot, static_cast<std::uint32_t>(i));
+  }
+}
+
+void CombinedMap::RefreshMerged() const {
+  if (merged_valid_) return;
+  merged_ids_.clear();
+  merged_voxels_.clear();
+  merged_.clear();
+  for (const std::string& id : order_) {
+    const auto found = scans_.find(id);
+    if (found == scans_.end()) continue;
+    merged_ids_.push_back(id);
+    Merge(found->second, static_cast<std::uint32_t>(merged_ids_.size() - 1), merged_voxels_, merged_);
+  }
+  merged_valid_ = true;
 }
 
 void CombinedMap::SetPose(const std::string& scan_id, const Eigen::Isometry3d& scanner_pose) {
@@ -29,6 +66,7 @@ void CombinedMap::SetPose(const std::string& scan_id, const Eigen::Isometry3d& s
   for (Eigen::Vector3d& p : scan.points) p = motion * p;
   for (Eigen::Vector3d& n : scan.normals) n = motion.linear() * n;
   scan.pose = scanner_pose;
+  merged_valid_ = false;
 }
 
 std::vector<std::string> CombinedMap::ScanIds() const {
@@ -47,23 +85,63 @@ std::size_t CombinedMap::PointCount() const {
 
 MapCrop CombinedMap::Crop(const Eigen::Vector3d& center, double radius_m,
                           const std::vector<std::string>& scan_ids) const {
-  MapCrop crop;
-  std::unordered_set<Eigen::Vector3i, VoxelHash> occupied;
   const double radius_squared = radius_m * radius_m;
-  for (const std::string& id : order_) {
-    const auto found = scans_.find(id);
-    if (found == scans_.end()) continue;
-    if (!scan_ids.empty() && std::find(scan_ids.begin(), scan_ids.end(), id) == scan_ids.end()) continue;
-    const Scan& scan = found->second;
-    for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      const Eigen::Vector3d& p = scan.points[i];
-      if ((p.head<2>() - center.head<2>()).squaredNorm() > radius_squared) continue;
-      if (scan.normals[i].isZero()) continue;  // ICP could not use it
-      if (!occupied.insert(VoxelOf(p, settings_.voxel_m)).second) continue;
-      crop.points.push_back(p);
-      crop.normals.push_back(scan.normals[i]);
+  const auto within = [&](const Eigen::Vector3d& p) {
+    return (p.head<2>() - center.head<2>()).squaredNorm() <= radius_squared;
+  };
+  // Over every scan of the map, the merged map serves; over a subset, the subset is merged here.
+  bool every_scan = scan_ids.empty();
+  if (!every_scan) {
+    every_scan = std::all_of(order_.begin(), order_.end(), [&](const std::string& id) {
+      return !Has(id) || std::find(scan_ids.begin(), scan_ids.end(), id) != scan_ids.end();
+    });
+  }
+  std::vector<std::string> subset_ids;
+  std::vector<MergedPoint> subset;
+  if (every_scan) {
+    RefreshMerged();
+  } else {
+    absl::flat_hash_set<std::uint64_t> occupied;
+    for (const std::string& id : order_) {
+      const auto found = scans_.find(id);
+      if (found == scans_.end() || std::find(scan_ids.begin(), scan_ids.end(), id) == scan_ids.end()) continue;
+      subset_ids.push_back(id);
+      Merge(found->second, static_cast<std::uint32_t>(subset_ids.size() - 1), occupied, subset);
     }
   }
+  const std::vector<std::string>& ids = every_scan ? merged_ids_ : subset_ids;
+  const std::vector<MergedPoint>& merged = every_scan ? merged_ : subset;
+  std::vector<const Scan*> slots;
+  for (const std::string& id : ids) slots.push_back(&scans_.at(id));
+  // Two passes, in parallel: which points are inside (and so where each block writes), then the copy into vectors
+  // sized once — growing them point by point cost more than the test itself on a million-point crop.
+  const std::size_t blocks = std::max<std::size_t>(1, merged.size() / kCropBlock + 1);
+  std::vector<std::size_t> inside(blocks + 1, 0);
+  std::vector<std::uint8_t> keep(merged.size());
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t end = std::min(merged.size(), (b + 1) * kCropBlock);
+    std::size_t count = 0;  // local: neighbouring blocks' counters share a cache line
+    for (std::size_t i = b * kCropBlock; i < end; ++i) {
+      keep[i] = within(slots[merged[i].first]->points[merged[i].second]);
+      count += keep[i];
+    }
+    inside[b + 1] = count;
+  });
+  for (std::size_t b = 0; b < blocks; ++b) inside[b + 1] += inside[b];
+  MapCrop crop;
+  crop.points.resize(inside[blocks]);
+  crop.normals.resize(inside[blocks]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t end = std::min(merged.size(), (b + 1) * kCropBlock);
+    std::size_t out = inside[b];
+    for (std::size_t i = b * kCropBlock; i < end; ++i) {
+      if (!keep[i]) continue;
+      const Scan& scan = *slots[merged[i].first];
+      crop.points[out] = scan.points[merged[i].second];
+      crop.normals[out] = scan.normals[merged[i].second];
+      ++out;
+    }
+  });
   return crop;
 }
 

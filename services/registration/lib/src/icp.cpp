@@ -7,7 +7,7 @@
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Cholesky>
 
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {
@@ -161,17 +161,15 @@ IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const Ic
   const std::vector<IcpStage> stages = StagesOf(settings);
   IcpResult result;
   result.pose = initial;
-  PointCloud full;
-  full.points = source;
-  PointCloud stage_source;
+  std::vector<Eigen::Vector3d> stage_source;
   double stage_voxel_m = -1.0;
   for (const IcpStage& stage : stages) {
     if (stage.source_voxel_m != stage_voxel_m) {
-      stage_source = stage.source_voxel_m > 0.0 ? VoxelDownsample(full, stage.source_voxel_m) : full;
+      stage_source = VoxelSample(source, stage.source_voxel_m);
       stage_voxel_m = stage.source_voxel_m;
     }
     const IcpStageReport report =
-        AlignStage(stage_source.points, target, stage.radius_m, stage.max_iterations, settings, result.pose);
+        AlignStage(stage_source, target, stage.radius_m, stage.max_iterations, settings, result.pose);
     result.iterations += report.iterations;
     result.stages.push_back(report);
     if (report.correspondences < settings.min_correspondences) {

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include <absl/container/flat_hash_set.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/registration/kdtree.hpp"
+#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {
@@ -66,9 +68,22 @@ PointCloud RemoveStatisticalOutliers(const PointCloud& cloud, int neighbours, do
   return Select(cloud, [&](std::size_t i) { return mean_distance[i] <= limit; });
 }
 
+PointCloud FilterAndDownsample(const PointCloud& scan, const PreprocessSettings& settings) {
+  const double min_squared = settings.min_range_m * settings.min_range_m;
+  const double max_squared = settings.max_range_m * settings.max_range_m;
+  absl::flat_hash_set<std::uint64_t> occupied;
+  if (settings.voxel_m > 0.0) occupied.reserve(scan.size() / 2);
+  return Select(scan, [&](std::size_t i) {
+    const Eigen::Vector3d& p = scan.points[i];
+    if (!p.allFinite()) return false;
+    const double squared = p.squaredNorm();
+    if (squared < min_squared || squared > max_squared) return false;
+    return settings.voxel_m <= 0.0 || occupied.insert(PackedVoxelKey(p, settings.voxel_m)).second;
+  });
+}
+
 PointCloud Preprocess(const PointCloud& scan, const PreprocessSettings& settings) {
-  PointCloud cloud = RangeFilter(DropNonFinite(scan), settings.min_range_m, settings.max_range_m);
-  if (settings.voxel_m > 0.0) cloud = VoxelDownsample(cloud, settings.voxel_m);
+  PointCloud cloud = FilterAndDownsample(scan, settings);
   if (settings.remove_statistical_outliers) {
     cloud = RemoveStatisticalOutliers(cloud, settings.outlier_neighbours, settings.outlier_std_ratio);
   }

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {
@@ -89,12 +89,10 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
 
   // Quality figures at the final pose, on the final stage's source sampling; then the gate. The overlap radius is
   // BIMBot's first (0.3 m) whichever method ran, so the figures compare.
-  PointCloud final_source;
-  final_source.points = source;
-  if (!icp_settings.source_voxel_m.empty())
-    final_source = VoxelDownsample(final_source, icp_settings.source_voxel_m.back());
-  result.quality = MeasureQuality(final_source.points, target, result.pose, icp_settings.radii_m.back(),
-                                  settings.icp.radii_m.front());
+  const std::vector<Eigen::Vector3d> final_source =
+      icp_settings.source_voxel_m.empty() ? source : VoxelSample(source, icp_settings.source_voxel_m.back());
+  result.quality =
+      MeasureQuality(final_source, target, result.pose, icp_settings.radii_m.back(), settings.icp.radii_m.front());
   result.quality.iterations = iterations;
   ApplyGate(settings.gate, result.quality);
   result.timings.quality_s = SecondsSince(step);

@@ -1,8 +1,12 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <absl/container/flat_hash_set.h>
 
 #include <Eigen/Geometry>
 
@@ -31,6 +35,9 @@ struct MapScan {
 
 // A mission's combined map, kept per scan (mission-frame, voxel-downsampled points and their normals) so a scan can
 // be replaced when it is re-registered and the map is just the scans a caller names.
+//
+// Not thread-safe, not even Crop (it refreshes a cache): callers serialize access to a map (the service holds a
+// mutex per mission).
 class CombinedMap {
  public:
   explicit CombinedMap(CombinedMapSettings settings = {}) : settings_(settings) {}
@@ -38,7 +45,10 @@ class CombinedMap {
   // Adds or replaces a scan: `scanner_points` in its scanner frame, placed at `scanner_pose` (mission frame).
   // Normals are estimated in the scan itself, once, so registrations only build a kd-tree.
   void Put(const std::string& scan_id, const PointCloud& scanner_points, const Eigen::Isometry3d& scanner_pose);
-  void Remove(const std::string& scan_id) { scans_.erase(scan_id); }
+  void Remove(const std::string& scan_id) {
+    scans_.erase(scan_id);
+    merged_valid_ = false;
+  }
   // Moves a scan rigidly to a new pose (after pose-graph refinement): no resampling, no new normals.
   void SetPose(const std::string& scan_id, const Eigen::Isometry3d& scanner_pose);
   // The scan's map points; throws std::out_of_range when the map lacks it.
@@ -50,16 +60,31 @@ class CombinedMap {
 
   // BIMBot 3.2.4: "a specific volume centered at the robot's current position" — a vertical cylinder of
   // `radius_m` around `center` (all heights), over the named scans (all when `scan_ids` is empty), one point per
-  // map voxel where scans overlap, so the crop's size does not grow with the number of scans.
+  // map voxel where scans overlap, so the crop's size does not grow with the number of scans. Over all scans, the crop
+  // filters the merged map (one point per voxel, kept up to date as scans are added; rebuilt after a scan is replaced,
+  // moved or removed); over a subset it merges that subset afresh.
   MapCrop Crop(const Eigen::Vector3d& center, double radius_m, const std::vector<std::string>& scan_ids = {}) const;
 
   const CombinedMapSettings& settings() const { return settings_; }
 
  private:
   using Scan = MapScan;
+  // A point of the merged map: the slot of its scan in `merged_ids_` and its index there.
+  using MergedPoint = std::pair<std::uint32_t, std::uint32_t>;
+
+  // Adds the usable points of a scan to the merged map, each unless an earlier scan holds its voxel.
+  void Merge(const Scan& scan, std::uint32_t slot, absl::flat_hash_set<std::uint64_t>& occupied,
+             std::vector<MergedPoint>& merged) const;
+  void RefreshMerged() const;
+
   CombinedMapSettings settings_;
   std::map<std::string, Scan> scans_;
   std::vector<std::string> order_;  // insertion order, so overlaps resolve the same way every time
+  // The merged map, by scan slot and point index (not pointers, so a copied map stays valid).
+  mutable bool merged_valid_ = false;
+  mutable std::vector<std::string> merged_ids_;
+  mutable absl::flat_hash_set<std::uint64_t> merged_voxels_;
+  mutable std::vector<MergedPoint> merged_;
 };
 
 }  // namespace vantage::registration
