@@ -18,6 +18,7 @@
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/memory.hpp"
+#include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
 
 namespace vantage::bench {
@@ -101,6 +102,7 @@ double StepForPoints(double points) { return std::sqrt(360.0 * 150.0 / points); 
 void RunMethods(const Flags& flags, const sim::RayCaster& caster, const std::vector<SimScan>& mission);
 void RunScaling(const Flags& flags, const sim::RayCaster& caster,
                 const registration::testing::SimSequenceSettings& sequence, const std::vector<SimScan>& mission);
+void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCaster& caster);
 
 int Run(const Flags& flags) {
   const std::string world_name = flags.Get("world");
@@ -123,7 +125,8 @@ int Run(const Flags& flags) {
       sequence.odometry_error_deg, tbb::info::default_concurrency(), Seconds(start));
 
   if (flags.GetInt("methods") != 0) RunMethods(flags, caster, mission);
-  RunScaling(flags, caster, sequence, mission);
+  if (flags.GetInt("scaling") != 0) RunScaling(flags, caster, sequence, mission);
+  if (flags.GetInt("graph-scans") > 1) RunPoseGraph(flags, world, caster);
   return 0;
 }
 
@@ -136,8 +139,11 @@ void RunMethods(const Flags& flags, const sim::RayCaster&, const std::vector<Sim
   const RegistrationSettings p2plane;
   RegistrationSettings p2point;
   p2point.icp.metric = registration::IcpMetric::kPointToPoint;
+  RegistrationSettings ndt_icp;
+  ndt_icp.method = registration::RegistrationMethod::kNdt;
   std::vector<Row> rows = {{"Vantage point-to-plane", "preprocess from raw included in 'all'"},
                            {"Vantage point-to-point", "same stages"},
+                           {"Vantage NDT + fine ICP", "PCL NDT 1, 0.5 m on 10 cm, then radii 0.05-0.01 m"},
                            {"PCL ICP", "same stages and inputs"},
                            {"PCL GICP", "same stages and inputs"},
                            {"PCL NDT", "resolutions 2, 1, 0.5 m on the 5 cm source"}};
@@ -150,6 +156,9 @@ void RunMethods(const Flags& flags, const sim::RayCaster&, const std::vector<Sim
     Add(rows[0], plane.quality.time_s, plane.timings.icp_s, plane.quality.iterations, plane.pose, scan.truth);
     const RegistrationResult point = RegisterScan({scan.points, false, scan.prior, height_m}, map, {}, p2point);
     Add(rows[1], point.quality.time_s, point.timings.icp_s, point.quality.iterations, point.pose, scan.truth);
+    const RegistrationResult ndt_result = RegisterScan({scan.points, false, scan.prior, height_m}, map, {}, ndt_icp);
+    Add(rows[2], ndt_result.quality.time_s, ndt_result.timings.icp_s, ndt_result.quality.iterations, ndt_result.pose,
+        scan.truth);
     std::fprintf(stderr, "scan %zu: vantage p2plane %.2f s %.3f mm, p2point %.2f s %.3f mm\n", i, plane.quality.time_s,
                  TranslationDistance(plane.pose, scan.truth) * 1000, point.quality.time_s,
                  TranslationDistance(point.pose, scan.truth) * 1000);
@@ -161,22 +170,22 @@ void RunMethods(const Flags& flags, const sim::RayCaster&, const std::vector<Sim
     const std::vector<BaselineStage> stages = StagesFor(plane.preprocessed, p2plane.icp);
     if (i <= pcl_icp_scans) {
       const BaselineResult r = PclIcp(crop.points, stages, scan.prior);
-      Add(rows[2], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
+      Add(rows[3], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
       std::fprintf(stderr, "scan %zu: pcl icp %.1f s %.3f mm\n", i, r.seconds,
                    TranslationDistance(r.pose, scan.truth) * 1000);
     }
     if (i <= pcl_gicp_scans) {
       const BaselineResult r = PclGicp(crop.points, stages, scan.prior);
-      Add(rows[3], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
+      Add(rows[4], setup_s + r.seconds, r.seconds, r.iterations, r.pose, scan.truth);
       std::fprintf(stderr, "scan %zu: pcl gicp %.1f s %.3f mm\n", i, r.seconds,
                    TranslationDistance(r.pose, scan.truth) * 1000);
     }
     const BaselineResult ndt = PclNdt(crop.points, NdtStages(plane.preprocessed), scan.prior);
-    Add(rows[4], setup_s + ndt.seconds, ndt.seconds, ndt.iterations, ndt.pose, scan.truth);
+    Add(rows[5], setup_s + ndt.seconds, ndt.seconds, ndt.iterations, ndt.pose, scan.truth);
     map.Put(std::to_string(i), plane.preprocessed, scan.truth);
   }
-  if (pcl_icp_scans < scans) rows[2].note += "; first " + std::to_string(pcl_icp_scans) + " scan(s) only (slow)";
-  if (pcl_gicp_scans < scans) rows[3].note += "; first " + std::to_string(pcl_gicp_scans) + " scan(s) only";
+  if (pcl_icp_scans < scans) rows[3].note += "; first " + std::to_string(pcl_icp_scans) + " scan(s) only (slow)";
+  if (pcl_gicp_scans < scans) rows[4].note += "; first " + std::to_string(pcl_gicp_scans) + " scan(s) only";
   std::printf("## Methods (%zu scans; PCL ICP's ratio compares the scans both ran)\n\n", scans);
   PrintRows(rows);
 }
@@ -225,6 +234,84 @@ void RunScaling(const Flags& flags, const sim::RayCaster& caster,
   }
 }
 
+struct ChainErrors {
+  double largest_mm = 0.0, largest_deg = 0.0, mean_mm = 0.0;
+};
+
+ChainErrors ErrorsOf(const std::vector<Eigen::Isometry3d>& poses, const std::vector<SimScan>& mission) {
+  ChainErrors errors;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const double mm = TranslationDistance(poses[i], mission[i].truth) * 1000;
+    errors.largest_mm = std::max(errors.largest_mm, mm);
+    errors.largest_deg = std::max(errors.largest_deg, RotationAngleDeg(poses[i], mission[i].truth));
+    errors.mean_mm += mm / static_cast<double>(poses.size() - 1);
+  }
+  return errors;
+}
+
+// Multi-scan refinement on a whole mission: every scan registered against the map of the earlier ones at their
+// registered poses (errors carry on, as in a real mission), then the pose graph over all overlapping pairs — once at
+// the end, and after every scan with the map moved to the refined poses, as the service's RefineMission does.
+void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCaster& caster) {
+  registration::testing::SimSequenceSettings sequence;
+  sequence.world = flags.Get("world");
+  sequence.scans = static_cast<std::size_t>(flags.GetInt("graph-scans"));
+  const double step_deg = drivers::PresetStepDeg(drivers::ResolutionPreset::kOneSixteenth);
+  sequence.scan.horizontal_step_deg = sequence.scan.vertical_step_deg = step_deg;
+  const std::vector<SimScan> mission = registration::testing::MakeSimSequence(world, caster, sequence);
+  const RegistrationSettings settings;
+  const registration::RefinementSettings refinement;
+
+  std::vector<Eigen::Isometry3d> sequential = {mission[0].truth}, refined_each = {mission[0].truth};
+  CombinedMap sequential_map, refined_map;
+  const PointCloud first = registration::Preprocess(mission[0].points, settings.preprocess);
+  sequential_map.Put("0", first, mission[0].truth);
+  refined_map.Put("0", first, mission[0].truth);
+  registration::PairEdgeCache each_cache;
+  double register_s = 0.0, refine_each_s = 0.0;
+  for (std::size_t i = 1; i < mission.size(); ++i) {
+    const SimScan& scan = mission[i];
+    const double height_m = scan.truth.translation().z();
+    const RegistrationResult a = RegisterScan({scan.points, false, scan.prior, height_m}, sequential_map, {}, settings);
+    register_s += a.quality.time_s;
+    sequential_map.Put(std::to_string(i), a.preprocessed, a.pose);
+    sequential.push_back(a.pose);
+
+    const RegistrationResult b = RegisterScan({scan.points, false, scan.prior, height_m}, refined_map, {}, settings);
+    refined_map.Put(std::to_string(i), b.preprocessed, b.pose);
+    const auto start = std::chrono::steady_clock::now();
+    const registration::RefinedPoses refined = registration::RefinePoses(refined_map, each_cache, refinement);
+    for (std::size_t j = 0; j < refined.scan_ids.size(); ++j)
+      refined_map.SetPose(refined.scan_ids[j], refined.poses[j]);
+    refine_each_s += Seconds(start);
+    refined_each = refined.poses;
+    std::fprintf(stderr, "graph scan %zu: sequential %.3f mm, refined after each %.3f mm, %zu edges\n", i,
+                 TranslationDistance(a.pose, scan.truth) * 1000,
+                 TranslationDistance(refined.poses.back(), scan.truth) * 1000, refined.edges);
+  }
+  auto start = std::chrono::steady_clock::now();
+  registration::PairEdgeCache end_cache;
+  const registration::RefinedPoses at_end = registration::RefinePoses(sequential_map, end_cache, refinement);
+  const double refine_end_s = Seconds(start);
+
+  std::printf(
+      "\n## Pose graph (%s, %zu scans at the 1/16 preset, %.0f cm / %.0f° priors; sequential registration %.2f s/scan)"
+      "\n\n| poses | largest err mm | largest err deg | mean err mm | edges (of pairs) | refinement s |\n"
+      "|---|---|---|---|---|---|\n",
+      sequence.world.c_str(), mission.size(), sequence.odometry_error_m * 100, sequence.odometry_error_deg,
+      register_s / static_cast<double>(mission.size() - 1));
+  const auto row = [&](const char* name, const ChainErrors& e, const std::string& edges, double seconds) {
+    std::printf("| %s | %.3f | %.4f | %.3f | %s | %.2f |\n", name, e.largest_mm, e.largest_deg, e.mean_mm,
+                edges.c_str(), seconds);
+  };
+  row("sequential only", ErrorsOf(sequential, mission), "—", 0.0);
+  row("sequential, then one pose graph", ErrorsOf(at_end.poses, mission),
+      std::to_string(at_end.edges) + " (" + std::to_string(end_cache.size()) + ")", refine_end_s);
+  row("pose graph after every scan (map moved, as RefineMission)", ErrorsOf(refined_each, mission),
+      std::to_string(each_cache.size()) + " pairs cached", refine_each_s);
+  std::fflush(stdout);
+}
+
 }  // namespace
 }  // namespace vantage::bench
 
@@ -236,7 +323,9 @@ int main(int argc, char** argv) {
                              {
                                  FlagSpec{"world", "lab", "sim world", ""},
                                  FlagSpec{"scans", "4", "scans registered (after the one that starts the map)", ""},
-                                 FlagSpec{"methods", "1", "0: only the scan-size table", ""},
+                                 FlagSpec{"methods", "1", "0: no method table", ""},
+                                 FlagSpec{"scaling", "1", "0: no scan-size table", ""},
+                                 FlagSpec{"graph-scans", "16", "scans of the pose-graph mission (0: none)", ""},
                                  FlagSpec{"pcl-icp-scans", "1", "scans PCL ICP registers (it is slow)", ""},
                                  FlagSpec{"pcl-gicp-scans", "2", "scans PCL GICP registers", ""},
                                  FlagSpec{"pcl-icp-max-points", "250000", "largest raw scan PCL ICP runs on", ""},
