@@ -14,6 +14,7 @@ add_library(vantage_mission_service STATIC
   mission_settings.cpp
   task_pose.cpp
   rescan_route.cpp
+  unreached_goals.cpp
   service_calls.cpp
   change_notifier.cpp
   robot_gateway.cpp

@@ -8,6 +8,7 @@
 #include "mission/state_machine.hpp"
 #include "mission/store/proto_json.hpp"
 #include "mission/task_pose.hpp"
+#include "mission/unreached_goals.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::mission {
@@ -308,6 +309,12 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
     request.set_scanner_height_m(mission.settings().scanner_height_m());
     request.set_max_range_m(max_range_m);
     request.set_after_scan(last.header.sequence());
+    const std::vector<v1::Pose2D> unreached =
+        UnreachedGoals(store_.ListPlans(mission_id), registered, settings_.goal_reached_within_m);
+    for (const v1::Pose2D& goal : unreached) *request.add_blocked_targets() = goal;
+    if (!unreached.empty()) {
+      spdlog::info("mission={} scan={} event=unreached_goals count={}", mission_id, scan_id, unreached.size());
+    }
     v1::PlanResponse response;
     for (int round = 0;; ++round) {
       response.Clear();

@@ -29,6 +29,9 @@ struct OrchestratorSettings {
   // scan's pose; the refined poses are stored and used from then on. The planner's occupancy map keeps the poses its
   // scans were inserted with: refinement moves scans by millimetres, far below its voxels.
   bool refine_poses = true;
+  // A goal counts as reached when the next registered scan was taken this near it (a leg's drift is up to 0.4 m);
+  // goals not reached are excluded from later plans.
+  double goal_reached_within_m = 0.75;
   MissionDefaults defaults;
 };
 

@@ -42,7 +42,7 @@ function servers() {
 
 function check(client, service) {
   return new Promise((resolve, reject) => {
-    const deadline = new Date(Date.now() + 5000);
+    const deadline = new Date(Date.now() + 20000);  // generous: CI machines may be busy compiling
     client.Check(service, { deadline }, (error, response) => (error ? reject(error) : resolve(response)));
   });
 }

@@ -91,6 +91,26 @@ TEST(NbvPlan, FirstPlanFromRoomALooksThroughTheDoorIntoRoomB) {
   }
 }
 
+// A goal the robot could not reach is not chosen again: the next plan goes elsewhere, outside the blocked radius.
+TEST(NbvPlan, AGoalTheRobotCouldNotReachIsNotChosenAgain) {
+  const testing::TwoRoomWorld world;
+  for (Strategy strategy : {Strategy::kBimbot, Strategy::kVantage}) {
+    NbvSettings settings = Structural(strategy);
+    OccupancyMap map;
+    ScanAt(world, map, {2.0, 2.5}, settings);
+    const NbvPlan first = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+    ASSERT_FALSE(first.stop) << first.stop_reason;
+    const Eigen::Vector2d blocked(first.next_pose.x, first.next_pose.y);
+    settings.blocked_targets.push_back(blocked);
+    const NbvPlan second = PlanNextView(map, {2.0, 2.5, 0.0}, settings);
+    ASSERT_FALSE(second.stop) << second.stop_reason;
+    EXPECT_GE((Eigen::Vector2d(second.next_pose.x, second.next_pose.y) - blocked).norm(), settings.blocked_radius_m);
+    for (const ScoredCandidate& candidate : second.top_candidates) {
+      EXPECT_GE((candidate.xy - blocked).norm(), settings.blocked_radius_m) << candidate.xy.transpose();
+    }
+  }
+}
+
 TEST(NbvPlan, StopsWithAReasonOnceTheBuildingIsCovered) {
   const testing::TwoRoomWorld world;
   const NbvSettings settings = Structural();

@@ -97,6 +97,10 @@ nbv::PhasedSettings SettingsOf(const v1::PlanRequest& request, nbv::Strategy str
     settings.mep.stop_surface_fraction = request.stop_surface_fraction();
   }
   settings.mep_phase = request.advance_phase();
+  for (const v1::Pose2D& blocked : request.blocked_targets()) {
+    settings.common.blocked_targets.emplace_back(blocked.x(), blocked.y());
+  }
+  if (request.blocked_radius_m() > 0.0) settings.common.blocked_radius_m = request.blocked_radius_m();
   settings.common.max_range_m = request.max_range_m() > 0.0 ? request.max_range_m() : limits.default_max_range_m;
   settings.common.scanner_height_m = request.scanner_height_m() > 0.0 ? request.scanner_height_m()
                                      : request.robot_pose().z() > 0.0 ? request.robot_pose().z()

@@ -90,6 +90,8 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   const auto candidate = [&](std::size_t cell) {
     const Eigen::Vector2d xy = grid.CentreOf(grid.CellOf(cell));
     if (grid.clear[cell] == 0 || !Roofed(voxels, xy, settings.scanner_height_m)) return false;
+    for (const Eigen::Vector2d& blocked : settings.blocked_targets)
+      if ((blocked - xy).norm() < settings.blocked_radius_m) return false;
     if (settings.strategy != Strategy::kVantage) return true;
     for (const ScanViewpoint& viewpoint : viewpoints)
       if ((viewpoint.origin.head<2>() - xy).norm() < settings.revisit_radius_m) return false;

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace vantage::nbv {
 
@@ -48,6 +51,10 @@ struct NbvSettings {
   double stop_surface_fraction = 0.015;
   // kVantage: a scan from (nearly) where one was taken repeats it and adds nothing the estimate may still promise.
   double revisit_radius_m = 0.5;
+  // Goals the robot was sent to and did not reach (the mission sees it in the next scan's registered pose): no
+  // candidate within blocked_radius_m of one, so a goal the real world does not let the base reach is not chosen again.
+  std::vector<Eigen::Vector2d> blocked_targets;
+  double blocked_radius_m = 0.6;
 };
 
 }  // namespace vantage::nbv
