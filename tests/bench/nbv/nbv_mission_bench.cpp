@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "basement_rooms.hpp"
 #include "eval/coverage.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
@@ -55,7 +56,19 @@ struct RunSummary {
   int target_scan = 0;  // first scan with >= 95 % structural and >= 90 % MEP of the visible surface; 0 = never
   int collisions = 0;   // path samples where the footprint would touch the ground truth
   std::string stop_reason;
+  // Per room of a world whose outlines the bench knows (basement): visible-surface coverage, scans taken inside, and
+  // whether the driven path entered it (it can only get there through a door).
+  std::vector<eval::CoverageResult> room_coverage;
+  std::vector<int> room_scans;
+  std::vector<std::uint8_t> room_entered;
+  int rooms_target_scan = 0;  // first scan with >= 90 % structural in every room; 0 = never
 };
+
+int RoomOf(const std::vector<nbv::bench::RoomOutline>& rooms, double x_m, double y_m) {
+  for (std::size_t r = 0; r < rooms.size(); ++r)
+    if (rooms[r].Contains(x_m, y_m, 0.0)) return static_cast<int>(r);
+  return -1;
+}
 
 }  // namespace
 }  // namespace vantage
@@ -88,7 +101,8 @@ int main(int argc, char** argv) {
       const std::uint64_t seed = std::stoull(seed_text);
       const sim::World world = sim::MakeWorld(world_name, seed);
       const sim::RayCaster caster(world.mesh);
-      const eval::SampledSurface surface = eval::SampleSurfaceWithNormals(world.mesh, flags.GetDouble("sample-spacing"));
+      const eval::SampledSurface surface =
+          eval::SampleSurfaceWithNormals(world.mesh, flags.GetDouble("sample-spacing"));
       const std::vector<sim::SurfaceSample>& samples = surface.samples;
       auto visible_start = std::chrono::steady_clock::now();
       eval::VisibilitySettings visibility;
@@ -97,6 +111,12 @@ int main(int argc, char** argv) {
       std::printf("# %s seed %lu: %zu samples, %zu viewpoints for the visible surface (%.1f s)\n", world_name.c_str(),
                   static_cast<unsigned long>(seed), samples.size(), visible.viewpoints.size(),
                   nbv::testing::SecondsSince(visible_start));
+      const std::vector<nbv::bench::RoomOutline> rooms =
+          world_name == "basement" ? nbv::bench::CorridorBuildingRooms() : std::vector<nbv::bench::RoomOutline>{};
+      std::vector<std::vector<std::uint8_t>> room_masks(rooms.size(), std::vector<std::uint8_t>(samples.size(), 0));
+      for (std::size_t r = 0; r < rooms.size(); ++r)
+        for (std::size_t i = 0; i < samples.size(); ++i)
+          room_masks[r][i] = visible.visible[i] && rooms[r].Contains(samples[i].point.x(), samples[i].point.y(), 0.05);
       for (const std::string& strategy_name : Split(flags.Get("strategies"))) {
         const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(strategy_name);
         if (!strategy) {
@@ -110,6 +130,9 @@ int main(int argc, char** argv) {
         run.world = world_name;
         run.strategy = strategy_name;
         run.seed = seed;
+        run.room_coverage.resize(rooms.size());
+        run.room_scans.assign(rooms.size(), 0);
+        run.room_entered.assign(rooms.size(), 0);
         std::vector<std::uint8_t> covered(samples.size(), 0);
         nbv::testing::RunSimMission(world, caster, settings, [&](nbv::testing::SimStep& step) {
           const std::vector<std::uint8_t> now = eval::CoveredSamples(samples, step.world_points.points);
@@ -130,6 +153,22 @@ int main(int argc, char** argv) {
             if (!step.plan.plan.stop && !sim::FootprintFree(world, sample.xy.x(), sample.xy.y(), sample.yaw_rad))
               ++run.collisions;
           run.stop_reason = step.plan.plan.stop_reason;
+          if (!rooms.empty()) {
+            bool all_rooms = true;
+            for (std::size_t r = 0; r < rooms.size(); ++r) {
+              run.room_coverage[r] = eval::TallyCoverage(samples, covered, room_masks[r]);
+              all_rooms = all_rooms && run.room_coverage[r].by_group[kStructural].share() >= 0.90;
+            }
+            if (run.rooms_target_scan == 0 && all_rooms) run.rooms_target_scan = step.scan;
+            const int scan_room = RoomOf(rooms, step.pose.x, step.pose.y);
+            if (scan_room >= 0) {
+              ++run.room_scans[scan_room];
+              run.room_entered[scan_room] = 1;
+            }
+            if (!step.plan.plan.stop)
+              for (const auto& sample : nbv::testing::SamplePath(step.plan.plan.path, 0.1))
+                if (const int room = RoomOf(rooms, sample.xy.x(), sample.xy.y()); room >= 0) run.room_entered[room] = 1;
+          }
           csv << fmt::format(
               "{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.3f},{},{}\n", world_name,
               strategy_name, seed, step.scan, step.phase == nbv::Phase::kMep ? "mep" : "structural",
@@ -182,6 +221,22 @@ int main(int argc, char** argv) {
       }
     }
     std::printf(" stop: %s\n", run.stop_reason.c_str());
+  }
+  for (const RunSummary& run : runs) {
+    if (run.room_coverage.empty()) continue;
+    std::printf(
+        "\nper room, %s %s seed %lu (visible surface; every room >= 90 %% structural at scan %s):\n"
+        "| room | structural | MEP | furniture | scans inside | entered |\n|---|---|---|---|---|---|\n",
+        run.world.c_str(), run.strategy.c_str(), static_cast<unsigned long>(run.seed),
+        run.rooms_target_scan > 0 ? std::to_string(run.rooms_target_scan).c_str() : "never");
+    const std::vector<nbv::bench::RoomOutline> rooms = nbv::bench::CorridorBuildingRooms();
+    for (std::size_t r = 0; r < run.room_coverage.size(); ++r) {
+      const eval::CoverageResult& room = run.room_coverage[r];
+      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %d | %s |\n", rooms[r].name.c_str(),
+                  100 * room.by_group[kStructural].share(), room.by_group[kStructural].total_m2,
+                  100 * room.by_group[kMep].share(), 100 * room.by_group[kFurniture].share(), run.room_scans[r],
+                  run.room_entered[r] ? "yes" : "no");
+    }
   }
   std::printf("\nCSV: %s\n", flags.Get("csv").c_str());
   return 0;
