@@ -75,6 +75,8 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
   v1::PlannerSettings& planner = *request.mutable_settings()->mutable_planner();
   planner.set_max_scans(static_cast<std::uint32_t>(flags.GetInt("max-scans")));
   planner.set_resolution_m(flags.GetDouble("resolution-m"));
+  request.mutable_settings()->set_planner_strategy(flags.Get("strategy"));
+  if (!flags.Get("mep-phase").empty()) request.mutable_settings()->set_mep_phase(flags.GetBool("mep-phase"));
   grpc::ClientContext context;
   context.set_deadline(In(10));
   v1::Mission mission;
@@ -210,6 +212,11 @@ int main(int argc, char** argv) {
           FlagSpec{"name", "demo", "create-mission: the mission's name", ""},
           FlagSpec{"max-scans", "30", "create-mission: a hard cap on the number of scans", ""},
           FlagSpec{"resolution-m", "0.4", "create-mission: occupancy map resolution of the structural phase", ""},
+          FlagSpec{"strategy", "vantage", "create-mission: next-best-view strategy: vantage, bimbot or random", ""},
+          FlagSpec{"mep-phase", "",
+                   "create-mission: true/false: follow the structural phase with the MEP phase "
+                   "(empty: the mission service's default)",
+                   ""},
           FlagSpec{"mission", "", "watch/abort/mission/scans/plans: the mission id", ""},
           FlagSpec{"out", "", "export: the PLY file to write", ""},
           FlagSpec{"voxel-m", "0.01", "export: voxel size of the exported cloud (0: every point)", ""},

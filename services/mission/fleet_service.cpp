@@ -45,6 +45,11 @@ grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateM
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                         "mission settings are invalid: field of view min must be below max, sizes positive");
   }
+  const std::string& strategy = settings.planner_strategy();
+  if (!strategy.empty() && strategy != "vantage" && strategy != "bimbot" && strategy != "random") {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        "unknown planner_strategy '" + strategy + "' (known: vantage, bimbot, random)");
+  }
   *response = store_.CreateMission(request->robot_id(), request->name(), settings);
   notifier_.Notify();
   spdlog::info("event=mission_created mission={} robot={} name=\"{}\"", response->mission_id(), response->robot_id(),

@@ -309,6 +309,8 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
     request.set_scanner_height_m(mission.settings().scanner_height_m());
     request.set_max_range_m(max_range_m);
     request.set_after_scan(last.header.sequence());
+    request.set_strategy(mission.settings().planner_strategy());
+    request.set_scan_step_deg(WithDefaults(mission.settings(), settings_.defaults).horizontal_step_deg());
     const std::vector<v1::Pose2D> unreached =
         UnreachedGoals(store_.ListPlans(mission_id), registered, settings_.goal_reached_within_m);
     for (const v1::Pose2D& goal : unreached) *request.add_blocked_targets() = goal;
@@ -356,7 +358,8 @@ void Orchestrator::ApplyPlan(const v1::Mission& mission, const v1::Plan& plan) {
     store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING, "moving to the next view");
     return;
   }
-  if (settings_.mep_phase && mission.phase() == v1::PHASE_STRUCTURAL) {
+  const bool mep_phase = mission.settings().has_mep_phase() ? mission.settings().mep_phase() : settings_.mep_phase;
+  if (mep_phase && mission.phase() == v1::PHASE_STRUCTURAL) {
     // The structural map is complete; the next plan is made in the MEP phase from the same scans.
     store_.TransitionMission(mission_id, v1::MISSION_STATE_PLANNING, "structural phase done: " + plan.stop_reason(),
                              v1::PHASE_MEP);

@@ -139,6 +139,15 @@ TEST_F(MissionGatewayTest, CreateMissionFillsTheDefaults) {
   request.set_robot_id("00000000-0000-0000-0000-000000000000");
   v1::Mission mission;
   EXPECT_EQ(fleet_api_->CreateMission(&context, request, &mission).error_code(), grpc::StatusCode::NOT_FOUND);
+
+  // An unknown planner strategy is refused at creation, and no mission is made.
+  grpc::ClientContext bad_context;
+  request.set_robot_id(mission_.robot_id());
+  request.mutable_settings()->set_planner_strategy("greedy");
+  const grpc::Status refused = fleet_api_->CreateMission(&bad_context, request, &mission);
+  EXPECT_EQ(refused.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(refused.error_message().find("greedy"), std::string::npos) << refused.error_message();
+  EXPECT_EQ(store_->ListMissions(mission_.robot_id()).size(), 1u);
 }
 
 TEST_F(MissionGatewayTest, RegisteringARobotIsIdempotentByName) {

@@ -87,6 +87,11 @@ void ApplyGate(const QualityGateSettings& settings, RegistrationQuality& quality
   if (quality.overlap < settings.min_overlap) {
     fail(fmt::format("overlap {:.3f} < {:.3f}", quality.overlap, settings.min_overlap));
   }
+  const double inliers_of_overlap = quality.overlap > 0.0 ? quality.fitness / quality.overlap : 0.0;
+  if (inliers_of_overlap < settings.min_inliers_of_overlap) {
+    fail(fmt::format("inliers {:.3f} of the overlapping points < {:.3f}", inliers_of_overlap,
+                     settings.min_inliers_of_overlap));
+  }
   if (quality.min_hessian_eigenvalue < settings.min_hessian_eigenvalue) {
     fail(fmt::format("degenerate geometry: min hessian eigenvalue {:.2e} < {:.2e}", quality.min_hessian_eigenvalue,
                      settings.min_hessian_eigenvalue));

@@ -28,13 +28,16 @@ struct RegistrationQuality {
   std::size_t inliers = 0;
 };
 
-// A scan that sees much new space (through a door into the next room) overlaps the map in only a part of its points;
-// that part registers as well as any when it is well conditioned, which the eigenvalue and RMSE tests check. So the
-// share thresholds are low, yet a scan of mostly outliers (fitness below 0.1) still fails.
+// A scan that sees much new space (through a door into the next large room) overlaps the map in only a part of its
+// points; that part registers as well as any when it is well conditioned, which the eigenvalue and RMSE tests check.
+// So the shares of the whole scan are low bars; what must be high is the share of the overlapping points that end up
+// inliers: a scan misaligned, or of mostly outliers, leaves most of its overlap off the map's surfaces (a third for
+// 90 % outliers, against five sixths for a correct view into a new room of the basement).
 struct QualityGateSettings {
-  double min_fitness = 0.15;
+  double min_fitness = 0.05;
   double max_inlier_rmse_m = 0.006;
-  double min_overlap = 0.2;
+  double min_overlap = 0.1;
+  double min_inliers_of_overlap = 0.5;  // fitness / overlap
   double min_hessian_eigenvalue = 0.01;
 };
 
