@@ -1,6 +1,7 @@
 #include "vantage/nbv/surface_gain.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -117,20 +118,24 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
   all_round.fov_min_deg = -90.0;
   all_round.fov_max_deg = 90.0;
   const std::vector<Eigen::Vector3f> directions = RayDirections(all_round, grid.resolution_m);
-  for (const ScanViewpoint& scan : scans) {
+  // Every (scan, ray) pair in parallel: rays of different scans meet the same voxels, and marking one stale is an
+  // idempotent store, so an atomic byte keeps it race-free and the result independent of the order.
+  const std::size_t ray_count = directions.size();
+  tbb::parallel_for(std::size_t{0}, scans.size() * ray_count, [&](std::size_t n) {
+    const ScanViewpoint& scan = scans[n / ray_count];
+    const Eigen::Vector3f& direction = directions[n % ray_count];
     const double low = std::sin(scan.min_elevation_deg * kDegToRad);
     const double high = std::sin(scan.max_elevation_deg * kDegToRad);
+    if (direction.z() < low || direction.z() > high) return;
     const double max_range = std::min(scan.max_range_m, settings.rays.max_range_m);
-    for (const Eigen::Vector3f& direction : directions) {
-      if (direction.z() < low || direction.z() > high) continue;
-      TraverseRay(grid, scan.origin, direction, max_range, [&](std::size_t index, double range_m) {
-        const VoxelState state = grid.states[index];
-        if (state == VoxelState::kFree) return true;
-        if (state == VoxelState::kUnknown && range_m >= settings.rays.min_range_m) field.stale[index] = 1;
-        return false;
-      });
-    }
-  }
+    TraverseRay(grid, scan.origin, direction, max_range, [&](std::size_t index, double range_m) {
+      const VoxelState state = grid.states[index];
+      if (state == VoxelState::kFree) return true;
+      if (state == VoxelState::kUnknown && range_m >= settings.rays.min_range_m)
+        std::atomic_ref<std::uint8_t>(field.stale[index]).store(1, std::memory_order_relaxed);
+      return false;
+    });
+  });
   return field;
 }
 
