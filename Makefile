@@ -6,9 +6,10 @@ BUILD ?= build
 JOBS ?= 2
 WORLD ?= two_rooms
 SEED ?= 1
+PRESET ?=
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build test unit-test demo format clean
+.PHONY: all deps configure build test unit-test demo bench format clean
 
 all: build
 
@@ -33,7 +34,13 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -LE integration
 
 demo: build
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD)
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET))
+
+# The benchmark tables (minutes; run by hand, never part of `make test`).
+bench: build
+	@$(BUILD)/bin/sim_bench lab 3
+	@$(BUILD)/bin/registration_bench
+	@$(BUILD)/bin/nbv_mission_bench --worlds=lab --strategies=vantage,bimbot,random --seeds=1,2,3
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
