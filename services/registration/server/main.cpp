@@ -232,6 +232,7 @@ class RegistrationService final : public v1::Registration::Service {
       pose->set_scan_id(id);
       *pose->mutable_pose() = ToProto(refined.poses[i], kMissionFrame);
     }
+    cache->map.Reindex();
     response->set_edges(static_cast<std::uint32_t>(refined.edges));
     response->set_new_pairs(static_cast<std::uint32_t>(refined.new_edges));
     response->set_iterations(static_cast<std::uint32_t>(refined.iterations));

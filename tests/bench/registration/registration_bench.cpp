@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "drivers/scan_presets.hpp"
 #include "pcl_baselines.hpp"
 #include "vantage/common/flags.hpp"
+#include "vantage/common/ply.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/memory.hpp"
@@ -96,6 +99,14 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU time of the whole process: on a shared machine wall time includes waiting for the other engineers' processes,
+// CPU time does not (it still pays for the caches they thrash).
+double ProcessCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 // Angular step for a scan of about `points` rays over 360° × (−60…90°).
 double StepForPoints(double points) { return std::sqrt(360.0 * 150.0 / points); }
 
@@ -103,6 +114,7 @@ void RunMethods(const Flags& flags, const sim::RayCaster& caster, const std::vec
 void RunScaling(const Flags& flags, const sim::RayCaster& caster,
                 const registration::testing::SimSequenceSettings& sequence, const std::vector<SimScan>& mission);
 void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCaster& caster);
+void RunKitti(const std::string& dir);
 
 int Run(const Flags& flags) {
   const std::string world_name = flags.Get("world");
@@ -127,6 +139,7 @@ int Run(const Flags& flags) {
   if (flags.GetInt("methods") != 0) RunMethods(flags, caster, mission);
   if (flags.GetInt("scaling") != 0) RunScaling(flags, caster, sequence, mission);
   if (flags.GetInt("graph-scans") > 1) RunPoseGraph(flags, world, caster);
+  if (!flags.Get("kitti-dir").empty()) RunKitti(flags.Get("kitti-dir"));
   return 0;
 }
 
@@ -200,14 +213,16 @@ void RunScaling(const Flags& flags, const sim::RayCaster& caster,
       "\n## Scan size (scan 1 against the map of the mission's %zu other scans; raw points into RegisterScan)\n\n",
       mission.size() - 1);
   std::printf(
-      "| raw points | preprocessed | Vantage p2plane s (all) | preprocess | crop | kd-tree | align | gate | err mm | "
-      "err deg | PCL ICP s (align) | err mm | PCL ICP ÷ Vantage (align) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "| raw points | preprocessed | Vantage p2plane s (all) | CPU s (both cores) | preprocess | crop | kd-tree | "
+      "align | "
+      "gate | err mm | err deg | PCL ICP s (align) | err mm | PCL ICP ÷ Vantage (align) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   CombinedMap first;
   for (std::size_t i = 0; i < mission.size(); ++i) {
     if (i != 1)
       first.Put(std::to_string(i), registration::Preprocess(mission[i].points, p2plane.preprocess), mission[i].truth);
   }
+  first.Reindex();  // a live map's merged index is kept up to date as scans arrive (and by RefineMission)
   for (const double millions : {0.25, 0.5, 1.0, 2.0}) {
     drivers::ScanSettings settings = sequence.scan;
     settings.horizontal_step_deg = settings.vertical_step_deg = StepForPoints(millions * 1e6);
@@ -215,11 +230,13 @@ void RunScaling(const Flags& flags, const sim::RayCaster& caster,
         caster, [] { return Eigen::Isometry3d::Identity(); }, 99);
     const SimScan& scan = mission[1];
     const PointCloud raw = scanner.CaptureAt(scan.truth, settings).points;
+    const double cpu_start_s = ProcessCpuSeconds();
     const RegistrationResult plane =
         RegisterScan({raw, false, scan.prior, scan.truth.translation().z()}, first, {}, p2plane);
+    const double cpu_s = ProcessCpuSeconds() - cpu_start_s;
     const registration::RegistrationTimings& t = plane.timings;
-    std::printf("| %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.4f |", raw.size(),
-                plane.preprocessed.size(), plane.quality.time_s, t.preprocess_s, t.crop_s, t.kdtree_s, t.icp_s,
+    std::printf("| %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.4f |", raw.size(),
+                plane.preprocessed.size(), plane.quality.time_s, cpu_s, t.preprocess_s, t.crop_s, t.kdtree_s, t.icp_s,
                 t.quality_s, TranslationDistance(plane.pose, scan.truth) * 1000,
                 RotationAngleDeg(plane.pose, scan.truth));
     if (millions * 1e6 <= pcl_icp_max_points) {
@@ -283,6 +300,7 @@ void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCas
     const registration::RefinedPoses refined = registration::RefinePoses(refined_map, each_cache, refinement);
     for (std::size_t j = 0; j < refined.scan_ids.size(); ++j)
       refined_map.SetPose(refined.scan_ids[j], refined.poses[j]);
+    refined_map.Reindex();  // as RefineMission does
     refine_each_s += Seconds(start);
     refined_each = refined.poses;
     std::fprintf(stderr, "graph scan %zu: sequential %.3f mm, refined after each %.3f mm, %zu edges\n", i,
@@ -312,6 +330,61 @@ void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCas
   std::fflush(stdout);
 }
 
+Eigen::Isometry3d ReadMatrix(const std::string& path) {
+  std::ifstream in(path);
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) in >> m(r, c);
+  }
+  Eigen::Isometry3d transform;
+  transform.matrix() = m;
+  return transform;
+}
+
+// The real-lidar pair: does another registration reach the ground truth's roll? Vantage with the unit test's settings
+// and PCL GICP with the same stages, from the test's 0.5 m / 5° guess and from the ground truth itself.
+void RunKitti(const std::string& dir) {
+  if (!std::ifstream(dir + "T_target_source.txt")) {
+    std::printf("\n(KITTI pair not found in %s; skipped)\n", dir.c_str());
+    return;
+  }
+  const PointCloud source = ReadPly(dir + "source.ply");
+  const PointCloud target_cloud = ReadPly(dir + "target.ply");
+  const Eigen::Isometry3d truth = ReadMatrix(dir + "T_target_source.txt");
+  const double map_voxel_m = 0.1;
+  const PointCloud target_points = VoxelDownsample(target_cloud, map_voxel_m);
+  const registration::IcpTarget target(target_points.points, {}, map_voxel_m, registration::NormalSettings{15, 0.2});
+  registration::IcpSettings icp;
+  icp.radii_m = {2.0, 1.0, 0.5, 0.25, 0.1};
+  icp.max_iterations = {80, 50, 40, 40, 30};
+  icp.source_voxel_m = {0.5, 0.3, 0.2, 0.1, 0.1};
+  icp.capture_radii_m = {};
+  icp.capture_iterations = {};
+  Eigen::Isometry3d guess = truth;
+  guess.linear() = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * truth.linear();
+  guess.translation() += Eigen::Vector3d(0.4, -0.3, 0.0);
+  std::printf(
+      "\n## KITTI pair (real lidar, %zu source points)\n\n| method | from | err mm | err deg | roll err deg |\n"
+      "|---|---|---|---|---|\n",
+      source.size());
+  const auto row = [&](const char* method, const char* from, const Eigen::Isometry3d& pose) {
+    const Eigen::Matrix3d residual = truth.linear().transpose() * pose.linear();
+    const double roll_deg = std::atan2(residual(2, 1), residual(2, 2)) * 180.0 / M_PI;
+    std::printf("| %s | %s | %.2f | %.4f | %.4f |\n", method, from, TranslationDistance(pose, truth) * 1000,
+                RotationAngleDeg(pose, truth), roll_deg);
+  };
+  std::vector<BaselineStage> stages;
+  for (const registration::IcpStage& stage : registration::StagesOf(icp)) {
+    stages.push_back({stage.radius_m, stage.max_iterations, VoxelDownsample(source, stage.source_voxel_m).points});
+  }
+  for (const auto& [from, initial] : {std::pair<const char*, Eigen::Isometry3d>{"0.5 m / 5° guess", guess},
+                                      std::pair<const char*, Eigen::Isometry3d>{"ground truth", truth}}) {
+    row("Vantage point-to-plane", from, registration::AlignCoarseToFine(source.points, target, initial, icp).pose);
+    row("PCL GICP", from, PclGicp(target_points.points, stages, initial).pose);
+  }
+  std::fflush(stdout);
+}
+
 }  // namespace
 }  // namespace vantage::bench
 
@@ -319,16 +392,19 @@ int main(int argc, char** argv) {
   using vantage::FlagSpec;
   // As the service does (server/main.cpp): freed scan-sized buffers stay in the heap for the next registration.
   vantage::registration::KeepFreedMemoryForReuse();
-  const vantage::Flags flags(argc, argv, "registration_bench: Vantage ICP vs PCL ICP/GICP/NDT on simulated TLS scans",
-                             {
-                                 FlagSpec{"world", "lab", "sim world", ""},
-                                 FlagSpec{"scans", "4", "scans registered (after the one that starts the map)", ""},
-                                 FlagSpec{"methods", "1", "0: no method table", ""},
-                                 FlagSpec{"scaling", "1", "0: no scan-size table", ""},
-                                 FlagSpec{"graph-scans", "16", "scans of the pose-graph mission (0: none)", ""},
-                                 FlagSpec{"pcl-icp-scans", "1", "scans PCL ICP registers (it is slow)", ""},
-                                 FlagSpec{"pcl-gicp-scans", "2", "scans PCL GICP registers", ""},
-                                 FlagSpec{"pcl-icp-max-points", "250000", "largest raw scan PCL ICP runs on", ""},
-                             });
+  const vantage::Flags flags(
+      argc, argv, "registration_bench: Vantage ICP vs PCL ICP/GICP/NDT on simulated TLS scans",
+      {
+          FlagSpec{"world", "lab", "sim world", ""},
+          FlagSpec{"scans", "4", "scans registered (after the one that starts the map)", ""},
+          FlagSpec{"methods", "1", "0: no method table", ""},
+          FlagSpec{"scaling", "1", "0: no scan-size table", ""},
+          FlagSpec{"graph-scans", "16", "scans of the pose-graph mission (0: none)", ""},
+          FlagSpec{"kitti-dir", "../shared/data/kitti_pair/",
+                   "the KITTI pair (source.ply, target.ply, T_target_source.txt); empty: none", ""},
+          FlagSpec{"pcl-icp-scans", "1", "scans PCL ICP registers (it is slow)", ""},
+          FlagSpec{"pcl-gicp-scans", "2", "scans PCL GICP registers", ""},
+          FlagSpec{"pcl-icp-max-points", "250000", "largest raw scan PCL ICP runs on", ""},
+      });
   return vantage::bench::Run(flags);
 }

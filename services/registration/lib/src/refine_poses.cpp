@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "vantage/registration/quality_gate.hpp"
+#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 
@@ -27,11 +28,17 @@ bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarge
   for (const Eigen::Vector3d& p : source_scan.points) source.push_back(to_scanner * p);
   const IcpResult icp = AlignCoarseToFine(source, target, source_scan.pose, settings.icp);
   if (!icp.ok) return false;
+  // The figures on the last stage's sampling, as the registration gate takes them: every map point of a scan (hundreds
+  // of thousands) cost more than the pair's ICP.
+  const std::vector<Eigen::Vector3d> sampled =
+      settings.icp.source_voxel_m.empty() ? source : VoxelSample(source, settings.icp.source_voxel_m.back());
   const RegistrationQuality quality =
-      MeasureQuality(source, target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
-  // Overlap is judged against the smaller scan, so a small scan wholly inside a large one still pairs.
+      MeasureQuality(sampled, target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
+  // Overlap is judged against the smaller scan, so a small scan wholly inside a large one still pairs; the inliers of
+  // the sampling stand for their share of all the source's points.
   const double smaller = static_cast<double>(std::min(source.size(), target_scan.points.size()));
-  const double shared = static_cast<double>(quality.inliers) / std::max(1.0, smaller);
+  const double inliers = quality.fitness * static_cast<double>(source.size());
+  const double shared = inliers / std::max(1.0, smaller);
   if (shared < settings.min_pair_fitness || quality.min_hessian_eigenvalue < settings.min_pair_hessian_eigenvalue) {
     return false;
   }

@@ -65,6 +65,10 @@ class CombinedMap {
   // moved or removed); over a subset it merges that subset afresh.
   MapCrop Crop(const Eigen::Vector3d& center, double radius_m, const std::vector<std::string>& scan_ids = {}) const;
 
+  // Brings the merged map up to date now rather than in the next Crop: after moving every scan (a refinement), so the
+  // next registration does not pay the rebuild (O(map points): ≈ 0.3 s for four 1/16-preset lab scans).
+  void Reindex() { RefreshMerged(); }
+
   const CombinedMapSettings& settings() const { return settings_; }
 
  private:
