@@ -149,9 +149,15 @@ int main(int argc, char** argv) {
           if (run.target_scan == 0 && run.visible.by_group[kStructural].share() >= 0.95 &&
               run.visible.by_group[kMep].share() >= 0.90)
             run.target_scan = step.scan;
-          for (const auto& sample : nbv::testing::SamplePath(step.plan.plan.path, 0.02))
-            if (!step.plan.plan.stop && !sim::FootprintFree(world, sample.xy.x(), sample.xy.y(), sample.yaw_rad))
-              ++run.collisions;
+          // Where the footprint would touch the ground truth on this leg, so a collision can be traced to its cause.
+          int leg_collisions = 0;
+          Eigen::Vector2d first_collision = Eigen::Vector2d::Zero();
+          for (const auto& sample : nbv::testing::SamplePath(step.plan.plan.path, 0.02)) {
+            if (step.plan.plan.stop || sim::FootprintFree(world, sample.xy.x(), sample.xy.y(), sample.yaw_rad))
+              continue;
+            if (leg_collisions++ == 0) first_collision = sample.xy;
+          }
+          run.collisions += leg_collisions;
           run.stop_reason = step.plan.plan.stop_reason;
           if (!rooms.empty()) {
             bool all_rooms = true;
@@ -184,6 +190,9 @@ int main(int argc, char** argv) {
               100 * run.visible.by_group[kMep].share(), 100 * run.visible.by_group[kFurniture].share(),
               step.plan_time_s, step.plan.plan.resolution_m, step.plan.plan.best_value, step.plan.plan.stop_threshold,
               step.plan.plan.next_pose.x, step.plan.plan.next_pose.y, step.plan.phase_advanced ? "  -> MEP" : "");
+          if (leg_collisions > 0)
+            std::printf("    collision: %d path samples, first at (%.2f, %.2f)\n", leg_collisions, first_collision.x(),
+                        first_collision.y());
           std::fflush(stdout);
         });
         runs.push_back(run);
