@@ -31,13 +31,13 @@ struct RegistrationQuality {
 // A scan that sees much new space (through a door into the next large room) overlaps the map in only a part of its
 // points; that part registers as well as any when it is well conditioned, which the eigenvalue and RMSE tests check.
 // So the shares of the whole scan are low bars; what must be high is the share of the overlapping points that end up
-// inliers: a scan misaligned, or of mostly outliers, leaves most of its overlap off the map's surfaces (a third for
-// 90 % outliers, against five sixths for a correct view into a new room of the basement).
+// inliers: a scan misaligned, or of mostly outliers, leaves most of its overlap off the map's surfaces (0.31 for 90 %
+// outliers, against 0.42 to 0.83 for correct views into new rooms of the basement, measured to under a millimetre).
 struct QualityGateSettings {
   double min_fitness = 0.05;
   double max_inlier_rmse_m = 0.006;
   double min_overlap = 0.1;
-  double min_inliers_of_overlap = 0.5;  // fitness / overlap
+  double min_inliers_of_overlap = 0.38;  // fitness / overlap
   double min_hessian_eigenvalue = 0.01;
 };
 
