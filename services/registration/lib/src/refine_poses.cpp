@@ -8,16 +8,16 @@
 
 namespace vantage::registration {
 
-std::unique_ptr<IcpTarget> PairTarget(const CombinedMap& map, const std::string& from) {
-  const MapScan& scan = map.Get(from);
+std::unique_ptr<IcpTarget> PairTarget(const CombinedMap& map, const std::string& scan_id) {
+  const MapScan& scan = map.Get(scan_id);
   return std::make_unique<IcpTarget>(scan.points, scan.normals, map.settings().voxel_m, NormalSettings{},
                                      /*normals_face_scanners=*/true);
 }
 
-bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarget& target, const std::string& to,
+bool MeasurePair(const CombinedMap& map, const std::string& from, const std::string& to, const IcpTarget& to_target,
                  const RefinementSettings& settings, PairEdge& edge) {
-  const MapScan& target_scan = map.Get(from);
-  const MapScan& source_scan = map.Get(to);
+  const MapScan& source_scan = map.Get(from);
+  const MapScan& target_scan = map.Get(to);
   if ((target_scan.pose.translation() - source_scan.pose.translation()).norm() > settings.max_pair_distance_m) {
     return false;
   }
@@ -26,14 +26,14 @@ bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarge
   std::vector<Eigen::Vector3d> source;
   source.reserve(source_scan.points.size());
   for (const Eigen::Vector3d& p : source_scan.points) source.push_back(to_scanner * p);
-  const IcpResult icp = AlignCoarseToFine(source, target, source_scan.pose, settings.icp);
+  const IcpResult icp = AlignCoarseToFine(source, to_target, source_scan.pose, settings.icp);
   if (!icp.ok) return false;
   // The figures on the last stage's sampling, as the registration gate takes them: every map point of a scan (hundreds
   // of thousands) cost more than the pair's ICP.
   const std::vector<Eigen::Vector3d> sampled =
       settings.icp.source_voxel_m.empty() ? source : VoxelSample(source, settings.icp.source_voxel_m.back());
   const RegistrationQuality quality =
-      MeasureQuality(sampled, target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
+      MeasureQuality(sampled, to_target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
   // Overlap is judged against the smaller scan, so a small scan wholly inside a large one still pairs; the inliers of
   // the sampling stand for their share of all the source's points.
   const double smaller = static_cast<double>(std::min(source.size(), target_scan.points.size()));
@@ -45,10 +45,14 @@ bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarge
   const double sigma_m = std::max(settings.min_noise_sigma_m, quality.inlier_rmse_m);
   edge.from = from;
   edge.to = to;
-  edge.measured = target_scan.pose.inverse() * icp.pose;
-  // The Hessian is for a left perturbation of the mission-frame pose; the graph wants it in the frame of `to`.
-  const Matrix6d adjoint = Adjoint(icp.pose);
-  edge.information = adjoint.transpose() * quality.hessian * adjoint / (sigma_m * sigma_m);
+  // ICP placed `from` (at icp.pose) with `to` held at its pose: the measurement is T_from⁻¹ · T_to at that placement.
+  edge.measured = icp.pose.inverse() * target_scan.pose;
+  // The Hessian is for a left perturbation of `from`'s mission-frame pose: first into the frame of `from`, then, as
+  // the graph wants it, into the frame of `to` (a right perturbation ξ_to of T_to moves the residual as ξ_from =
+  // −Ad(measured)·ξ_to does).
+  const Matrix6d in_from = Adjoint(icp.pose).transpose() * quality.hessian * Adjoint(icp.pose);
+  const Matrix6d to_from = Adjoint(edge.measured);
+  edge.information = to_from.transpose() * in_from * to_from / (sigma_m * sigma_m);
   edge.fitness = shared;
   edge.inlier_rmse_m = quality.inlier_rmse_m;
   return true;
@@ -64,17 +68,17 @@ RefinedPoses RefinePoses(const CombinedMap& map, PairEdgeCache& cache, const Ref
     refined.poses.push_back(map.Get(id).pose);
   }
   std::vector<PoseGraphEdge> edges;
-  for (std::size_t i = 0; i < refined.scan_ids.size(); ++i) {
-    const std::string& from = refined.scan_ids[i];
+  for (std::size_t j = 1; j < refined.scan_ids.size(); ++j) {
+    const std::string& to = refined.scan_ids[j];
     std::unique_ptr<IcpTarget> target;  // built when a pair first needs it
-    for (std::size_t j = i + 1; j < refined.scan_ids.size(); ++j) {
-      const std::string& to = refined.scan_ids[j];
+    for (std::size_t i = 0; i < j; ++i) {
+      const std::string& from = refined.scan_ids[i];
       auto found = cache.find({from, to});
       if (found == cache.end()) {
-        if (!target) target = PairTarget(map, from);
+        if (!target) target = PairTarget(map, to);
         PairEdge edge;
         // A pair that does not overlap is remembered too (as an edge without information), so it is not retried.
-        if (!MeasurePair(map, from, *target, to, settings, edge)) {
+        if (!MeasurePair(map, from, to, *target, settings, edge)) {
           edge.from = from;
           edge.to = to;
           edge.information.setZero();

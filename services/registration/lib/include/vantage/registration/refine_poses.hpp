@@ -45,12 +45,14 @@ struct PairEdge {
   double inlier_rmse_m = 0.0;
 };
 
-// Scan `from` of the map as an ICP target (built once, used for every later scan paired with it).
-std::unique_ptr<IcpTarget> PairTarget(const CombinedMap& map, const std::string& from);
+// A scan of the map as an ICP target.
+std::unique_ptr<IcpTarget> PairTarget(const CombinedMap& map, const std::string& scan_id);
 
-// Registers scan `to` against scan `from` (its `target`), from their current poses; false when they do not overlap
-// enough or the pair is degenerate.
-bool MeasurePair(const CombinedMap& map, const std::string& from, const IcpTarget& target, const std::string& to,
+// Registers scan `from` against the later scan `to` (`to_target`), from their current poses, and states the result
+// as the edge from → to; false when they do not overlap enough or the pair is degenerate. The later scan is the
+// target so that a refinement after a new scan builds one kd-tree (the new scan's) for all its new pairs, not one
+// per earlier scan.
+bool MeasurePair(const CombinedMap& map, const std::string& from, const std::string& to, const IcpTarget& to_target,
                  const RefinementSettings& settings, PairEdge& edge);
 
 // Edges already measured, by (from, to): a pair's relative pose does not depend on where the graph puts the two scans,
