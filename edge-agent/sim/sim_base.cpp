@@ -70,6 +70,7 @@ SimBase::SimBase(const World& world, const drivers::Waypoint& true_start, std::u
 drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_in_odom) {
   drivers::DriveResult result;
   if (path_in_odom.empty()) return result;
+  const double recovery_s = BackOffUntilFreeToTurn();
   constexpr double kDegToRad = std::numbers::pi / 180.0;
   const std::vector<PathSample> samples =
       SamplePath(state_.odometry, path_in_odom, settings_.check_step_m, settings_.check_turn_step_deg * kDegToRad);
@@ -124,7 +125,7 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
       state_.truth = truths[accepted - 1];
     }
     result.distance_m = travelled;
-    result.duration_s = time - clock_s_;
+    result.duration_s = time - clock_s_ + recovery_s;
     clock_s_ = time;
   };
 
@@ -163,6 +164,38 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     }
   }
   return result;
+}
+
+double SimBase::BackOffUntilFreeToTurn() {
+  const auto free_to_turn = [&](const drivers::Waypoint& pose) {
+    for (int step = 0; step < 24; ++step) {
+      if (!FootprintFree(world_, pose.x, pose.y, pose.yaw_rad + step * std::numbers::pi / 12.0, settings_.footprint))
+        return false;
+    }
+    return true;
+  };
+  if (free_to_turn(state_.truth)) return 0.0;
+  // Like a real base's recovery: straight back (or forward) along its heading, in small steps, until it can turn.
+  // Wheel odometry measures the move, so odometry and truth move alike.
+  const double step_m = settings_.check_step_m;
+  for (double direction : {-1.0, 1.0}) {
+    for (double distance = step_m; distance <= settings_.max_back_off_m + 1e-9; distance += step_m) {
+      const auto moved = [&](const drivers::Waypoint& pose, double d) {
+        return drivers::Waypoint{pose.x + direction * d * std::cos(pose.yaw_rad),
+                                 pose.y + direction * d * std::sin(pose.yaw_rad), pose.yaw_rad};
+      };
+      const drivers::Waypoint truth = moved(state_.truth, distance);
+      if (!FootprintFree(world_, truth.x, truth.y, truth.yaw_rad, settings_.footprint)) break;
+      if (!free_to_turn(truth)) continue;
+      const double duration_s = distance / settings_.speed_m_s;
+      timeline_.Add({clock_s_, duration_s, state_.truth, truth});
+      clock_s_ += duration_s;
+      state_.truth = truth;
+      state_.odometry = moved(state_.odometry, distance);
+      return duration_s;
+    }
+  }
+  return 0.0;
 }
 
 void SimBase::Wait(double duration_s) { clock_s_ += std::max(0.0, duration_s); }

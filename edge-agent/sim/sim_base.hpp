@@ -23,6 +23,7 @@ struct SimBaseSettings {
   double check_turn_step_deg = 5.0;
   double speed_m_s = 0.4;  // a cautious indoor speed for a Volta
   double turn_rate_deg_s = 30.0;
+  double max_back_off_m = 0.5;  // how far the base backs (or creeps forward) out of a spot where it cannot turn
 };
 
 // A differential-drive base in a simulated world. It turns on the spot to face each waypoint, drives straight to it,
@@ -57,6 +58,10 @@ class SimBase : public drivers::Base {
   const MotionTimeline& true_motion() const { return timeline_; }
 
  private:
+  // Moves the base straight back or forward (up to max_back_off_m) when its footprint cannot turn where it stands;
+  // returns the time it took (0 when it could already turn, or found no such spot).
+  double BackOffUntilFreeToTurn();
+
   const World& world_;
   std::mt19937_64 rng_;
   SimBaseSettings settings_;
