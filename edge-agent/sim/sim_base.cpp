@@ -129,15 +129,9 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     clock_s_ = time;
   };
 
-  auto can_turn_on_the_spot = [&](const drivers::Waypoint& pose) {
-    for (int step = 1; step < 24; ++step) {
-      if (!free({pose.x, pose.y, pose.yaw_rad + step * std::numbers::pi / 12.0})) return false;
-    }
-    return true;
-  };
-  // The leg's error is shrunk (to none at worst) where the full error would put the footprint into something or leave
-  // the base where it cannot turn on the spot for the next leg: the simulated base has no local obstacle avoidance,
-  // which a real one uses to the same end. Only a commanded path that itself collides stops the base short.
+  // The leg's error is shrunk (to none at worst) where the full error would put the footprint into something: the
+  // simulated base has no local obstacle avoidance, which a real one uses to the same end. Only a commanded path that
+  // itself collides stops the base short.
   if (samples.empty()) return result;  // already there
   for (double scale : {1.0, 0.8, 0.6, 0.4, 0.2, 0.0}) {
     truths.clear();
@@ -153,7 +147,7 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
       truths.push_back(truth);
     }
     const bool clear = blocked == samples.size();
-    if (clear && (scale == 0.0 || can_turn_on_the_spot(truths.back()))) {
+    if (clear) {
       finish(samples.size());
       return result;
     }

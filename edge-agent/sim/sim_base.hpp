@@ -29,9 +29,9 @@ struct SimBaseSettings {
 // A differential-drive base in a simulated world. It turns on the spot to face each waypoint, drives straight to it,
 // and at the last one turns to its heading. Odometry reports exactly the commanded poses; the true pose gets a seeded
 // error per leg that grows along the path. The footprint is checked against the world along the whole true path. An
-// error that would make the base hit something, or end where it cannot turn on the spot, is shrunk (a real base's
-// local obstacle avoidance does as much); where the commanded path itself collides the base stops at the last free
-// pose and reports the path as not reached.
+// error that would make the base hit something is shrunk (a real base's local obstacle avoidance does as much); where
+// the commanded path itself collides the base stops at the last free pose and reports the path as not reached. A base
+// that stands where it cannot turn backs off first (BackOffUntilFreeToTurn).
 class SimBase : public drivers::Base {
  public:
   // The odometry frame starts at the base's start pose (odometry pose = identity there).

@@ -139,12 +139,13 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   // The second scan was taken after driving to odometry (2, 0): the waypoint (0, −1) mapped through odom_from_mission.
   EXPECT_NEAR(gateway.received_[1].header.odometry_pose().x(), 2.0, 1e-9);
   EXPECT_NEAR(gateway.received_[1].header.odometry_pose().y(), 0.0, 1e-9);
-  // The true pose is where the base really is: the start plus 2 m forward plus the leg's 20–40 cm error.
+  // The true pose is where the base really is: the start plus 2 m forward plus the leg's error, at most 40 cm (less
+  // where the full error would have run the footprint into furniture; sim_base_test checks 20–40 cm in the open).
   const Eigen::Isometry3d truth = ToIsometry(gateway.received_[1].header.true_pose());
   const Eigen::Isometry3d commanded = drivers::ScannerPoseOnBase(
       PlanarPose(world.default_start.x, world.default_start.y, world.default_start.yaw_rad) * PlanarPose(2.0, 0, 0),
       1.4);
-  EXPECT_GE(TranslationDistance(truth, commanded), 0.2 - 1e-9);
+  EXPECT_GT(TranslationDistance(truth, commanded), 0.01);
   EXPECT_LE(TranslationDistance(truth, commanded), 0.4 + 1e-9);
   EXPECT_EQ(gateway.last_sequences_.back(), 2u);
   EXPECT_TRUE(spool.Pending().empty());
