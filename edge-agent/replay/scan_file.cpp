@@ -9,25 +9,17 @@
 #include "replay/xyz_text.hpp"
 #include "vantage/common/ply.hpp"
 
+#include "vantage/common/file_names.hpp"
+
 namespace vantage::replay {
-namespace {
-
-std::string LowerExtension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-}  // namespace
 
 bool IsScanFile(const std::string& path) {
-  const std::string extension = LowerExtension(path);
+  const std::string extension = LowerCaseExtension(path);
   return extension == ".ply" || extension == ".pcd" || extension == ".xyz" || extension == ".pts" || extension == ".3d";
 }
 
 PointCloud ReadScanFile(const std::string& path) {
-  const std::string extension = LowerExtension(path);
+  const std::string extension = LowerCaseExtension(path);
   if (extension == ".ply") return ReadPly(path);
   if (extension == ".pcd") return ReadPcd(path);
   if (extension == ".xyz" || extension == ".pts" || extension == ".3d") return ReadXyzText(path);

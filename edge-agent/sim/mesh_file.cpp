@@ -5,25 +5,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include "vantage/common/file_names.hpp"
+
 namespace vantage::sim {
-namespace {
-
-std::string LowerExtension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-}  // namespace
 
 bool IsMeshFilePath(const std::string& path) {
-  const std::string extension = LowerExtension(path);
+  const std::string extension = LowerCaseExtension(path);
   return extension == ".obj" || extension == ".ply" || extension == ".stl";
 }
 
 NamedMesh ReadMeshFile(const std::string& path) {
-  const std::string extension = LowerExtension(path);
+  const std::string extension = LowerCaseExtension(path);
   if (extension == ".obj") return ReadObj(path);
   if (extension == ".ply") return ReadPly(path);
   if (extension == ".stl") return ReadStl(path);

@@ -11,9 +11,7 @@
 namespace vantage {
 namespace {
 
-std::uint32_t ZigZag(std::int64_t value) {
-  return static_cast<std::uint32_t>((value << 1) ^ (value >> 63));
-}
+std::uint32_t ZigZag(std::int64_t value) { return static_cast<std::uint32_t>((value << 1) ^ (value >> 63)); }
 std::int64_t UnZigZag(std::uint32_t value) {
   return static_cast<std::int64_t>(value >> 1) ^ -static_cast<std::int64_t>(value & 1u);
 }
@@ -31,7 +29,8 @@ void AppendShuffled(const std::vector<std::uint32_t>& words, std::string& out) {
 std::vector<std::uint32_t> ReadShuffled(const std::string& raw, std::size_t offset, std::size_t count) {
   std::vector<std::uint32_t> words(count, 0);
   for (int byte = 0; byte < 4; ++byte) {
-    const auto* plane = reinterpret_cast<const unsigned char*>(raw.data() + offset + static_cast<std::size_t>(byte) * count);
+    const auto* plane =
+        reinterpret_cast<const unsigned char*>(raw.data() + offset + static_cast<std::size_t>(byte) * count);
     for (std::size_t i = 0; i < count; ++i) words[i] |= static_cast<std::uint32_t>(plane[i]) << (8 * byte);
   }
   return words;
@@ -54,7 +53,8 @@ std::string Decompress(const std::string& data, std::size_t expected_size) {
   }
   std::string raw(expected_size, '\0');
   const std::size_t size = ZSTD_decompress(raw.data(), raw.size(), data.data(), data.size());
-  if (ZSTD_isError(size)) throw CodecError(std::string("chunk data is truncated or corrupt: ") + ZSTD_getErrorName(size));
+  if (ZSTD_isError(size))
+    throw CodecError(std::string("chunk data is truncated or corrupt: ") + ZSTD_getErrorName(size));
   if (size != expected_size) {
     throw CodecError("chunk decompresses to " + std::to_string(size) + " bytes, expected " +
                      std::to_string(expected_size));
@@ -139,12 +139,14 @@ v1::PackedCloud PackCloudFloat32(const PointCloud& cloud, const CodecSettings& s
 
 PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) {
   const auto encoding = packed.encoding();
-  if (encoding != v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD && encoding != v1::PackedCloud::ENCODING_FLOAT32_ZSTD) {
+  if (encoding != v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD &&
+      encoding != v1::PackedCloud::ENCODING_FLOAT32_ZSTD) {
     throw CodecError("unknown point cloud encoding " + std::to_string(static_cast<int>(encoding)));
   }
   const std::size_t n = packed.point_count();
   if (n > max_points) {
-    throw CodecError("chunk has " + std::to_string(n) + " points, more than the limit of " + std::to_string(max_points));
+    throw CodecError("chunk has " + std::to_string(n) + " points, more than the limit of " +
+                     std::to_string(max_points));
   }
   if (Crc32(packed.data()) != packed.crc32()) throw CodecError("chunk CRC mismatch: the data is truncated or corrupt");
   const bool has_intensity = packed.has_intensity();
@@ -153,7 +155,8 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) 
   PointCloud cloud;
   cloud.points.resize(n);
   if (encoding == v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD) {
-    if (!(packed.quantum_m() > 0.0) || !std::isfinite(packed.quantum_m())) throw CodecError("chunk has no valid quantum_m");
+    if (!(packed.quantum_m() > 0.0) || !std::isfinite(packed.quantum_m()))
+      throw CodecError("chunk has no valid quantum_m");
     for (int axis = 0; axis < 3; ++axis) {
       const std::vector<std::uint32_t> deltas = ReadShuffled(raw, static_cast<std::size_t>(axis) * 4 * n, n);
       std::int64_t value = 0;
@@ -217,7 +220,8 @@ PointCloud UnpackChunks(const google::protobuf::RepeatedPtrField<v1::PackedCloud
   PointCloud cloud;
   for (const v1::PackedCloud& chunk : chunks) {
     Append(cloud, UnpackCloud(chunk, max_points));
-    if (cloud.size() > max_points) throw CodecError("scan exceeds the limit of " + std::to_string(max_points) + " points");
+    if (cloud.size() > max_points)
+      throw CodecError("scan exceeds the limit of " + std::to_string(max_points) + " points");
   }
   return cloud;
 }

@@ -50,4 +50,10 @@ double RotationAngleDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) 
   return std::abs(delta.angle()) * 180.0 / std::numbers::pi;
 }
 
+Eigen::Matrix3d SkewSymmetric(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
 }  // namespace vantage

@@ -9,14 +9,10 @@
 
 #include "vantage/registration/voxel_key.hpp"
 
+#include "vantage/common/pose.hpp"
+
 namespace vantage::registration {
 namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // Adds the contribution of one source point (already at the current pose) to the normal equations.
 void Accumulate(const Eigen::Vector3d& placed, const Eigen::Vector3d& scanner_origin, const IcpTarget& target,
@@ -46,7 +42,7 @@ void Accumulate(const Eigen::Vector3d& placed, const Eigen::Vector3d& scanner_or
     if (distance_m > radius_m) return;
     const Eigen::Vector3d residual = placed - matched;
     Eigen::Matrix<double, 3, 6> jacobian;
-    jacobian << -Skew(placed), Eigen::Matrix3d::Identity();
+    jacobian << -SkewSymmetric(placed), Eigen::Matrix3d::Identity();
     const double weight = weight_of(residual.squaredNorm());
     into.hessian.noalias() += weight * jacobian.transpose() * jacobian;
     into.gradient.noalias() += weight * jacobian.transpose() * residual;
@@ -56,6 +52,8 @@ void Accumulate(const Eigen::Vector3d& placed, const Eigen::Vector3d& scanner_or
   ++into.correspondences;
 }
 
+}  // namespace
+
 Eigen::Isometry3d ExpUpdate(const Eigen::Matrix<double, 6, 1>& delta) {
   Eigen::Isometry3d update = Eigen::Isometry3d::Identity();
   const Eigen::Vector3d rotation = delta.head<3>();
@@ -64,8 +62,6 @@ Eigen::Isometry3d ExpUpdate(const Eigen::Matrix<double, 6, 1>& delta) {
   update.translation() = delta.tail<3>();
   return update;
 }
-
-}  // namespace
 
 IcpTarget::IcpTarget(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, double point_spacing_m,
                      const NormalSettings& normal_settings, bool normals_face_scanners)

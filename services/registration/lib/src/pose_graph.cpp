@@ -5,25 +5,11 @@
 
 #include <Eigen/Cholesky>
 
+#include "vantage/common/pose.hpp"
+#include "vantage/registration/icp.hpp"
+
 namespace vantage::registration {
 namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-// The same update ICP applies (rotation about the origin, then translation), so an ICP Hessian is an information
-// matrix for exactly this perturbation.
-Eigen::Isometry3d Exp(const Vector6d& delta) {
-  Eigen::Isometry3d update = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d rotation = delta.head<3>();
-  const double angle = rotation.norm();
-  if (angle > 0.0) update.linear() = Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix();
-  update.translation() = delta.tail<3>();
-  return update;
-}
 
 double Cost(const std::vector<Eigen::Isometry3d>& poses, const std::vector<PoseGraphEdge>& edges) {
   double cost = 0.0;
@@ -48,7 +34,7 @@ Matrix6d Adjoint(const Eigen::Isometry3d& pose) {
   Matrix6d adjoint = Matrix6d::Zero();
   const Eigen::Matrix3d r = pose.linear();
   adjoint.block<3, 3>(0, 0) = r;
-  adjoint.block<3, 3>(3, 0) = Skew(pose.translation()) * r;
+  adjoint.block<3, 3>(3, 0) = SkewSymmetric(pose.translation()) * r;
   adjoint.block<3, 3>(3, 3) = r;
   return adjoint;
 }
@@ -70,8 +56,8 @@ PoseGraphResult OptimizePoseGraph(std::vector<Eigen::Isometry3d> poses, const st
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(6 * free_poses);
     for (const PoseGraphEdge& edge : edges) {
       const Vector6d e = EdgeResidual(edge, poses[edge.from], poses[edge.to]);
-      // measured⁻¹ · T_from⁻¹ · Exp(−δ_from) · Exp(δ_to) · T_to ≈ Exp(A·(δ_to − δ_from)) · error, with
-      // A = Ad(measured⁻¹ · T_from⁻¹); to first order the residual moves by A·(δ_to − δ_from).
+      // measured⁻¹ · T_from⁻¹ · ExpUpdate(−δ_from) · ExpUpdate(δ_to) · T_to ≈ ExpUpdate(A·(δ_to − δ_from)) · error,
+      // with A = Ad(measured⁻¹ · T_from⁻¹); to first order the residual moves by A·(δ_to − δ_from).
       const Matrix6d a = Adjoint(edge.measured.inverse() * poses[edge.from].inverse());
       const Matrix6d weighted = a.transpose() * edge.information;
       const Matrix6d block = weighted * a;
@@ -99,7 +85,7 @@ PoseGraphResult OptimizePoseGraph(std::vector<Eigen::Isometry3d> poses, const st
     double largest_rotation = 0.0, largest_translation = 0.0;
     for (std::size_t k = 1; k < poses.size(); ++k) {
       const Vector6d step = delta.segment<6>(column(k));
-      poses[k] = Exp(step) * poses[k];
+      poses[k] = ExpUpdate(step) * poses[k];
       largest_rotation = std::max(largest_rotation, step.head<3>().norm());
       largest_translation = std::max(largest_translation, step.tail<3>().norm());
     }

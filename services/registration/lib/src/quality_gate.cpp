@@ -7,6 +7,8 @@
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Eigenvalues>
 
+#include "vantage/common/pose.hpp"
+
 namespace vantage::registration {
 namespace {
 
@@ -67,7 +69,7 @@ RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, c
     // scanner from the mission origin.
     Eigen::Matrix<double, 6, 6> shift = Eigen::Matrix<double, 6, 6>::Identity();
     const Eigen::Vector3d origin = pose.translation();
-    shift.block<3, 3>(3, 0) << 0, -origin.z(), origin.y(), origin.z(), 0, -origin.x(), -origin.y(), origin.x(), 0;
+    shift.block<3, 3>(3, 0) = SkewSymmetric(origin);
     const Eigen::Matrix<double, 6, 6> local = shift.transpose() * tally.hessian * shift / inliers;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(local, Eigen::EigenvaluesOnly);
     quality.min_hessian_eigenvalue = solver.eigenvalues()(0);

@@ -15,7 +15,7 @@ struct CodecError : std::runtime_error {
 };
 
 struct CodecSettings {
-  double quantum_m = 0.0001;              // 0.1 mm, a tenth of the scanner's range noise
+  double quantum_m = 0.0001;  // 0.1 mm, a tenth of the scanner's range noise
   int zstd_level = 3;
   std::uint32_t max_points_per_chunk = 262144;
 };

@@ -77,6 +77,11 @@ class IcpTarget {
   bool normals_face_scanners_;
 };
 
+// The pose update of a Gauss–Newton step `delta` = [rotation vector, translation], applied on the left
+// (update * pose): a rotation about the origin, then the translation. ICP and the pose graph share it, so an ICP
+// Hessian is an information matrix for exactly this perturbation.
+Eigen::Isometry3d ExpUpdate(const Eigen::Matrix<double, 6, 1>& delta);
+
 // Gauss–Newton normal equations of one ICP iteration, in the left-perturbation [rotation, translation] order.
 struct NormalEquations {
   Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero();
