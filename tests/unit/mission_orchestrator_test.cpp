@@ -3,18 +3,11 @@
 // played by the test: it follows the stored plans in the world frame and uploads through the store.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 
 #include "mission/orchestrator.hpp"
 #include "mission/testing/test_database.hpp"
+#include "service_process.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
@@ -22,50 +15,8 @@
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/pose.hpp"
 
-extern char** environ;
-
 namespace vantage::mission {
 namespace {
-
-int FreePort() {
-  const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof(address);
-  bind(socket_fd, reinterpret_cast<sockaddr*>(&address), length);
-  getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length);
-  close(socket_fd);
-  return ntohs(address.sin_port);
-}
-
-// A service binary run for the test, killed (SIGKILL, like a crash) on Kill() or at the end.
-class ServiceProcess {
- public:
-  ServiceProcess(std::string binary, int port) : binary_(std::move(binary)), port_(port) { Start(); }
-  ~ServiceProcess() { Kill(); }
-
-  void Start() {
-    const std::string listen = "--listen=127.0.0.1:" + std::to_string(port_);
-    const std::string log_level = "--log-level=warn";
-    char* argv[] = {binary_.data(), const_cast<char*>(listen.c_str()), const_cast<char*>(log_level.c_str()), nullptr};
-    ASSERT_EQ(posix_spawn(&pid_, binary_.c_str(), nullptr, nullptr, argv, environ), 0) << binary_;
-    auto channel = MakeChannel(address());
-    ASSERT_TRUE(channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(20))) << binary_;
-  }
-  void Kill() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
-  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
-
- private:
-  std::string binary_;
-  int port_;
-  pid_t pid_ = -1;
-};
 
 class MissionOrchestratorTest : public ::testing::Test {
  protected:
@@ -75,8 +26,8 @@ class MissionOrchestratorTest : public ::testing::Test {
     pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
     store_ = std::make_unique<Store>(*pool_);
     store_->Migrate();
-    registration_ = std::make_unique<ServiceProcess>(VANTAGE_REGISTRATION_BINARY, FreePort());
-    planner_ = std::make_unique<ServiceProcess>(VANTAGE_NBV_BINARY, FreePort());
+    registration_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_REGISTRATION_BINARY);
+    planner_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_NBV_BINARY);
     const v1::Robot robot = store_->RegisterRobot("sim-1");
     v1::MissionSettings settings;
     settings.set_horizontal_step_deg(0.5);
@@ -127,8 +78,8 @@ class MissionOrchestratorTest : public ::testing::Test {
   std::unique_ptr<ConnectionPool> pool_;
   std::unique_ptr<Store> store_;
   ChangeNotifier notifier_;
-  std::unique_ptr<ServiceProcess> registration_;
-  std::unique_ptr<ServiceProcess> planner_;
+  std::unique_ptr<vantage::testing::ServiceProcess> registration_;
+  std::unique_ptr<vantage::testing::ServiceProcess> planner_;
   v1::Mission mission_;
   sim::World world_ = sim::MakeTwoRooms(1);
   sim::RayCaster caster_{world_.mesh};

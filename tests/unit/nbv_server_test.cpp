@@ -5,11 +5,9 @@
 #include <random>
 #include <thread>
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
+#include "service_process.hpp"
 #include "two_room_world.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/grpc_server.hpp"
@@ -17,31 +15,15 @@
 #include "vantage/common/pose.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 
-extern char** environ;
-
 namespace vantage {
 namespace {
 
 class NbvServer : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::mt19937 random(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-    address_ = "127.0.0.1:" + std::to_string(std::uniform_int_distribution<int>(20000, 60000)(random));
-    std::string binary = VANTAGE_NBV_BINARY;
-    std::string listen = "--listen=" + address_;
-    std::string level = "--log-level=warn";
-    char* argv[] = {binary.data(), listen.data(), level.data(), nullptr};
-    ASSERT_EQ(posix_spawn(&pid_, binary.c_str(), nullptr, nullptr, argv, environ), 0);
+    service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_NBV_BINARY);
+    address_ = service_->address();
     stub_ = v1::Planner::NewStub(MakeChannel(address_));
-    const auto deadline = std::chrono::system_clock::now() + std::chrono::seconds(10);
-    ASSERT_TRUE(MakeChannel(address_)->WaitForConnected(deadline));
-  }
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);  // the graceful drain takes seconds; nothing here needs it
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
   }
 
   v1::InsertScanRequest ScanRequest(const std::string& scan_id, const Eigen::Isometry3d& pose) const {
@@ -69,7 +51,7 @@ class NbvServer : public ::testing::Test {
   }
 
   std::string address_;
-  pid_t pid_ = -1;
+  std::unique_ptr<testing::ServiceProcess> service_;
   std::unique_ptr<v1::Planner::Stub> stub_;
 };
 

@@ -6,18 +6,14 @@
 #include <csignal>
 #include <random>
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include "registration_sim_sequence.hpp"
+#include "service_process.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
-
-extern char** environ;
 
 namespace vantage {
 namespace {
@@ -38,23 +34,9 @@ class RegistrationServer : public ::testing::Test {
   static void TearDownTestSuite() { delete scans_; }
 
   void SetUp() override {
-    std::mt19937 random(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-    address_ = "127.0.0.1:" + std::to_string(std::uniform_int_distribution<int>(20000, 60000)(random));
-    std::string binary = VANTAGE_REGISTRATION_BINARY;
-    std::string listen = "--listen=" + address_;
-    std::string level = "--log-level=warn";
-    char* argv[] = {binary.data(), listen.data(), level.data(), nullptr};
-    ASSERT_EQ(posix_spawn(&pid_, binary.c_str(), nullptr, nullptr, argv, environ), 0);
+    service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_REGISTRATION_BINARY);
+    address_ = service_->address();
     stub_ = v1::Registration::NewStub(MakeChannel(address_));
-    const auto deadline = std::chrono::system_clock::now() + std::chrono::seconds(10);
-    ASSERT_TRUE(MakeChannel(address_)->WaitForConnected(deadline));
-  }
-  void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);  // the graceful drain takes seconds; nothing here needs it
-      int status = 0;
-      waitpid(pid_, &status, 0);
-    }
   }
 
   static std::unique_ptr<grpc::ClientContext> Context() {
@@ -94,7 +76,7 @@ class RegistrationServer : public ::testing::Test {
 
   static std::vector<SimScan>* scans_;
   std::string address_;
-  pid_t pid_ = -1;
+  std::unique_ptr<testing::ServiceProcess> service_;
   std::unique_ptr<v1::Registration::Stub> stub_;
 };
 std::vector<SimScan>* RegistrationServer::scans_ = nullptr;
