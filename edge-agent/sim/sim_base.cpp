@@ -27,7 +27,7 @@ struct PathSample {
 // The motion a differential drive makes for the path: turn to face each waypoint, drive to it, finally turn to the
 // last waypoint's heading; sampled every `step_m` along straight stretches and `turn_step_rad` in turns.
 std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::vector<drivers::Waypoint>& path,
-                                   double step_m, double turn_step_rad) {
+                                   double step_m, double turn_step_rad, double skip_within_m) {
   std::vector<PathSample> samples;
   drivers::Waypoint pose = start;
   double travelled = 0.0;
@@ -42,8 +42,12 @@ std::vector<PathSample> SamplePath(const drivers::Waypoint& start, const std::ve
       samples.push_back({pose, travelled, primitive});
     }
   };
-  for (const drivers::Waypoint& target : path) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const drivers::Waypoint& target = path[i];
     const double dx = target.x - pose.x, dy = target.y - pose.y, length = std::hypot(dx, dy);
+    // A waypoint (but the goal) this near is where the base already stands, as a planner's start cell is: driving
+    // there would mean turning on a spot the base may just have backed away from.
+    if (i + 1 < path.size() && length < skip_within_m) continue;
     if (length > 1e-3) {
       turn_to(std::atan2(dy, dx));
       const drivers::Waypoint from = pose;
@@ -73,7 +77,8 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
   const double recovery_s = BackOffUntilFreeToTurn();
   constexpr double kDegToRad = std::numbers::pi / 180.0;
   const std::vector<PathSample> samples =
-      SamplePath(state_.odometry, path_in_odom, settings_.check_step_m, settings_.check_turn_step_deg * kDegToRad);
+      SamplePath(state_.odometry, path_in_odom, settings_.check_step_m, settings_.check_turn_step_deg * kDegToRad,
+                 settings_.skip_waypoint_within_m);
   const double length_m = samples.empty() ? 0.0 : samples.back().travelled_m;
 
   const Eigen::Isometry3d odometry_start = ToIsometry(state_.odometry);

@@ -23,7 +23,8 @@ struct SimBaseSettings {
   double check_turn_step_deg = 5.0;
   double speed_m_s = 0.4;  // a cautious indoor speed for a Volta
   double turn_rate_deg_s = 30.0;
-  double max_back_off_m = 0.5;  // how far the base backs (or creeps forward) out of a spot where it cannot turn
+  double max_back_off_m = 0.5;          // how far the base backs (or creeps forward) out of a spot where it cannot turn
+  double skip_waypoint_within_m = 0.1;  // waypoints (but the goal) nearer than this count as reached
 };
 
 // A differential-drive base in a simulated world. It turns on the spot to face each waypoint, drives straight to it,
