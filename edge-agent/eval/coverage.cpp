@@ -4,32 +4,17 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <nanoflann.hpp>
+
+#include "eval/point_kdtree.hpp"
 
 namespace vantage::eval {
-namespace {
-
-struct PointsAdaptor {
-  const std::vector<Eigen::Vector3d>& points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t index, std::size_t dimension) const { return points[index][dimension]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor,
-                                                   3, std::size_t>;
-
-}  // namespace
 
 std::vector<std::uint8_t> CoveredSamples(const std::vector<sim::SurfaceSample>& samples,
                                          const std::vector<Eigen::Vector3d>& points_world, double distance_m) {
   std::vector<std::uint8_t> covered(samples.size(), 0);
   if (points_world.empty()) return covered;
-  const PointsAdaptor adaptor{points_world};
-  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const PointListAdaptor adaptor{points_world};
+  const PointKdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   const double limit_squared = distance_m * distance_m;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& range) {

@@ -7,27 +7,11 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <nanoflann.hpp>
 
+#include "eval/point_kdtree.hpp"
 #include "eval/viewpoints.hpp"
 
 namespace vantage::eval {
-namespace {
-
-struct ViewpointAdaptor {
-  const std::vector<Eigen::Vector3d>& points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t index, std::size_t dimension) const { return points[index][dimension]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-
-using ViewpointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ViewpointAdaptor>,
-                                                          ViewpointAdaptor, 3, std::size_t>;
-
-}  // namespace
 
 bool Sees(const sim::RayCaster& caster, const Eigen::Vector3d& viewpoint, const Eigen::Vector3d& point,
           const Eigen::Vector3d& normal, const VisibilitySettings& settings) {
@@ -63,8 +47,8 @@ std::vector<std::uint8_t> VisibleSamples(const sim::RayCaster& caster, const Sam
   constexpr std::size_t kNearestFirst = 8;
   std::vector<std::uint8_t> visible(surface.samples.size(), 0);
   if (viewpoints.empty()) return visible;
-  const ViewpointAdaptor adaptor{viewpoints};
-  const ViewpointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(8));
+  const PointListAdaptor adaptor{viewpoints};
+  const PointKdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(8));
   const std::size_t nearest_count = std::min(kNearestFirst, viewpoints.size());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, surface.samples.size(), 256),
