@@ -17,14 +17,34 @@ add_library(vantage_mission_service STATIC
   unreached_goals.cpp
   service_calls.cpp
   change_notifier.cpp
+  combined_cloud.cpp
   robot_gateway.cpp
   fleet_service.cpp
   orchestrator.cpp)
 target_link_libraries(vantage_mission_service PUBLIC vantage_mission_store vantage_common Threads::Threads)
 vantage_warnings(vantage_mission_service)
 
+# The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
+# Beast, which is header-heavy).
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenSSL REQUIRED)
+add_library(vantage_mission_http STATIC
+  http/json_error.cpp
+  http/bearer_auth.cpp
+  http/request_target.cpp
+  http/router.cpp
+  http/map_view.cpp
+  http/event_stream.cpp
+  http/rest_api.cpp
+  http/static_files.cpp
+  http/http_gateway.cpp
+  http/http_server.cpp
+  http/http_stack.cpp)
+target_link_libraries(vantage_mission_http PUBLIC vantage_mission_service Boost::headers PRIVATE OpenSSL::Crypto)
+vantage_warnings(vantage_mission_http)
+
 add_executable(vantage-mission main.cpp)
-target_link_libraries(vantage-mission PRIVATE vantage_mission_service)
+target_link_libraries(vantage-mission PRIVATE vantage_mission_service vantage_mission_http)
 vantage_warnings(vantage-mission)
 
 # A throwaway PostgreSQL for the tests (scripts/pg-start.sh) unless VANTAGE_TEST_DATABASE_URL names one.
@@ -42,3 +62,7 @@ vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_miss
 target_compile_definitions(mission_orchestrator_test PRIVATE
   VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)
+
+# The REST gateway: routing, auth, errors and formats alone; then over a real database and a loopback socket.
+vantage_unit_test(mission_http_test vantage_mission_http)
+vantage_unit_test(mission_rest_test vantage_mission_http vantage_mission_testing)

@@ -1,13 +1,10 @@
 #include "mission/fleet_service.hpp"
 
-#include <unordered_set>
-
 #include <spdlog/spdlog.h>
 
+#include "mission/combined_cloud.hpp"
 #include "mission/state_machine.hpp"
 #include "vantage/common/codec.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -49,6 +46,11 @@ grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateM
   if (!strategy.empty() && strategy != "vantage" && strategy != "bimbot" && strategy != "random") {
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                         "unknown planner_strategy '" + strategy + "' (known: vantage, bimbot, random)");
+  }
+  const std::string& method = settings.registration_method();
+  if (!method.empty() && method != "icp" && method != "ndt") {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        "unknown registration_method '" + method + "' (known: icp, ndt)");
   }
   *response = store_.CreateMission(request->robot_id(), request->name(), settings);
   notifier_.Notify();
@@ -125,13 +127,10 @@ grpc::Status FleetService::ExportCloud(grpc::ServerContext* context, const v1::E
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "voxel_m must be positive (or 0 for the default)");
   }
   const double voxel_m = request->voxel_m() > 0.0 ? request->voxel_m() : settings_.export_voxel_m;
-  // One point per voxel over all scans in sequence order, the first one seen (like VoxelDownsample over the
-  // concatenation), streamed chunk by chunk so the combined cloud is never held whole.
+  // Streamed chunk by chunk so the combined cloud is never held whole.
   CodecSettings codec;
   codec.max_points_per_chunk = settings_.export_points_per_chunk;
-  std::unordered_set<Eigen::Vector3i, VoxelHash> occupied;
   PointCloud pending;
-  std::optional<bool> with_intensity;  // decided by the first scan, so every chunk has the same layout
   std::size_t points_sent = 0;
   std::size_t chunks_sent = 0;
   const auto flush = [&]() {
@@ -142,19 +141,16 @@ grpc::Status FleetService::ExportCloud(grpc::ServerContext* context, const v1::E
     pending = PointCloud{};
     return written;
   };
-  for (const RegisteredScan& scan : store_.RegisteredScans(request->mission_id())) {
-    if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "export cancelled");
-    google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
-    for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id)) *chunks.Add() = std::move(chunk);
-    const PointCloud cloud = Transformed(UnpackChunks(chunks), ToIsometry(scan.estimated_pose));
-    if (!with_intensity) with_intensity = cloud.has_intensity();
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      if (!occupied.insert(VoxelOf(cloud.points[i], voxel_m)).second) continue;
-      pending.points.push_back(cloud.points[i]);
-      if (*with_intensity) pending.intensities.push_back(cloud.has_intensity() ? cloud.intensities[i] : 0.0f);
+  CombinedCloud combined(store_, store_.RegisteredScans(request->mission_id()), voxel_m);
+  PointCloud part;
+  while (!context->IsCancelled() && combined.Next(part)) {
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      pending.points.push_back(part.points[i]);
+      if (part.has_intensity()) pending.intensities.push_back(part.intensities[i]);
       if (pending.size() >= codec.max_points_per_chunk && !flush()) return grpc::Status::OK;  // the client left
     }
   }
+  if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "export cancelled");
   if (!flush()) return grpc::Status::OK;
   spdlog::info("event=cloud_exported mission={} voxel_m={} points={} chunks={}", request->mission_id(), voxel_m,
                points_sent, chunks_sent);

@@ -1,9 +1,11 @@
 // vantage-mission: the robot gateway and fleet gRPC APIs over PostgreSQL, and the orchestrator that drives each
-// mission's scan → register → plan → move loop through the registration and planner services.
+// mission's scan → register → plan → move loop through the registration and planner services; with an operator
+// token configured, also the REST API, the mission event stream and the dashboard over HTTP.
 #include <spdlog/spdlog.h>
 
 #include "mission/change_notifier.hpp"
 #include "mission/fleet_service.hpp"
+#include "mission/http/http_stack.hpp"
 #include "mission/orchestrator.hpp"
 #include "mission/robot_gateway.hpp"
 #include "mission/store/store.hpp"
@@ -29,6 +31,13 @@ int main(int argc, char** argv) {
           {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
           {"refine-poses", "true", "refine every scan's pose with the registration service's pose graph",
            "VANTAGE_REFINE_POSES"},
+          {"http-listen", "127.0.0.1:8060", "address of the REST API and dashboard (port 0: a free one)",
+           "VANTAGE_HTTP_LISTEN"},
+          {"operator-token", "", "bearer token of the operators (REST and dashboard); HTTP is off without a token",
+           "VANTAGE_OPERATOR_TOKEN"},
+          {"operator-token-sha256", "", "the operator token's SHA-256 (hex) instead of the token itself",
+           "VANTAGE_OPERATOR_TOKEN_SHA256"},
+          {"web-dir", "web/dist", "the built dashboard's folder", "VANTAGE_WEB_DIR"},
           {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
       });
   SetupLogging("mission", flags.Get("log-level"));
@@ -64,9 +73,32 @@ int main(int argc, char** argv) {
                                        v1::Planner::NewStub(MakeChannel(flags.Get("planner"))), orchestrator_settings);
     orchestrator.Start();
 
+    // The plain token is hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed).
+    mission::http::BearerAuth auth;
+    if (!flags.Get("operator-token").empty())
+      auth.Add(mission::http::Role::kOperator, mission::http::DigestOf(flags.Get("operator-token")));
+    if (!flags.Get("operator-token-sha256").empty()) {
+      const auto digest = mission::http::DigestFromHex(flags.Get("operator-token-sha256"));
+      if (!digest) throw std::runtime_error("--operator-token-sha256 must be 64 hex digits");
+      auth.Add(mission::http::Role::kOperator, *digest);
+    }
+    std::unique_ptr<mission::http::HttpStack> http_stack;
+    if (auth.empty()) {
+      spdlog::info("event=http_disabled reason=\"no operator token (--operator-token or VANTAGE_OPERATOR_TOKEN)\"");
+    } else {
+      mission::http::HttpStackSettings http_settings;
+      http_settings.server.listen_address = flags.Get("http-listen");
+      http_settings.web_dir = flags.Get("web-dir");
+      http_stack = std::make_unique<mission::http::HttpStack>(http_settings, std::move(auth), store, notifier, fleet);
+      const int http_port = http_stack->Start();
+      spdlog::info("event=http_listening address={} port={} web_dir={}", http_settings.server.listen_address, http_port,
+                   http_settings.web_dir.string());
+    }
+
     GrpcServerSettings server_settings;
     server_settings.listen_address = flags.Get("listen");
     RunGrpcServer(server_settings, {&gateway, &fleet});
+    if (http_stack) http_stack->Stop();
     orchestrator.Stop();
   } catch (const std::exception& error) {
     spdlog::critical("event=fatal reason=\"{}\"", error.what());

@@ -1,0 +1,49 @@
+#include "mission/http/http_gateway.hpp"
+
+#include <spdlog/spdlog.h>
+#include <pqxx/except>
+
+#include "mission/http/json_error.hpp"
+
+namespace vantage::mission::http {
+
+HttpGateway::HttpGateway(const Router& api, const BearerAuth& auth, const StaticFiles& static_files)
+    : api_(api), auth_(auth), static_files_(static_files) {}
+
+HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
+  if (request.path == "/healthz") {
+    HttpResponse response;
+    response.body = "{\"status\":\"SERVING\"}";
+    return response;
+  }
+  if (request.path == "/v1" || request.path.rfind("/v1/", 0) == 0) {
+    HttpResponse response = HandleApi(request);
+    if (!response.stream) response.headers.emplace_back("Cache-Control", "no-store");
+    return response;
+  }
+  if (request.method != "GET") return ErrorResponse(405, "METHOD_NOT_ALLOWED", "only GET is served outside /v1");
+  return static_files_.Serve(request.path);
+}
+
+HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
+  const std::optional<Role> role = auth_.RoleOf(request.authorization);
+  if (!role) {
+    return ErrorResponse(401, "UNAUTHENTICATED",
+                         request.authorization.empty() ? "a bearer token is required (Authorization: Bearer <token>)"
+                                                       : "the bearer token is not valid");
+  }
+  if (*role != Role::kOperator && *role != Role::kAdmin) {
+    return ErrorResponse(403, "PERMISSION_DENIED", "the fleet API needs an operator token");
+  }
+  try {
+    return api_.Dispatch(request);
+  } catch (const pqxx::broken_connection& error) {
+    spdlog::error("event=http_error method={} path={} reason=\"{}\"", request.method, request.path, error.what());
+    return ErrorResponse(503, "UNAVAILABLE", "the database is not reachable; try again");
+  } catch (const std::exception& error) {
+    spdlog::error("event=http_error method={} path={} reason=\"{}\"", request.method, request.path, error.what());
+    return ErrorResponse(500, "INTERNAL", "internal error (see the mission service's log)");
+  }
+}
+
+}  // namespace vantage::mission::http

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "mission/http/bearer_auth.hpp"
+#include "mission/http/router.hpp"
+#include "mission/http/static_files.hpp"
+
+namespace vantage::mission::http {
+
+// What answers an HTTP request: /healthz for anyone; /v1/... only with an operator's (or admin's) bearer token;
+// every other GET is the dashboard's static files, which hold no data (the page asks /v1 with its token). A
+// failure inside a handler is a 500 with the JSON error body, its detail in the log only.
+class HttpGateway {
+ public:
+  HttpGateway(const Router& api, const BearerAuth& auth, const StaticFiles& static_files);
+  HttpResponse Handle(const HttpRequest& request) const;
+
+ private:
+  HttpResponse HandleApi(const HttpRequest& request) const;
+  const Router& api_;
+  const BearerAuth& auth_;
+  const StaticFiles& static_files_;
+};
+
+}  // namespace vantage::mission::http

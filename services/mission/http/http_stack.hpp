@@ -1,0 +1,46 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "mission/change_notifier.hpp"
+#include "mission/fleet_service.hpp"
+#include "mission/http/bearer_auth.hpp"
+#include "mission/http/event_stream.hpp"
+#include "mission/http/http_gateway.hpp"
+#include "mission/http/http_server.hpp"
+#include "mission/http/map_view.hpp"
+#include "mission/http/router.hpp"
+#include "mission/http/static_files.hpp"
+#include "mission/store/store.hpp"
+
+namespace vantage::mission::http {
+
+struct HttpStackSettings {
+  HttpServerSettings server;
+  std::filesystem::path web_dir = "web/dist";
+  MapViewSettings map;
+  EventStreamSettings events;
+};
+
+// The mission service's HTTP side, wired: REST routes over the store and Fleet service, bearer auth, the dashboard's
+// files, served by the Beast server. Owns them all; stops the server first when destroyed.
+class HttpStack {
+ public:
+  HttpStack(HttpStackSettings settings, BearerAuth auth, Store& store, const ChangeNotifier& notifier,
+            FleetService& fleet);
+  ~HttpStack() { server_.Stop(); }
+  int Start() { return server_.Start(); }
+  void Stop() { server_.Stop(); }
+
+ private:
+  BearerAuth auth_;
+  MapView map_;
+  Router router_;
+  StaticFiles static_files_;
+  HttpGateway gateway_;
+  HttpServer server_;
+};
+
+}  // namespace vantage::mission::http
