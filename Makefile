@@ -9,7 +9,7 @@ SEED ?= 1
 PRESET ?=
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build test unit-test demo bench format clean
+.PHONY: all deps configure build node-deps web test unit-test demo bench format clean
 
 all: build
 
@@ -25,15 +25,29 @@ build: configure
 tests/node/node_modules/.package-lock.json: tests/node/package.json tests/node/package-lock.json
 	@cd tests/node && npm ci --no-audit --no-fund --loglevel=error
 
-node-deps: deps tests/node/node_modules/.package-lock.json
+web/node_modules/.package-lock.json: web/package.json web/package-lock.json
+	@cd web && npm ci --no-audit --no-fund --loglevel=error
 
-test: build node-deps
+tests/web/node_modules/.package-lock.json: tests/web/package.json tests/web/package-lock.json
+	@cd tests/web && npm ci --no-audit --no-fund --loglevel=error
+
+node-deps: deps tests/node/node_modules/.package-lock.json web/node_modules/.package-lock.json \
+  tests/web/node_modules/.package-lock.json
+
+# The dashboard (TypeScript + three.js, built by Vite into web/dist, which vantage-mission serves).
+WEB_SOURCES := $(wildcard web/src/*) web/index.html web/vite.config.ts web/tsconfig.json web/package-lock.json
+web/dist/index.html: web/node_modules/.package-lock.json $(WEB_SOURCES)
+	@cd web && npm run --silent build
+
+web: deps web/dist/index.html
+
+test: build node-deps web
 	@cd $(BUILD) && ctest --output-on-failure --timeout 1800
 
 unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -LE integration
 
-demo: build
+demo: build web
 	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET))
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
