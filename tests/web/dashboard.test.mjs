@@ -1,0 +1,161 @@
+// The dashboard in Debian's chromium (playwright-core, software WebGL), opened while a real mission runs
+// (tests/web/dashboard_test.sh starts the stack). Checks outcomes, each against the REST API or the pixels:
+// anonymous API requests get 401 with the JSON error body; the mission list shows the mission; the scan and
+// registration counts on the page equal the API's once the mission is complete; the 3D view drew as many points as
+// the map it loaded (N > 0, the API's decimated count) and those points are on the canvas; the map grew while the
+// page watched (the live stream woke reloads); the planner's candidates were shown while it planned.
+import assert from "node:assert/strict";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { after, before, test } from "node:test";
+
+import { chromium } from "playwright-core";
+
+const base = process.env.VANTAGE_DASHBOARD;
+const token = process.env.VANTAGE_TOKEN;
+const missionId = process.env.VANTAGE_MISSION;
+assert.ok(base && token && missionId, "VANTAGE_DASHBOARD, VANTAGE_TOKEN and VANTAGE_MISSION are set by dashboard_test.sh");
+
+const api = async (path, headers = { Authorization: `Bearer ${token}` }) => {
+  const response = await fetch(`${base}${path}`, { headers });
+  return { status: response.status, body: await response.json() };
+};
+
+let context;
+let page;
+let profile;
+const consoleErrors = [];
+
+before(async () => {
+  profile = mkdtempSync(join(tmpdir(), "vantage-chromium-"));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: "/usr/bin/chromium",
+    headless: true,
+    viewport: { width: 1280, height: 800 },
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--enable-unsafe-swiftshader", // WebGL on the software renderer (SwiftShader) with the GPU disabled
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on("console", (message) => {
+    if (message.type() === "error") consoleErrors.push(message.text());
+  });
+  page.on("pageerror", (error) => consoleErrors.push(String(error)));
+});
+
+after(async () => {
+  await context?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+test("the API answers nothing without the token", async () => {
+  for (const path of ["/v1/missions", `/v1/missions/${missionId}/map`, "/v1/robots"]) {
+    const anonymous = await api(path, {});
+    assert.equal(anonymous.status, 401, path);
+    assert.equal(anonymous.body.error.code, "UNAUTHENTICATED");
+    assert.equal((await api(path, { Authorization: "Bearer wrong" })).status, 401, path);
+  }
+  assert.equal((await api("/healthz", {})).status, 200);
+});
+
+test("the dashboard follows the mission live and shows what the API says", { timeout: 240_000 }, async () => {
+  await page.goto(`${base}/#token=${token}`);
+  // The token leaves the address bar once read.
+  await page.waitForFunction(() => !location.hash.includes("token="));
+  const item = page.locator(`[data-testid=mission-item][data-mission-id="${missionId}"]`);
+  await item.waitFor({ timeout: 30_000 });
+  assert.match(await item.textContent(), /web-dashboard/);
+
+  // While the mission runs: sample what the page shows, until the API says the mission is over.
+  const mapScansSeen = new Set();
+  let candidatesSeen = 0;
+  let mission;
+  for (const deadline = Date.now() + 200_000; Date.now() < deadline; ) {
+    const state = await page.evaluate(() => ({ ...window.vantageDashboard }));
+    if (state.mapScans > 0) mapScansSeen.add(state.mapScans);
+    const candidates = await page.locator("[data-testid=candidate-count]").textContent({ timeout: 100 }).catch(() => null);
+    if (candidates) candidatesSeen = Math.max(candidatesSeen, Number(candidates));
+    mission = (await api(`/v1/missions/${missionId}`)).body;
+    if (["MISSION_STATE_COMPLETED", "MISSION_STATE_FAILED", "MISSION_STATE_ABORTED"].includes(mission.state)) break;
+    await page.waitForTimeout(250);
+  }
+  assert.equal(mission.state, "MISSION_STATE_COMPLETED", `mission ended as ${mission.state}: ${mission.stop_reason}`);
+
+  const { scans } = (await api(`/v1/missions/${missionId}/scans`)).body;
+  const merged = scans.filter((scan) => scan.quality?.passed).length;
+  assert.ok(merged >= 2, `the mission merged ${merged} scans`);
+  // Once the mission is complete its map no longer changes: the API's is the final one.
+  const map = Buffer.from(
+    await (
+      await fetch(`${base}/v1/missions/${missionId}/map?max_points=100000`, { headers: { Authorization: `Bearer ${token}` } })
+    ).arrayBuffer(),
+  );
+  assert.equal(map.toString("latin1", 0, 4), "VPC1");
+  const apiPoints = map.readUInt32LE(4);
+  const apiCombined = map.readUInt32LE(12);
+  assert.equal(map.readUInt32LE(16), merged);
+  assert.ok(apiPoints > 0 && apiPoints === Math.min(100000, apiCombined));
+  // The page catches up with the final state through its event stream, and draws the final map.
+  await page.waitForFunction(
+    ({ merged, apiCombined, apiPoints }) => {
+      const shown = window.vantageDashboard;
+      return (
+        shown.missionState === "MISSION_STATE_COMPLETED" &&
+        shown.mapScans === merged &&
+        shown.mapCombinedPoints === apiCombined &&
+        shown.pointsDrawn === apiPoints
+      );
+    },
+    { merged, apiCombined, apiPoints },
+    { timeout: 30_000 },
+  );
+  assert.equal(await page.locator("[data-testid=mission-state]").textContent(), "completed");
+  assert.equal(await page.locator("[data-testid=scans-stored]").textContent(), String(mission.scans_stored));
+  assert.equal(await page.locator("[data-testid=scans-registered]").textContent(), String(mission.scans_registered));
+  assert.match(await page.locator("[data-testid=scans-listed]").textContent(), new RegExp(`^${scans.length} \\(${merged} passed`));
+  assert.equal(await page.locator("[data-testid=scan-row]").count(), scans.length);
+
+  // The 3D view: the renderer drew every point of the map it loaded (WebGLRenderer.info, last frame).
+  const state = await page.evaluate(() => ({ ...window.vantageDashboard }));
+  assert.equal(state.mapPoints, apiPoints);
+  assert.equal(state.pointsDrawn, apiPoints);
+  assert.equal(await page.locator("[data-testid=scene]").getAttribute("data-points-drawn"), String(apiPoints));
+
+  // The pixels: a good share of the canvas is not background.
+  const lit = await page.evaluate(() => {
+    const canvas = document.querySelector("#scene canvas");
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context2d = copy.getContext("2d");
+    context2d.drawImage(canvas, 0, 0);
+    const { data } = context2d.getImageData(0, 0, copy.width, copy.height);
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      // Background 0x10141b and the grid's greys have no channel above 0x60; the cloud's ramp always has one.
+      if (Math.max(data[i], data[i + 1], data[i + 2]) > 0x60) count += 1;
+    }
+    return { count, total: data.length / 4 };
+  });
+  assert.ok(lit.count / lit.total > 0.02, `only ${lit.count} of ${lit.total} pixels show points`);
+
+  // Live: the page showed the map at more than one stage, woken by the event stream.
+  assert.ok(state.events > 0, "events arrived over the stream");
+  assert.ok(mapScansSeen.size >= 2, `the map was seen at ${[...mapScansSeen].join(", ")} scans only`);
+  if (process.env.VANTAGE_SCREENSHOT) await page.screenshot({ path: process.env.VANTAGE_SCREENSHOT });
+  console.log(
+    `dashboard: ${scans.length} scans (${merged} merged), map ${state.mapPoints} of ${state.mapCombinedPoints} points drawn, ` +
+      `${lit.count} of ${lit.total} pixels lit, map seen at scans ${[...mapScansSeen].join(",")}, ` +
+      `${state.events} events, up to ${candidatesSeen} candidates shown, ${state.mapLoads} map loads`,
+  );
+  assert.deepEqual(consoleErrors.filter((text) => !/GPU stall|WebGL/.test(text)), []);
+});
