@@ -7,6 +7,7 @@ JOBS ?= 2
 WORLD ?= two_rooms
 SEED ?= 1
 PRESET ?=
+STAY ?=
 BUILD_TYPE ?= Release
 
 .PHONY: all deps configure build node-deps web test unit-test demo bench format clean
@@ -48,7 +49,7 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -LE integration
 
 demo: build web
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET))
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(STAY),--stay)
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
 bench: build

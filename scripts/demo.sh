@@ -2,6 +2,8 @@
 # The main job: a complete autonomous scanning mission on a built-in simulated building.
 # Starts PostgreSQL and every service on loopback, runs one simulated robot through a whole mission with progress
 # on the terminal, then writes runs/<mission-id>/{summary.json,combined.ply,scans.csv} and prints the summary.
+# The dashboard is live meanwhile: open the printed http://127.0.0.1:PORT/#token=... URL (a free port unless
+# --http-port N; --stay keeps everything up after the mission, until Ctrl-C).
 # Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--realtime] [--build DIR]
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
@@ -11,8 +13,10 @@ cd "$(dirname "$0")/.."
 world=two_rooms
 seed=1
 build=build
+http_port=
+stay=false
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --realtime --build DIR"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --realtime --build DIR --http-port N --stay"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
@@ -20,6 +24,8 @@ while [ $# -gt 0 ]; do
     --preset) agent_options+=(--preset "$2"); shift 2 ;;
     --realtime) agent_options+=(--realtime true); shift ;;
     --build) build=$2; shift 2 ;;
+    --http-port) http_port=$2; shift 2 ;;
+    --stay) stay=true; shift ;;
     *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
@@ -42,6 +48,14 @@ RUN_DIR="$PWD/runs/demo-$(date +%Y%m%d-%H%M%S)-seed$seed"
 export RUN_DIR
 source scripts/stack.sh
 
+# The dashboard: the mission service serves it with a fresh operator token (it keeps only the token's digest).
+# A free port by default: several demos and tests may run on one machine at once.
+[ -n "$http_port" ] || http_port=$(stack_free_port)
+VANTAGE_OPERATOR_TOKEN=$(od -An -N16 -tx1 /dev/urandom | tr -d ' \n')
+export VANTAGE_OPERATOR_TOKEN VANTAGE_HTTP_LISTEN="127.0.0.1:$http_port" VANTAGE_WEB_DIR="$PWD/web/dist"
+dashboard_url="http://127.0.0.1:$http_port/#token=$VANTAGE_OPERATOR_TOKEN"
+[ -f web/dist/index.html ] || echo "demo: the dashboard is not built (make web); the REST API still answers"
+
 out=""
 watch_pid=""
 cleanup() {
@@ -58,6 +72,7 @@ trap 'echo; echo "demo: interrupted"; exit 130' INT TERM
 echo "demo: starting PostgreSQL and the services (logs in $RUN_DIR/logs)"
 stack_start
 echo "demo: mission service on 127.0.0.1:$MISSION_PORT"
+echo "demo: dashboard (live): $dashboard_url"
 
 stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
   --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
@@ -96,4 +111,8 @@ fi
   --out "$out" ${step_times[@]+"${step_times[@]}"}
 mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
 echo "demo: results in $out (summary.json, combined.ply, scans.csv, step_times.csv, logs/)"
+if [ "$stay" = true ]; then
+  echo "demo: the stack and the dashboard stay up until Ctrl-C: $dashboard_url"
+  while kill -0 "$(cat "$RUN_DIR/pids/mission")" 2>/dev/null; do sleep 1; done
+fi
 exit $status
