@@ -83,7 +83,10 @@ test("the dashboard follows the mission live and shows what the API says", { tim
     const state = await page.evaluate(() => ({ ...window.vantageDashboard }));
     if (state.mapScans > 0) mapScansSeen.add(state.mapScans);
     const candidates = await page.locator("[data-testid=candidate-count]").textContent({ timeout: 100 }).catch(() => null);
-    if (candidates) candidatesSeen = Math.max(candidatesSeen, Number(candidates));
+    if (candidates && Number(candidates) > 0 && candidatesSeen === 0 && state.mapScans >= 2 && process.env.VANTAGE_SCREENSHOT) {
+      await page.screenshot({ path: process.env.VANTAGE_SCREENSHOT.replace(/\.png$/, "-planning.png") });
+    }
+    if (candidates && state.mapScans >= 2) candidatesSeen = Math.max(candidatesSeen, Number(candidates));
     mission = (await api(`/v1/missions/${missionId}`)).body;
     if (["MISSION_STATE_COMPLETED", "MISSION_STATE_FAILED", "MISSION_STATE_ABORTED"].includes(mission.state)) break;
     await page.waitForTimeout(250);

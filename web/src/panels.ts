@@ -76,6 +76,14 @@ function unknownCurve(plans: Plans): SVGSVGElement {
     const polyline = document.createElementNS("http://www.w3.org/2000/svg", "polyline");
     polyline.setAttribute("points", points.join(" "));
     svg.appendChild(polyline);
+    for (const point of points) {
+      const [cx, cy] = point.split(",");
+      const dot = document.createElementNS("http://www.w3.org/2000/svg", "circle");
+      dot.setAttribute("cx", cx);
+      dot.setAttribute("cy", cy);
+      dot.setAttribute("r", "1.8");
+      svg.appendChild(dot);
+    }
   }
   return svg;
 }
