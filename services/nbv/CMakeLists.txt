@@ -22,6 +22,7 @@ vantage_warnings(vantage-nbv)
 vantage_unit_test(nbv_gain_test vantage_nbv)
 vantage_unit_test(nbv_path_test vantage_nbv)
 vantage_unit_test(nbv_plan_test vantage_nbv)
+vantage_unit_test(nbv_down_projection_test vantage_nbv)
 target_include_directories(nbv_gain_test PRIVATE testing)
 target_include_directories(nbv_plan_test PRIVATE testing)
 

@@ -1,9 +1,11 @@
-// A short simulated mission per strategy in the two_rooms world: every planned scan pose must be reachable for the
-// base's footprint and every planned path collision-free against the ground truth (sim::FootprintFree), and no
-// candidate may lie outside the building.
+// Short simulated missions: every planned scan pose must be reachable for the base's footprint and every planned
+// path collision-free against the ground truth (sim::FootprintFree), and no candidate may lie outside the building.
+// two_rooms for every strategy; lab (furniture: chairs, tables, shelves) for bimbot and vantage, where a 2D cell
+// counted free from one seen-free voxel layer once put the goal beside an unseen chair and a shelf.
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -12,14 +14,16 @@
 namespace vantage::nbv {
 namespace {
 
-void ExpectReachableAndCollisionFree(Strategy strategy) {
-  const sim::World world = sim::MakeWorld("two_rooms", 3);
+void ExpectReachableAndCollisionFree(Strategy strategy, const std::string& world_name = "two_rooms",
+                                     std::uint32_t max_scans = 5) {
+  const sim::World world = sim::MakeWorld(world_name, 3);
   const sim::RayCaster caster(world.mesh);
   testing::SimMissionSettings settings;
   settings.planner.common.strategy = strategy;
   settings.planner.mep_phase = false;  // the 0.4 m phase is what the robot drives by; keeps the test fast
   settings.scan.horizontal_step_deg = settings.scan.vertical_step_deg = 0.5;
-  settings.max_scans = 5;
+  settings.scanner_seed = 3;
+  settings.max_scans = max_scans;
   const sim::Footprint footprint;  // 0.52 x 0.365 m + 3 cm
   int plans = 0;
   testing::RunSimMission(world, caster, settings, [&](testing::SimStep& step) {
@@ -60,6 +64,12 @@ TEST(NbvSimMission, BimbotPosesAreReachableAndPathsCollisionFree) {
 }
 TEST(NbvSimMission, RandomPosesAreReachableAndPathsCollisionFree) {
   ExpectReachableAndCollisionFree(Strategy::kRandom);
+}
+TEST(NbvSimMission, LabBimbotPosesAreReachableAndPathsCollisionFree) {
+  ExpectReachableAndCollisionFree(Strategy::kBimbot, "lab", 3);
+}
+TEST(NbvSimMission, LabVantagePosesAreReachableAndPathsCollisionFree) {
+  ExpectReachableAndCollisionFree(Strategy::kVantage, "lab", 3);
 }
 
 }  // namespace

@@ -13,6 +13,55 @@ std::pair<int, int> BandLayers(const VoxelGrid& voxels, const DownProjectionSett
   return {std::max(first, 0), std::min(last, voxels.size.z() - 1)};
 }
 
+// Whether a scan's lowest ray passes above `top_z` at `xy`: the scanner could not see below it there. That cone
+// under the scanner is where the base stood and the way it came, so it is taken as free space (as a robot's costmap
+// clears its own footprint); farther out, an unknown layer is unknown.
+bool UnderBlindCone(const std::vector<ScanViewpoint>& viewpoints, const Eigen::Vector2d& xy, double top_z) {
+  for (const ScanViewpoint& viewpoint : viewpoints) {
+    if (viewpoint.min_elevation_deg >= 0.0 || viewpoint.min_elevation_deg <= -90.0) continue;
+    const double distance_m = (xy - viewpoint.origin.head<2>()).norm();
+    const double lowest_ray_z =
+        viewpoint.origin.z() + distance_m * std::tan(viewpoint.min_elevation_deg * M_PI / 180.0);
+    if (lowest_ray_z >= top_z) return true;
+  }
+  return false;
+}
+
+// Whether every voxel of the column's band is known. Free space seen at one height says nothing about another: a
+// chair seat, a shelf board or a table top the scans have not seen yet may sit in an unknown layer above free floor.
+// An occupied layer counts as known: the measured points in it (the obstacle cells) say where in the voxel the
+// obstacle lies, so the rest of a wall's voxel stays open for a door.
+bool BandKnown(const VoxelGrid& voxels, const Eigen::Vector2d& xy, int layer_first, int layer_last) {
+  if (layer_first > layer_last) return false;
+  const Eigen::Vector3i column = voxels.VoxelAt({xy.x(), xy.y(), voxels.min_corner.z()});
+  for (int layer = layer_first; layer <= layer_last; ++layer) {
+    const Eigen::Vector3i voxel(column.x(), column.y(), layer);
+    if (!voxels.Contains(voxel)) return false;
+    if (voxels.At(voxel) != VoxelState::kUnknown) continue;
+    const double top_z = voxels.min_corner.z() + (layer + 1) * voxels.resolution_m;
+    if (!UnderBlindCone(voxels.viewpoints, xy, top_z)) return false;
+  }
+  return true;
+}
+
+// The cells the footprint must keep its distance from: obstacles, and unknown cells that border free ones (the
+// robot may not reach into space nobody has seen; unknown cells away from free space are never near a robot centre).
+std::vector<Eigen::Vector2i> InflationSources(const Grid2D& grid) {
+  std::vector<Eigen::Vector2i> sources;
+  for (std::size_t i = 0; i < grid.cell_count(); ++i) {
+    if (grid.states[i] == CellState::kFree) continue;
+    const Eigen::Vector2i cell = grid.CellOf(i);
+    bool borders_free = grid.states[i] == CellState::kOccupied;
+    for (int dy = -1; dy <= 1 && !borders_free; ++dy)
+      for (int dx = -1; dx <= 1 && !borders_free; ++dx) {
+        const Eigen::Vector2i next = cell + Eigen::Vector2i(dx, dy);
+        borders_free = grid.Contains(next) && grid.states[grid.Index(next)] == CellState::kFree;
+      }
+    if (borders_free) sources.push_back(cell);
+  }
+  return sources;
+}
+
 }  // namespace
 
 Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vector2i, Hash2i>& obstacle_cells,
@@ -32,26 +81,18 @@ Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vect
   const auto [layer_first, layer_last] = BandLayers(voxels, settings);
   for (int y = 0; y < grid.size.y(); ++y) {
     for (int x = 0; x < grid.size.x(); ++x) {
-      const Eigen::Vector2d centre = grid.CentreOf({x, y});
-      const Eigen::Vector3i column = voxels.VoxelAt({centre.x(), centre.y(), voxels.min_corner.z()});
-      for (int layer = layer_first; layer <= layer_last; ++layer) {
-        const Eigen::Vector3i voxel(column.x(), column.y(), layer);
-        if (voxels.Contains(voxel) && voxels.At(voxel) == VoxelState::kFree) {
-          grid.states[grid.Index({x, y})] = CellState::kFree;
-          break;
-        }
+      if (BandKnown(voxels, grid.CentreOf({x, y}), layer_first, layer_last)) {
+        grid.states[grid.Index({x, y})] = CellState::kFree;
       }
     }
   }
-  std::vector<Eigen::Vector2i> obstacles;
   for (const Eigen::Vector2i& cell : obstacle_cells) {
     const Eigen::Vector2i local = cell - first;
-    if (!grid.Contains(local)) continue;
-    grid.states[grid.Index(local)] = CellState::kOccupied;
-    obstacles.push_back(local);
+    if (grid.Contains(local)) grid.states[grid.Index(local)] = CellState::kOccupied;
   }
+  const std::vector<Eigen::Vector2i> obstacles = InflationSources(grid);
 
-  // Inflate: a robot centre may not lie within the radius of an obstacle cell.
+  // Inflate: a robot centre may not lie within the radius of an obstacle or unknown cell.
   const auto inflate = [&](double radius_m, std::vector<std::uint8_t>& allowed) {
     for (std::size_t i = 0; i < grid.cell_count(); ++i) allowed[i] = grid.states[i] == CellState::kFree;
     const double reach = radius_m + 0.5 * obstacle_cell_m;

@@ -110,6 +110,7 @@ RegionOfInterest OccupancyMap::ComputeRegionOfInterest() const {
 VoxelGrid OccupancyMap::Snapshot(const RegionOfInterest& roi) const {
   VoxelGrid grid;
   grid.resolution_m = settings_.resolution_m;
+  grid.viewpoints = Viewpoints();
   if (roi.empty()) return grid;
   const double resolution = settings_.resolution_m;
   const double half = 0.5 * resolution;

@@ -38,14 +38,6 @@ struct RegionOfInterest {
   bool empty() const { return (max.array() <= min.array()).any(); }
 };
 
-// Where a scan was taken from and what it could see: its range limit and the elevations its points span.
-struct ScanViewpoint {
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  double max_range_m = 70.0;
-  double min_elevation_deg = -90.0;
-  double max_elevation_deg = 90.0;
-};
-
 // The mission's occupancy map (BIMBot Algorithm 2, lines 1-4): an OctoMap OcTree fed with every registered scan from
 // its scanner origin. Unknown = `search()` returns null. Keeps the scans so it can be rebuilt at another resolution.
 class OccupancyMap {
@@ -74,7 +66,7 @@ class OccupancyMap {
   // for a building runs from the floor layer to the ceiling layer and wall to wall. Unknown space outside it cannot
   // be inside the building as sensed so far; it grows as scans see further.
   RegionOfInterest ComputeRegionOfInterest() const;
-  // Dense snapshot of the octree over the ROI (voxel-aligned with the octree).
+  // Dense snapshot of the octree over the ROI (voxel-aligned with the octree), with the scans' viewpoints.
   VoxelGrid Snapshot(const RegionOfInterest& roi) const;
 
  private:

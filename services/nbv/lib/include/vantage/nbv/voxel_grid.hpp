@@ -9,6 +9,14 @@ namespace vantage::nbv {
 
 enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
+// Where a scan was taken from and what it could see: its range limit and the elevations its points span.
+struct ScanViewpoint {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double max_range_m = 70.0;
+  double min_elevation_deg = -90.0;
+  double max_elevation_deg = 90.0;
+};
+
 // A dense, read-only snapshot of the occupancy octree over the region of interest, so candidates can be ray-cast
 // in parallel with array lookups instead of octree searches. Voxel (i, j, k) spans
 // [min_corner + (i, j, k) * resolution, min_corner + (i + 1, j + 1, k + 1) * resolution).
@@ -17,6 +25,8 @@ struct VoxelGrid {
   double resolution_m = 0.4;
   Eigen::Vector3i size = Eigen::Vector3i::Zero();
   std::vector<VoxelState> states;  // x fastest, then y, then z
+  // The scans the map holds: where the base stood (the down-projection needs it under the scanner's blind cone).
+  std::vector<ScanViewpoint> viewpoints;
 
   bool Contains(const Eigen::Vector3i& voxel) const {
     return (voxel.array() >= 0).all() && (voxel.array() < size.array()).all();
