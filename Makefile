@@ -49,7 +49,7 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -LE integration
 
 demo: build web
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(STAY),--stay)
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay)
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
 bench: build

@@ -4,7 +4,8 @@
 # on the terminal, then writes runs/<mission-id>/{summary.json,combined.ply,scans.csv} and prints the summary.
 # The dashboard is live meanwhile: open the printed http://127.0.0.1:PORT/#token=... URL (a free port unless
 # --http-port N; --stay keeps everything up after the mission, until Ctrl-C).
-# Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--realtime] [--build DIR]
+# Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--registration icp|ndt]
+#                       [--realtime] [--build DIR]
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
 caller_dir=$PWD
@@ -15,14 +16,16 @@ seed=1
 build=build
 http_port=
 stay=false
+registration=icp
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --realtime --build DIR --http-port N --stay"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --build DIR --http-port N --stay"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --preset) agent_options+=(--preset "$2"); shift 2 ;;
     --realtime) agent_options+=(--realtime true); shift ;;
+    --registration) registration=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
     --http-port) http_port=$2; shift 2 ;;
     --stay) stay=true; shift ;;
@@ -89,7 +92,7 @@ for _ in $(seq 1 600); do
   sleep 0.1
 done
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
-  --name "demo-$world_label-seed$seed" --timeout-s 60)
+  --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60)
 echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
 
 # In the background with `wait`, so an INT or TERM sent to this script alone (not only a terminal's Ctrl-C to the

@@ -77,6 +77,7 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
   planner.set_resolution_m(flags.GetDouble("resolution-m"));
   request.mutable_settings()->set_planner_strategy(flags.Get("strategy"));
   if (!flags.Get("mep-phase").empty()) request.mutable_settings()->set_mep_phase(flags.GetBool("mep-phase"));
+  request.mutable_settings()->set_registration_method(flags.Get("registration"));
   grpc::ClientContext context;
   context.set_deadline(In(10));
   v1::Mission mission;
@@ -216,6 +217,10 @@ int main(int argc, char** argv) {
           FlagSpec{"mep-phase", "",
                    "create-mission: true/false: follow the structural phase with the MEP phase "
                    "(empty: the mission service's default)",
+                   ""},
+          FlagSpec{"registration", "icp",
+                   "create-mission: how scans are aligned: icp (from odometry) or ndt (from the robot's IMU; for "
+                   "bare, symmetric rooms)",
                    ""},
           FlagSpec{"mission", "", "watch/abort/mission/scans/plans: the mission id", ""},
           FlagSpec{"out", "", "export: the PLY file to write", ""},

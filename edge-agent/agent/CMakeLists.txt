@@ -1,7 +1,7 @@
 # The robot-side loop: register, scan, upload (spooled), drive, repeat.
-add_library(vantage_agent STATIC agent.cpp spool.cpp state_file.cpp uuid.cpp)
+add_library(vantage_agent STATIC agent.cpp imu_leg.cpp spool.cpp state_file.cpp uuid.cpp)
 target_include_directories(vantage_agent PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_agent PUBLIC vantage_common vantage_proto gRPC::grpc++ spdlog::spdlog)
+target_link_libraries(vantage_agent PUBLIC vantage_common vantage_proto vantage_imu_integration gRPC::grpc++ spdlog::spdlog)
 vantage_warnings(vantage_agent)
 
 add_executable(vantage-agent ${PROJECT_SOURCE_DIR}/edge-agent/tools/agent_main.cpp)
@@ -11,3 +11,4 @@ vantage_warnings(vantage-agent)
 vantage_unit_test(agent_spool_test vantage_agent)
 vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
 vantage_unit_test(agent_replay_test vantage_agent vantage_replay)
+vantage_unit_test(agent_imu_leg_test vantage_agent vantage_sim)

@@ -45,7 +45,8 @@ void SleepSeconds(double seconds) {
 }  // namespace
 
 Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base,
-             drivers::Scanner& scanner, Spool& spool, StateFile& state, std::function<void()> after_drive)
+             drivers::Scanner& scanner, Spool& spool, StateFile& state, std::function<void()> after_drive,
+             drivers::Imu* imu)
     : settings_(std::move(settings)),
       stub_(v1::RobotGateway::NewStub(channel)),
       fleet_(v1::Fleet::NewStub(channel)),
@@ -56,7 +57,9 @@ Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, dri
       after_drive_(std::move(after_drive)),
       uuid_rng_(std::random_device{}()),
       last_progress_(Clock::now()),
-      odometry_pose_(base.OdometryPose()) {}
+      odometry_pose_(base.OdometryPose()) {
+  if (imu != nullptr) imu_leg_.emplace(*imu);
+}
 
 Agent::~Agent() {
   {
@@ -167,7 +170,9 @@ bool Agent::ExecuteScan(const v1::Task& task) {
     path.push_back({odom.x(), odom.y(), waypoint.yaw_rad() + yaw_offset});
   }
   const auto drive_start = Clock::now();
+  if (imu_leg_) imu_leg_->Start(base_.OdometryPose());
   const drivers::DriveResult drive = base_.Drive(path);
+  const std::optional<Eigen::Isometry3d> imu_motion = imu_leg_ ? imu_leg_->Finish() : std::nullopt;
   if (!drive.reached) spdlog::warn("mission={} the base stopped short of the last waypoint", task.mission_id());
   if (after_drive_) after_drive_();
   const double drive_wall_s = Seconds(Clock::now() - drive_start);
@@ -190,6 +195,7 @@ bool Agent::ExecuteScan(const v1::Task& task) {
     return false;
   }
   const double scan_wall_s = Seconds(Clock::now() - scan_start);
+  base_.StandStill(scan.duration_s);
   if (settings_.realtime) SleepSeconds(scan.duration_s);
 
   // 3. Header and chunks, spooled before the first byte goes out.
@@ -203,6 +209,12 @@ bool Agent::ExecuteScan(const v1::Task& task) {
   *header.mutable_odometry_pose() =
       ToProto(drivers::ScannerPoseOnBase(base_.OdometryPose(), scan_settings.scanner_height_m), "odom");
   if (scan.true_pose_world) *header.mutable_true_pose() = ToProto(*scan.true_pose_world, "world");
+  if (imu_motion && previous_mission_id_ == task.mission_id() && !previous_scan_id_.empty()) {
+    *header.mutable_imu_motion() = ToProto(*imu_motion, "scan:" + previous_scan_id_);
+    header.set_imu_motion_from_scan_id(previous_scan_id_);
+  }
+  previous_scan_id_ = header.scan_id();
+  previous_mission_id_ = task.mission_id();
   v1::ScannerSettings& scanner = *header.mutable_scanner();
   scanner.set_horizontal_step_deg(scan_settings.horizontal_step_deg);
   scanner.set_vertical_step_deg(scan_settings.vertical_step_deg);

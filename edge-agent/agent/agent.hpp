@@ -13,9 +13,11 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "agent/imu_leg.hpp"
 #include "agent/spool.hpp"
 #include "agent/state_file.hpp"
 #include "drivers/base.hpp"
+#include "drivers/imu.hpp"
 #include "drivers/scan_presets.hpp"
 #include "drivers/scanner.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
@@ -49,7 +51,7 @@ struct AgentSettings {
 class Agent {
  public:
   Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base, drivers::Scanner& scanner,
-        Spool& spool, StateFile& state, std::function<void()> after_drive = {});
+        Spool& spool, StateFile& state, std::function<void()> after_drive = {}, drivers::Imu* imu = nullptr);
   ~Agent();
 
   // Runs until the mission is done (returns 0), the scanner has nothing left to scan (ends the mission, returns 0) or
@@ -82,6 +84,10 @@ class Agent {
   StateFile& state_;
   std::function<void()> after_drive_;
   std::mt19937_64 uuid_rng_;
+  // With an IMU, each scan carries the motion it measured since the robot's previous scan of the same mission.
+  std::optional<ImuLeg> imu_leg_;
+  std::string previous_scan_id_;
+  std::string previous_mission_id_;
 
   std::chrono::steady_clock::time_point last_progress_;
   std::mutex mutex_;  // guards robot_id_ and odometry_pose_ for the heartbeat thread

@@ -24,6 +24,9 @@ class Base {
   virtual ~Base() = default;
   virtual DriveResult Drive(const std::vector<Waypoint>& path_in_odom) = 0;
   virtual Eigen::Isometry3d OdometryPose() const = 0;
+  // The robot stands still this long while the scanner works: a real base just waits, the simulator's clock runs
+  // (so an IMU riding on it reads those seconds at rest).
+  virtual void StandStill(double duration_s) { (void)duration_s; }
 };
 
 // The scanner sits on a mast straight above the base origin.

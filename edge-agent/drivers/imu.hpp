@@ -22,6 +22,8 @@ class Imu {
   virtual ImuSample Read() = 0;
   // Every sample not read yet up to and including time_s (the mission clock).
   virtual std::vector<ImuSample> ReadUntil(double time_s) = 0;
+  // Every sample the unit has produced and not read yet.
+  virtual std::vector<ImuSample> ReadAvailable() = 0;
   virtual double rate_hz() const = 0;
 };
 

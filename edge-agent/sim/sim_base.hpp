@@ -40,6 +40,7 @@ class SimBase : public drivers::Base {
 
   drivers::DriveResult Drive(const std::vector<drivers::Waypoint>& path_in_odom) override;
   Eigen::Isometry3d OdometryPose() const override;
+  void StandStill(double duration_s) override { Wait(duration_s); }
   Eigen::Isometry3d TruePose() const;
 
   // The planar state, so a restarted simulator carries on where the robot really is.

@@ -19,6 +19,11 @@ SimImu::SimImu(std::function<PlanarMotion(double time_s)> true_motion, std::uint
   noise_key_ = rng();
 }
 
+SimImu::SimImu(const SimBase& base, std::uint64_t seed, SimImuSettings settings)
+    : SimImu([&base](double time_s) { return base.true_motion().At(time_s); }, seed, settings) {
+  clock_s_ = [&base] { return base.clock_s(); };
+}
+
 drivers::ImuSample SimImu::IdealAt(double time_s) const {
   const PlanarMotion motion = true_motion_(time_s);
   const double c = std::cos(motion.pose.yaw_rad), s = std::sin(motion.pose.yaw_rad);
@@ -49,6 +54,11 @@ std::vector<drivers::ImuSample> SimImu::ReadUntil(double time_s) {
   std::vector<drivers::ImuSample> samples;
   while (static_cast<double>(next_index_) / settings_.rate_hz <= time_s + 1e-12) samples.push_back(Read());
   return samples;
+}
+
+std::vector<drivers::ImuSample> SimImu::ReadAvailable() {
+  if (!clock_s_) throw std::logic_error("imu: a unit without a base has no clock to read up to");
+  return ReadUntil(clock_s_());
 }
 
 }  // namespace vantage::sim

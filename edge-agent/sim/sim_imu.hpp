@@ -6,6 +6,7 @@
 
 #include "drivers/imu.hpp"
 #include "sim/motion.hpp"
+#include "sim/sim_base.hpp"
 
 namespace vantage::sim {
 
@@ -30,9 +31,13 @@ struct ImuBiasTruth {
 class SimImu : public drivers::Imu {
  public:
   SimImu(std::function<PlanarMotion(double time_s)> true_motion, std::uint64_t seed, SimImuSettings settings = {});
+  // Riding on `base` (which must outlive it): its true motion, and its clock for ReadAvailable.
+  SimImu(const SimBase& base, std::uint64_t seed, SimImuSettings settings = {});
 
   drivers::ImuSample Read() override;
   std::vector<drivers::ImuSample> ReadUntil(double time_s) override;
+  // Up to the base's clock; std::logic_error for a unit built from a bare motion function (it has no clock).
+  std::vector<drivers::ImuSample> ReadAvailable() override;
   double rate_hz() const override { return settings_.rate_hz; }
 
   // Ground truth the evaluator may use: the bias this unit powered on with.
@@ -42,6 +47,7 @@ class SimImu : public drivers::Imu {
 
  private:
   std::function<PlanarMotion(double)> true_motion_;
+  std::function<double()> clock_s_;
   SimImuSettings settings_;
   ImuBiasTruth bias_;
   std::uint64_t noise_key_ = 0;

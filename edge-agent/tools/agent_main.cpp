@@ -15,6 +15,7 @@
 #include "replay/replay_drivers.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_base.hpp"
+#include "sim/sim_imu.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
 #include "vantage/common/flags.hpp"
@@ -117,10 +118,14 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
               flags.Get("gateway").c_str());
   PrintScanSettings(settings);
   std::fflush(stdout);
-  vantage::agent::Agent agent(settings, vantage::MakeChannel(flags.Get("gateway")), base, scanner, spool, state, [&] {
-    SaveBaseState(state, base.GetState());
-    state.Save();
-  });
+  vantage::sim::SimImu imu(base, seed ^ 0x1a0ull);
+  vantage::agent::Agent agent(
+      settings, vantage::MakeChannel(flags.Get("gateway")), base, scanner, spool, state,
+      [&] {
+        SaveBaseState(state, base.GetState());
+        state.Save();
+      },
+      &imu);
   return agent.Run();
 }
 

@@ -47,6 +47,11 @@ grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateM
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                         "unknown planner_strategy '" + strategy + "' (known: vantage, bimbot, random)");
   }
+  const std::string& method = settings.registration_method();
+  if (!method.empty() && method != "icp" && method != "ndt") {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        "unknown registration_method '" + method + "' (known: icp, ndt)");
+  }
   *response = store_.CreateMission(request->robot_id(), request->name(), settings);
   notifier_.Notify();
   spdlog::info("event=mission_created mission={} robot={} name=\"{}\"", response->mission_id(), response->robot_id(),

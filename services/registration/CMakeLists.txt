@@ -13,6 +13,12 @@ target_link_libraries(vantage_registration_ndt PUBLIC Eigen3::Eigen PRIVATE vant
 vantage_warnings(vantage_registration_ndt)
 target_compile_options(vantage_registration_ndt PRIVATE -Wno-maybe-uninitialized -Wno-array-bounds)
 
+# IMU integration alone (Eigen only): the robot integrates its IMU between scans with the same code the service uses.
+add_library(vantage_imu_integration STATIC lib/src/imu_integration.cpp)
+target_include_directories(vantage_imu_integration PUBLIC lib/include)
+target_link_libraries(vantage_imu_integration PUBLIC Eigen3::Eigen)
+vantage_warnings(vantage_imu_integration)
+
 add_library(vantage_registration STATIC
   lib/src/kdtree.cpp
   lib/src/normals.cpp
@@ -24,14 +30,14 @@ add_library(vantage_registration STATIC
   lib/src/register_scan.cpp
   lib/src/pose_graph.cpp
   lib/src/refine_poses.cpp
-  lib/src/imu_integration.cpp
   lib/src/memory.cpp
   lib/src/voxel_key.cpp)
 target_include_directories(vantage_registration PUBLIC lib/include)
 # Abseil (installed with gRPC) for its flat hash set: the voxel sets of map cropping and preprocessing.
 find_package(absl REQUIRED)
 target_link_libraries(vantage_registration PUBLIC vantage_common Eigen3::Eigen nanoflann::nanoflann TBB::tbb
-                                                  spdlog::spdlog absl::flat_hash_set vantage_registration_ndt)
+                                                  spdlog::spdlog absl::flat_hash_set vantage_registration_ndt
+                                                  vantage_imu_integration)
 vantage_warnings(vantage_registration)
 
 add_executable(vantage-registration server/main.cpp)

@@ -50,8 +50,9 @@ v1::Mission MissionFromRow(const pqxx::row& row) {
 // The columns of `scans s` that make a ScanHeader, in the order HeaderFromRow reads them.
 const std::string kHeaderColumns =
     "s.scan_id, s.robot_id::text, s.mission_id::text, s.sequence, s.odometry_pose::text, s.scanner::text, "
-    "s.chunk_count, s.point_count, coalesce(s.true_pose::text, '')";
-constexpr int kHeaderColumnCount = 9;
+    "s.chunk_count, s.point_count, coalesce(s.true_pose::text, ''), coalesce(s.imu_motion::text, ''), "
+    "coalesce(s.imu_motion_from_scan_id, '')";
+constexpr int kHeaderColumnCount = 11;
 
 v1::ScanHeader HeaderFromRow(const pqxx::row& row) {
   v1::ScanHeader header;
@@ -65,6 +66,9 @@ v1::ScanHeader HeaderFromRow(const pqxx::row& row) {
   header.set_point_count(row[7].as<std::uint64_t>());
   const std::string true_pose = row[8].as<std::string>();
   if (!true_pose.empty()) *header.mutable_true_pose() = FromJson<v1::Pose>(true_pose);
+  const std::string imu_motion = row[9].as<std::string>();
+  if (!imu_motion.empty()) *header.mutable_imu_motion() = FromJson<v1::Pose>(imu_motion);
+  header.set_imu_motion_from_scan_id(row[10].as<std::string>());
   return header;
 }
 
@@ -322,10 +326,14 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
     if (existing.empty()) {
       tx.exec_params(
           "INSERT INTO scans (scan_id, mission_id, robot_id, sequence, odometry_pose, true_pose, scanner, "
-          "chunk_count, point_count) VALUES ($1, $2, $3, $4, $5::jsonb, $6::jsonb, $7::jsonb, $8, $9)",
+          "chunk_count, point_count, imu_motion, imu_motion_from_scan_id) "
+          "VALUES ($1, $2, $3, $4, $5::jsonb, $6::jsonb, $7::jsonb, $8, $9, $10::jsonb, $11)",
           scan_id, mission_id, header.robot_id(), sequence, ToJson(header.odometry_pose()),
           header.has_true_pose() ? std::optional<std::string>(ToJson(header.true_pose())) : std::nullopt,
-          ToJson(header.scanner()), chunk_count, point_count);
+          ToJson(header.scanner()), chunk_count, point_count,
+          header.has_imu_motion() ? std::optional<std::string>(ToJson(header.imu_motion())) : std::nullopt,
+          header.imu_motion_from_scan_id().empty() ? std::nullopt
+                                                   : std::optional<std::string>(header.imu_motion_from_scan_id()));
     }
     for (const auto& [index, chunk] : chunks) {
       const std::string bytes = chunk.SerializeAsString();
@@ -383,7 +391,8 @@ std::vector<v1::ScanRecord> Store::ListScans(const std::string& mission_id) {
     pqxx::work tx(connection);
     for (const pqxx::row& row : tx.exec_params(
              "SELECT " + kHeaderColumns +
-                 ", s.complete, coalesce(r.passed, false), coalesce(coalesce(r.refined_pose, r.estimated_pose)::text, ''), "
+                 ", s.complete, coalesce(r.passed, false), coalesce(coalesce(r.refined_pose, r.estimated_pose)::text, "
+                 "''), "
                  "coalesce(r.quality::text, '') FROM scans s LEFT JOIN registrations r ON r.scan_id = s.scan_id "
                  "WHERE s.mission_id = $1 ORDER BY s.sequence, s.scan_id",
              mission_id)) {
