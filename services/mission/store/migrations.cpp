@@ -96,6 +96,8 @@ const std::vector<Migration>& Migrations() {
        "CREATE INDEX scans_mission_complete ON scans(mission_id, sequence) WHERE complete;"},
       {3, "registrations keep the pose-graph refined pose beside the sequential one",
        "ALTER TABLE registrations ADD COLUMN refined_pose jsonb, ADD COLUMN refined_at timestamptz;"},
+      {5, "scans carry the motion the robot's IMU measured since its previous scan",
+       "ALTER TABLE scans ADD COLUMN imu_motion jsonb, ADD COLUMN imu_motion_from_scan_id text;"},
   };
   return migrations;
 }
