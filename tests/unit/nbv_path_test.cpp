@@ -110,5 +110,28 @@ TEST(NbvPath, ANarrowDoorIsPassedStraightAndCornersAreWhereTheRobotCanTurn) {
   for (std::size_t i = 1; i < path.size(); ++i) EXPECT_TRUE(SegmentTraversable(grid, path[i - 1], path[i]));
 }
 
+// After drift the base may stand where it can drive but not turn (near a wall): the path starts at the nearest cell
+// where it can turn and that it reaches driving straight, not at its own cell, and not through a wall to a closer one.
+TEST(NbvConnectivity, ThePathStartsWhereTheBaseCanTurn) {
+  VoxelGrid voxels;
+  voxels.resolution_m = 0.4;
+  voxels.size = Eigen::Vector3i(10, 10, 5);
+  voxels.states.assign(static_cast<std::size_t>(voxels.size.prod()), VoxelState::kFree);
+  std::unordered_set<Eigen::Vector2i, Hash2i> obstacles;
+  for (int y = 0; y < 40; ++y) obstacles.insert({20, y});  // wall at x = 2.0..2.1 m
+  const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37, 0.23});
+  const Eigen::Vector2d robot(1.65, 2.05);  // 0.35 m from the wall: traversable, not clear
+  ASSERT_TRUE(grid.IsTraversable(grid.CellAt(robot)));
+  ASSERT_FALSE(grid.IsClear(grid.CellAt(robot)));
+  const std::optional<Eigen::Vector2i> start = StartCell(grid, robot, 1.0);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_TRUE(grid.IsClear(*start));
+  EXPECT_LT(grid.CentreOf(*start).x(), 2.0);  // on the robot's side of the wall
+  EXPECT_LE((grid.CentreOf(*start) - robot).norm(), 0.15);
+  EXPECT_TRUE(SegmentTraversable(grid, robot, grid.CentreOf(*start)));
+  // A cell where it can turn already is its own start.
+  EXPECT_EQ(*StartCell(grid, {1.0, 2.05}, 1.0), grid.CellAt({1.0, 2.05}));
+}
+
 }  // namespace
 }  // namespace vantage::nbv

@@ -206,6 +206,37 @@ TEST(NbvPlan, VantageStopsOnceTheSurfaceIsCaptured) {
   EXPECT_GE(map.scan_count(), 2u);
 }
 
+// Room A scanned from its corners, room B behind the door barely seen: a view through the door opens a whole
+// unexplored room. It is chosen over the small gains left in room A next to the robot, and the phase does not stop
+// on the surface share (whatever its threshold) while such a view exists.
+TEST(NbvPlan, VantageGoesThroughTheDoorToAnUnexploredRoom) {
+  const testing::TwoRoomWorld world;
+  NbvSettings settings = Structural(Strategy::kVantage);
+  OccupancyMap map;
+  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(1.0, 4.0), Eigen::Vector2d(3.5, 0.8),
+                                    Eigen::Vector2d(3.5, 4.2), Eigen::Vector2d(6.5, 0.8), Eigen::Vector2d(6.5, 4.2)})
+    ScanAt(world, map, xy, settings);
+  const PlanarPose robot{1.0, 1.0, 0.0};
+  const NbvPlan plan = PlanNextView(map, robot, settings);
+  std::printf("unexplored room: next (%.2f, %.2f) best %.1f / %.1f, unknown %.1f faces, stop %d (%s)\n",
+              plan.next_pose.x, plan.next_pose.y, plan.best_value, plan.stop_threshold, plan.best_unknown_gain,
+              plan.stop, plan.stop_reason.c_str());
+  ASSERT_FALSE(plan.stop) << plan.stop_reason;
+  EXPECT_GT(plan.next_pose.x, 6.5);  // at the door or beyond it, not in the corner the robot stands in
+  const double explore_faces = settings.explore_unknown_m2 / (settings.resolution_m * settings.resolution_m);
+  EXPECT_GE(plan.best_unknown_gain, explore_faces);
+  ExpectCollisionFree(world, plan, settings);
+
+  // Even a share of the captured surface that no view could add does not stop it while the room is unexplored ...
+  settings.stop_surface_fraction = 1.0;
+  const NbvPlan strict = PlanNextView(map, robot, settings);
+  EXPECT_FALSE(strict.stop) << strict.stop_reason;
+  EXPECT_GT(strict.next_pose.x, 6.5);
+  // ... where without the rule it would have.
+  settings.explore_unknown_m2 = 0.0;
+  EXPECT_TRUE(PlanNextView(map, robot, settings).stop);
+}
+
 TEST(NbvPlan, RandomStrategyGoesToAReachableRoofedCellAndIsSeeded) {
   const testing::TwoRoomWorld world;
   NbvSettings settings = Structural(Strategy::kRandom);

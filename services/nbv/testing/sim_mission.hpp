@@ -32,9 +32,10 @@ struct SimStep {
   PointCloud world_points;           // the scan in the world frame (emptied by callers that keep only figures)
   double insert_time_s = 0.0;
   double insert_resolution_m = 0.0;
-  double plan_time_s = 0.0;   // the whole planning call, including a rebuild at a phase switch
-  PhasedPlan plan;            // planned after this scan
-  double leg_length_m = 0.0;  // the path driven after it
+  double plan_time_s = 0.0;           // the whole planning call, including a rebuild at a phase switch
+  PhasedPlan plan;                    // planned after this scan
+  double leg_length_m = 0.0;          // the path driven after it
+  const OccupancyMap* map = nullptr;  // the mission's map as planned on (valid during the callback only)
 };
 
 inline double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -81,6 +82,7 @@ inline std::vector<SimStep> RunSimMission(const sim::World& world, const sim::Ra
     step.plan = PlanPhased(map, {pose.x, pose.y, pose.yaw_rad}, phase, planner);
     step.plan_time_s = SecondsSince(plan_start);
     step.leg_length_m = step.plan.plan.stop ? 0.0 : step.plan.plan.path_length_m;
+    step.map = &map;
     if (on_step) on_step(step);
     const bool done = step.plan.mission_complete;
     if (!done) {

@@ -18,6 +18,8 @@
 #include "sim/surface_sampling.hpp"
 #include "sim_mission.hpp"
 #include "vantage/common/flags.hpp"
+#include "vantage/nbv/candidate_scoring.hpp"
+#include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/strategy.hpp"
 
 namespace vantage {
@@ -64,6 +66,42 @@ struct RunSummary {
   int rooms_target_scan = 0;  // first scan with >= 90 % structural in every room; 0 = never
 };
 
+std::string CandidateText(const nbv::ScoredCandidate& c) {
+  return fmt::format(
+      "({:.2f}, {:.2f}) score {:.1f} value {:.1f} = surface {:.1f} + unknown {:.1f}, gain {}, overlap {:.2f}, "
+      "path {:.1f} m",
+      c.xy.x(), c.xy.y(), c.score, c.value, c.surface_gain, c.unknown_gain, c.gain, c.expected_overlap,
+      c.path_length_m);
+}
+
+// Diagnostics: the best candidate the planner could have chosen inside a probe rectangle (every reachable clear cell
+// there, scored as the planner scores its candidates), to see why a region (a room behind a door) is not chosen.
+void PrintProbe(const nbv::OccupancyMap& map, const nbv::NbvPlan& plan, const nbv::NbvSettings& settings,
+                const drivers::Waypoint& pose, const std::vector<double>& rect) {
+  const nbv::VoxelGrid voxels = map.Snapshot(plan.region_of_interest);
+  const nbv::Grid2D& grid = plan.grid;
+  const auto start = nbv::StartCell(grid, {pose.x, pose.y}, settings.start_search_radius_m);
+  if (!start) return;
+  const nbv::DistanceField field = nbv::Dijkstra(grid, *start, settings.narrow_cost_factor);
+  std::optional<nbv::SurfaceField> surface;
+  if (settings.strategy == nbv::Strategy::kVantage)
+    surface = nbv::EstimateSurfaceField(voxels, map.Viewpoints(), nbv::SurfaceGainSettingsOf(settings));
+  const nbv::ScoringContext context{voxels, grid, field, surface ? &*surface : nullptr, {pose.x, pose.y}, settings};
+  std::vector<std::size_t> cells;
+  std::size_t traversable = 0;
+  for (std::size_t i = 0; i < grid.cell_count(); ++i) {
+    const Eigen::Vector2d xy = grid.CentreOf(grid.CellOf(i));
+    if (xy.x() < rect[0] || xy.y() < rect[1] || xy.x() > rect[2] || xy.y() > rect[3]) continue;
+    if (field.distance_m[i] == nbv::DistanceField::kUnreachable) continue;
+    ++traversable;
+    if (grid.clear[i] != 0) cells.push_back(i);
+  }
+  std::vector<nbv::ScoredCandidate> scored = nbv::ScoreCells(context, cells);
+  std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  std::printf("    probe: %zu reachable cells, %zu clear%s\n", traversable, cells.size(),
+              scored.empty() ? "" : (", best " + CandidateText(scored.front())).c_str());
+}
+
 int RoomOf(const std::vector<nbv::bench::RoomOutline>& rooms, double x_m, double y_m) {
   for (std::size_t r = 0; r < rooms.size(); ++r)
     if (rooms[r].Contains(x_m, y_m, 0.0)) return static_cast<int>(r);
@@ -86,6 +124,8 @@ int main(int argc, char** argv) {
                         FlagSpec{"sample-spacing", "0.03", "ground-truth surface sample spacing, m", ""},
                         FlagSpec{"mep", "1", "run the MEP phase after the structural one", ""},
                         FlagSpec{"csv", "nbv_coverage.csv", "coverage-vs-scans CSV to write", ""},
+                        FlagSpec{"detail", "0", "per step: where the planning time went and the top candidates", ""},
+                        FlagSpec{"probe", "", "x0,y0,x1,y1: per step, the best candidate in this rectangle", ""},
                     });
   nbv::testing::SimMissionSettings settings;
   settings.max_scans = static_cast<std::uint32_t>(flags.GetInt("max-scans"));
@@ -190,6 +230,28 @@ int main(int argc, char** argv) {
               100 * run.visible.by_group[kMep].share(), 100 * run.visible.by_group[kFurniture].share(),
               step.plan_time_s, step.plan.plan.resolution_m, step.plan.plan.best_value, step.plan.plan.stop_threshold,
               step.plan.plan.next_pose.x, step.plan.plan.next_pose.y, step.plan.phase_advanced ? "  -> MEP" : "");
+          const nbv::NbvPlan& plan = step.plan.plan;
+          if (flags.GetInt("detail") > 0) {
+            const nbv::PlanTimings& t = plan.timings;
+            std::printf(
+                "    times: snapshot %.2f grid %.2f surface field %.2f (captured %.2f stale %.2f) coarse %.2f refine "
+                "%.2f s; "
+                "%zu candidates, "
+                "%zu reachable cells; %s\n",
+                t.snapshot_s, t.grid_s, t.surface_field_s, t.captured_s, t.stale_s, t.coarse_s, t.refine_s,
+                plan.candidates_evaluated, plan.reachable_cells, plan.stop_reason.c_str());
+            for (std::size_t i = 0; i < std::min<std::size_t>(plan.top_candidates.size(), flags.GetInt("detail")); ++i)
+              std::printf("    top %zu: %s\n", i + 1, CandidateText(plan.top_candidates[i]).c_str());
+          }
+          if (!flags.Get("probe").empty()) {
+            std::vector<double> rect;
+            for (const std::string& value : Split(flags.Get("probe"))) rect.push_back(std::stod(value));
+            nbv::NbvSettings probed = nbv::SettingsFor(settings.planner, step.plan.phase);
+            probed.scanner_height_m = settings.scan.scanner_height_m;
+            probed.min_range_m = settings.scan.min_range_m;
+            probed.max_range_m = settings.scan.max_range_m;
+            if (rect.size() == 4) PrintProbe(*step.map, plan, probed, step.pose, rect);
+          }
           if (leg_collisions > 0)
             std::printf("    collision: %d path samples, first at (%.2f, %.2f)\n", leg_collisions, first_collision.x(),
                         first_collision.y());

@@ -6,8 +6,8 @@
 namespace vantage::nbv {
 
 GainSettings GainSettingsOf(const NbvSettings& settings) {
-  return {settings.fov_min_deg, settings.fov_max_deg, settings.min_range_m, settings.max_range_m,
-          settings.ray_step_deg};
+  return {settings.fov_min_deg, settings.fov_max_deg,  settings.min_range_m,
+          settings.max_range_m, settings.ray_step_deg, settings.ray_spacing_range_m};
 }
 
 SurfaceGainSettings SurfaceGainSettingsOf(const NbvSettings& settings) {
@@ -15,8 +15,8 @@ SurfaceGainSettings SurfaceGainSettingsOf(const NbvSettings& settings) {
   surface.rays = GainSettingsOf(settings);
   surface.scan_step_deg = settings.scan_step_deg;
   surface.coverage_distance_m = settings.coverage_distance_m;
-  surface.unknown_interior_weight = settings.unknown_interior_weight;
   surface.unknown_transmittance = settings.unknown_transmittance;
+  surface.unknown_free_path_m = settings.unknown_free_path_m;
   return surface;
 }
 

@@ -4,25 +4,39 @@
 #include <limits>
 #include <queue>
 
+#include "vantage/nbv/path.hpp"
+
 namespace vantage::nbv {
 
 std::optional<Eigen::Vector2i> StartCell(const Grid2D& grid, const Eigen::Vector2d& robot_xy, double search_radius_m) {
   const Eigen::Vector2i robot = grid.CellAt(robot_xy);
-  if (grid.IsTraversable(robot)) return robot;
+  const bool has_clear = !grid.clear.empty();
+  if (grid.IsTraversable(robot) && (!has_clear || grid.IsClear(robot))) return robot;
+  // The nearest cell where the base can turn, that it reaches driving straight (forwards or backwards); else, as a
+  // last resort, the nearest traversable cell.
   const int reach = static_cast<int>(std::ceil(search_radius_m / grid.cell_m));
-  std::optional<Eigen::Vector2i> best;
-  double best_distance = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::Vector2i> best_clear, best_traversable;
+  double clear_distance = std::numeric_limits<double>::infinity();
+  double traversable_distance = std::numeric_limits<double>::infinity();
   for (int dy = -reach; dy <= reach; ++dy) {
     for (int dx = -reach; dx <= reach; ++dx) {
       const Eigen::Vector2i cell = robot + Eigen::Vector2i(dx, dy);
       const double distance = std::hypot(dx, dy) * grid.cell_m;
-      if (distance <= search_radius_m && distance < best_distance && grid.IsTraversable(cell)) {
-        best = cell;
-        best_distance = distance;
+      if (distance > search_radius_m || !grid.IsTraversable(cell)) continue;
+      if (distance < traversable_distance) {
+        best_traversable = cell;
+        traversable_distance = distance;
+      }
+      if (has_clear && distance < clear_distance && grid.IsClear(cell) &&
+          (!grid.IsTraversable(robot) || SegmentTraversable(grid, grid.CentreOf(robot), grid.CentreOf(cell)))) {
+        best_clear = cell;
+        clear_distance = distance;
       }
     }
   }
-  return best;
+  if (best_clear) return best_clear;
+  if (grid.IsTraversable(robot)) return robot;
+  return best_traversable;
 }
 
 std::vector<std::size_t> ReachableCells(const Grid2D& grid, const Eigen::Vector2i& start) {

@@ -29,7 +29,8 @@ std::uint32_t NextStamp(const VoxelGrid& grid, GainScratch& scratch) {
 }
 
 std::vector<Eigen::Vector3f> RayDirections(const GainSettings& settings, double resolution_m) {
-  const double step_rad = settings.ray_step_deg > 0.0 ? settings.ray_step_deg * kDegToRad : resolution_m / 8.0;
+  const double step_rad =
+      settings.ray_step_deg > 0.0 ? settings.ray_step_deg * kDegToRad : resolution_m / settings.ray_spacing_range_m;
   const double low = settings.fov_min_deg * kDegToRad;
   const double high = settings.fov_max_deg * kDegToRad;
   std::vector<Eigen::Vector3f> directions;

@@ -11,6 +11,8 @@ NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase) {
   out.candidate_spacing_m = chosen.candidate_spacing_m;
   out.stop_unknown_voxels = chosen.stop_unknown_voxels;
   out.stop_surface_fraction = chosen.stop_surface_fraction;
+  out.explore_unknown_m2 = chosen.explore_unknown_m2;
+  out.ray_spacing_range_m = chosen.ray_spacing_range_m;
   return out;
 }
 

@@ -27,12 +27,20 @@ bool Roofed(const VoxelGrid& voxels, const Eigen::Vector2d& xy, double scanner_h
   return false;
 }
 
+double SecondsSince(std::chrono::steady_clock::time_point& since) {
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - since).count();
+  since = now;
+  return seconds;
+}
+
 const auto kByScore = [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score > b.score; };
 
 }  // namespace
 
 NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, const NbvSettings& settings) {
   const auto started = std::chrono::steady_clock::now();
+  auto lap = started;
   if (std::abs(map.resolution_m() - settings.resolution_m) > 1e-9) {
     throw std::invalid_argument("map resolution differs from settings.resolution_m; call SetResolution first");
   }
@@ -56,6 +64,7 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   if (plan.region_of_interest.empty()) return finish({true, "empty map"});
   const VoxelGrid voxels = map.Snapshot(plan.region_of_interest);
   plan.unknown_voxels = voxels.CountState(VoxelState::kUnknown);
+  plan.timings.snapshot_s = SecondsSince(lap);
 
   // Line 5: down-project the floor..ceiling slice to 2D and inflate obstacles by the footprint plus safety margin.
   const OccupancyMapSettings& map_settings = map.settings();
@@ -73,13 +82,17 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   plan.reachable_cells = reachable.size();
   // Path lengths to every reachable cell: measured along the way the robot can drive.
   const DistanceField field = Dijkstra(grid, *start, settings.narrow_cost_factor);
+  plan.timings.grid_s = SecondsSince(lap);
 
   // kVantage judges candidates by what they add to the surface the scans have captured so far.
   std::optional<SurfaceField> surface;
   if (settings.strategy == Strategy::kVantage) {
     surface = EstimateSurfaceField(voxels, map.Viewpoints(), SurfaceGainSettingsOf(settings));
     for (float captured : surface->captured) plan.captured_faces += captured;
+    plan.timings.captured_s = surface->captured_s;
+    plan.timings.stale_s = surface->stale_s;
   }
+  plan.timings.surface_field_s = SecondsSince(lap);
   const ScoringContext context{
       voxels, grid, field, surface ? &*surface : nullptr, Eigen::Vector2d(robot_pose.x, robot_pose.y), settings};
 
@@ -105,6 +118,7 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   if (coarse.empty()) coarse.push_back(grid.Index(*start));
   std::vector<ScoredCandidate> scored = ScoreCells(context, coarse);
   std::sort(scored.begin(), scored.end(), kByScore);
+  plan.timings.coarse_s = SecondsSince(lap);
 
   std::unordered_set<std::size_t> evaluated(coarse.begin(), coarse.end());
   std::vector<std::size_t> refine;
@@ -123,6 +137,7 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
     }
   }
   const std::vector<ScoredCandidate> refined = ScoreCells(context, refine);
+  plan.timings.refine_s = SecondsSince(lap);
   scored.insert(scored.end(), refined.begin(), refined.end());
   std::sort(scored.begin(), scored.end(), kByScore);
   plan.candidates_evaluated = scored.size();
@@ -135,19 +150,31 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   for (const ScoredCandidate& scored_candidate : scored) {
     best_gain = std::max(best_gain, scored_candidate.gain);
     best_value = std::max(best_value, scored_candidate.value);
+    plan.best_unknown_gain = std::max(plan.best_unknown_gain, scored_candidate.unknown_gain);
   }
   plan.gain = best_gain;
   const bool surface_stop = settings.strategy == Strategy::kVantage;
   plan.best_value = surface_stop ? best_value : best_gain;
   plan.stop_threshold = surface_stop ? settings.stop_surface_fraction * plan.captured_faces
                                      : static_cast<double>(settings.stop_unknown_voxels);
-  const StopDecision decision =
+  StopDecision decision =
       DecideStop(plan.best_value, plan.stop_threshold, surface_stop ? "stop_surface_fraction" : "stop_unknown_voxels",
                  map.scan_count(), settings.max_scans);
+  // The surface share says the views left are not worth a scan, but some view would still open unexplored space
+  // (a room behind a door): the phase goes on, to the best of those views only.
+  const double explore_faces = settings.explore_unknown_m2 / (settings.resolution_m * settings.resolution_m);
+  const bool capped = settings.max_scans > 0 && map.scan_count() >= settings.max_scans;
+  const bool explore_only =
+      decision.stop && surface_stop && !capped && explore_faces > 0.0 && plan.best_unknown_gain >= explore_faces;
+  if (explore_only) decision = {};
   if (decision.stop) return finish(decision);
 
   // Line 12: the next scan position (kRandom: any coarse candidate), and the path to it over the inflated grid.
   ScoredCandidate best = scored.front();
+  if (explore_only) {
+    best = *std::find_if(scored.begin(), scored.end(),
+                         [&](const ScoredCandidate& c) { return c.unknown_gain >= explore_faces; });
+  }
   if (settings.strategy == Strategy::kRandom) {
     std::mt19937_64 random(settings.random_seed * 1000003u + map.scan_count());
     best = scored[std::uniform_int_distribution<std::size_t>(0, scored.size() - 1)(random)];

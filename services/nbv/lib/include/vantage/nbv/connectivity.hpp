@@ -7,8 +7,9 @@
 
 namespace vantage::nbv {
 
-// The traversable cell to start from: the robot's own cell, or, when inflation blocks it (the robot stopped close
-// to a wall), the nearest traversable cell within `search_radius_m`.
+// The cell a path starts from: the robot's own cell when the base can turn there; else (drift left it where its
+// footprint cannot turn, or inflation blocks its cell) the nearest cell within `search_radius_m` where it can, and
+// which it reaches driving straight; else its own cell if traversable, else the nearest traversable cell.
 std::optional<Eigen::Vector2i> StartCell(const Grid2D& grid, const Eigen::Vector2d& robot_xy, double search_radius_m);
 
 // BIMBot Algorithm 2's connectivity map: the cells reachable from `start` over traversable cells (8-connected,

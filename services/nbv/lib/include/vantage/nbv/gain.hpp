@@ -14,9 +14,10 @@ struct GainSettings {
   double fov_max_deg = 90.0;
   double min_range_m = 0.6;
   double max_range_m = 70.0;
-  // Angular spacing of the rays. 0 picks resolution / 8 m (in radians): rays then lie about a voxel apart at the
-  // 8 m a room's far wall typically is, enough to touch every voxel of a room at that distance.
+  // Angular spacing of the rays. 0 picks resolution / ray_spacing_range_m (in radians): rays then lie about a voxel
+  // apart at that range, enough to touch every voxel up to it (beyond it, gains weight the sparser hits up).
   double ray_step_deg = 0.0;
+  double ray_spacing_range_m = 8.0;  // the 8 m a room's far wall typically is
 };
 
 // Unit ray directions covering 360 deg of azimuth and the vertical field of view, azimuth spacing widened by

@@ -27,6 +27,7 @@ struct NbvSettings {
   double min_range_m = 0.6;            // voxels closer than this are not resolved by a scan
   double scanner_height_m = 1.5;       // above the floor (z = 0 in the mission frame)
   double ray_step_deg = 0.0;           // angular spacing of gain rays; 0 = from the resolution (see gain.hpp)
+  double ray_spacing_range_m = 8.0;    // ... rays a voxel apart at this range
   double robot_radius_m = 0.32;        // circumscribed radius of the 0.52 x 0.365 m base: it turns and scans there
   double robot_half_width_m = 0.1825;  // it drives through passages wider than twice this (+ margins)
   double narrow_cost_factor = 3.0;     // path cost per metre through cells where it could not turn
@@ -44,11 +45,15 @@ struct NbvSettings {
   // kVantage's surface model (see surface_gain.hpp).
   double scan_step_deg = 0.25;        // the scanner's angular step the next scan is taken with
   double coverage_distance_m = 0.02;  // captured = within this of a measured point (the evaluation's 2 cm)
-  double unknown_interior_weight = 0.2;
   double unknown_transmittance = 0.7;
+  double unknown_free_path_m = 8.0;
   // kVantage stops when the best view adds less than this share of the surface captured so far (and, as every
   // strategy, when it would resolve fewer than stop_unknown_voxels).
   double stop_surface_fraction = 0.015;
+  // ... but not while a view would still open this much surface in unexplored space (its unknown gain, in m2): the
+  // share above grows with the building, while a room behind a door is worth the same in a large building as in a
+  // small one, and one view through the door sees only part of it. 0 = off.
+  double explore_unknown_m2 = 8.0;
   // kVantage: a scan from (nearly) where one was taken repeats it and adds nothing the estimate may still promise.
   double revisit_radius_m = 0.5;
   // Goals the robot was sent to and did not reach (the mission sees it in the next scan's registered pose): no

@@ -21,12 +21,16 @@ struct PhaseSettings {
   double candidate_spacing_m = 0.4;
   std::uint32_t stop_unknown_voxels = 20;
   double stop_surface_fraction = 0.005;
+  double explore_unknown_m2 = 0.0;  // see NbvSettings: structural rooms behind doors; MEP looks up, not into rooms
+  // Gain rays lie a voxel apart at this range: the far wall of a room (structural); the ceiling, which the MEP
+  // phase's upward rays meet within a few metres, so a finer map does not need 16 times the rays.
+  double ray_spacing_range_m = 8.0;
 };
 
 struct PhasedSettings {
   NbvSettings common;  // strategy, robot, scanner and decay; the phase fields of it are overwritten per phase
-  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015};
-  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002};
+  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015, 8.0, 8.0};
+  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002, 0.0, 4.0};
   bool mep_phase = true;  // false: the mission completes when the structural phase stops
   // Keep the MEP map up to date during the structural phase, so the switch is immediate (costs insertion time).
   bool prepare_mep_map = true;

@@ -30,6 +30,17 @@ struct ScoredCandidate {
   double expected_overlap = 0.0;
 };
 
+// Where a planning step's time went, for the benchmark (seconds).
+struct PlanTimings {
+  double snapshot_s = 0.0;       // region of interest and the dense snapshot of the octree
+  double grid_s = 0.0;           // down-projection, connectivity and path lengths
+  double surface_field_s = 0.0;  // kVantage: what the scans so far have captured ...
+  double captured_s = 0.0;       // ... of it: the captured share per face
+  double stale_s = 0.0;          // ... and the unknown voxels scans left unresolved in clear sight
+  double coarse_s = 0.0;         // gain of the coarse candidates
+  double refine_s = 0.0;         // gain of the fine cells around the best ones
+};
+
 struct NbvPlan {
   bool stop = false;
   std::string stop_reason;
@@ -49,9 +60,11 @@ struct NbvPlan {
   double resolution_m = 0.0;  // the map resolution planned at
   double fov_min_deg = 0.0;   // the field of view the next scan should be taken with (the planning one)
   double fov_max_deg = 0.0;
-  double best_value = 0.0;      // the most any candidate would add (what stopping is decided on)
-  double stop_threshold = 0.0;  // ... and the threshold it was compared with
-  double captured_faces = 0.0;  // kVantage: surface captured so far, in voxel faces
+  double best_value = 0.0;         // the most any candidate would add (what stopping is decided on)
+  double stop_threshold = 0.0;     // ... and the threshold it was compared with
+  double captured_faces = 0.0;     // kVantage: surface captured so far, in voxel faces
+  double best_unknown_gain = 0.0;  // kVantage: the most unexplored surface any view would open, in voxel faces
+  PlanTimings timings;
 };
 
 // BIMBot Algorithm 2 (UFOMap-based NBV) on an OctoMap map, with Vantage's changes: distinct-voxel gain bounded to the

@@ -16,12 +16,17 @@ namespace vantage::nbv {
 // (range and incidence, for the scanner's angular step) matters as much as whether it sees it at all.
 struct SurfaceGainSettings {
   GainSettings rays;
-  double scan_step_deg = 0.25;           // the real scanner's angular step (horizontal and vertical)
-  double coverage_distance_m = 0.02;     // a surface point counts as captured within this of a measured point
-  double min_incidence_cos = 0.1;        // grazier than this, a surface is not sampled usefully
-  double unknown_assumed_cos = 0.7;      // incidence assumed for a surface hidden in an unknown voxel
-  double unknown_interior_weight = 0.2;  // an unknown voxel with no occupied neighbour: more likely empty space
-  double unknown_transmittance = 0.7;    // chance that a ray passes an unknown voxel (an unknown voxel may be solid)
+  double scan_step_deg = 0.25;        // the real scanner's angular step (horizontal and vertical)
+  double coverage_distance_m = 0.02;  // a surface point counts as captured within this of a measured point
+  double min_incidence_cos = 0.1;     // grazier than this, a surface is not sampled usefully
+  double unknown_assumed_cos = 0.7;   // incidence assumed for a surface hidden in an unknown voxel
+  // An unknown voxel next to an occupied one (a frontier of a known surface) likely holds more of that surface: it
+  // counts in full, and a ray passes it with this chance.
+  double unknown_transmittance = 0.7;
+  // Unknown space away from known surfaces (a room nobody has looked into yet) is mostly empty: a ray crosses it for
+  // this mean distance before it meets a surface, so a voxel of edge e holds surface with chance 1 - exp(-e / path)
+  // and passes the ray otherwise. Per metre, not per voxel, so the whole room behind a door counts at any resolution.
+  double unknown_free_path_m = 8.0;
 };
 
 // The expected share of a surface patch a scan captures: the area within coverage distance of the scan's points,
@@ -35,6 +40,8 @@ struct SurfaceField {
   // Unknown voxels a scan had in clear sight (only free space before them, within its range and field of view) and
   // still left unknown: surface no scan resolves (inside a solid, under sub-voxel clutter). They promise nothing.
   std::vector<std::uint8_t> stale;
+  double captured_s = 0.0;  // time spent on each part, for the benchmark
+  double stale_s = 0.0;
   float At(std::size_t voxel, int side) const { return captured[6 * voxel + static_cast<std::size_t>(side)]; }
 };
 
@@ -47,7 +54,8 @@ struct SurfaceView {
   ViewEstimate base;          // BIMBot's distinct unknown-voxel count and the registrability figures
   double surface_gain = 0.0;  // sum over visible occupied faces of quality * (1 - captured): better samples
   double unknown_gain = 0.0;  // expected surface in unknown voxels: frontier voxels (next to occupied ones) in
-                              // full, the rest weighted down, each by the chance the ray reaches it, and quality
+                              // full, the rest by the chance they hold surface, each by the chance the ray reaches
+                              // it, and quality
   double value() const { return surface_gain + unknown_gain; }
 };
 
