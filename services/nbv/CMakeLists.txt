@@ -1,6 +1,7 @@
 # Next-best-view planning (BIMBot Algorithm 2): lib/ holds the algorithm steps, server/ the gRPC binding.
 add_library(vantage_nbv STATIC
   lib/src/occupancy_map.cpp
+  lib/src/occupancy_map_io.cpp
   lib/src/down_projection.cpp
   lib/src/connectivity.cpp
   lib/src/gain.cpp
@@ -12,7 +13,7 @@ add_library(vantage_nbv STATIC
   lib/src/phases.cpp
   lib/src/plan_next_view.cpp)
 target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen)
+target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen PRIVATE zstd::libzstd_shared)
 vantage_warnings(vantage_nbv)
 
 add_executable(vantage-nbv server/main.cpp)
@@ -23,6 +24,8 @@ vantage_unit_test(nbv_gain_test vantage_nbv)
 vantage_unit_test(nbv_path_test vantage_nbv)
 vantage_unit_test(nbv_plan_test vantage_nbv)
 vantage_unit_test(nbv_down_projection_test vantage_nbv)
+vantage_unit_test(nbv_map_snapshot_test vantage_nbv)
+target_include_directories(nbv_map_snapshot_test PRIVATE testing)
 target_include_directories(nbv_gain_test PRIVATE testing)
 target_include_directories(nbv_plan_test PRIVATE testing)
 

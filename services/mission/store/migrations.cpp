@@ -87,6 +87,20 @@ CREATE TABLE events (
 CREATE INDEX events_mission ON events(mission_id, event_id);
 )sql";
 
+// The nbv service's whole map as Planner.GetMapSnapshot returns it (only that service reads `data`), the latest
+// per mission: after a restart the planner is given it back (Planner.LoadMapSnapshot) and only the scans not in
+// `scan_ids` are re-sent, instead of every scan of the mission.
+const char* kMapSnapshots = R"sql(
+CREATE TABLE map_snapshots (
+  mission_id   uuid PRIMARY KEY REFERENCES missions(mission_id),
+  scan_ids     text[] NOT NULL,
+  resolution_m double precision NOT NULL,
+  stats        jsonb NOT NULL,
+  data         bytea NOT NULL,
+  created_at   timestamptz NOT NULL DEFAULT now()
+);
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& Migrations() {
@@ -96,6 +110,7 @@ const std::vector<Migration>& Migrations() {
        "CREATE INDEX scans_mission_complete ON scans(mission_id, sequence) WHERE complete;"},
       {3, "registrations keep the pose-graph refined pose beside the sequential one",
        "ALTER TABLE registrations ADD COLUMN refined_pose jsonb, ADD COLUMN refined_at timestamptz;"},
+      {4, "the latest occupancy map snapshot per mission, so a restarted planner resumes from it", kMapSnapshots},
       {5, "scans carry the motion the robot's IMU measured since its previous scan",
        "ALTER TABLE scans ADD COLUMN imu_motion jsonb, ADD COLUMN imu_motion_from_scan_id text;"},
   };

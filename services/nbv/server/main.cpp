@@ -1,13 +1,18 @@
 // vantage-nbv: binds services/nbv/lib to vantage.v1.Planner, with a per-mission occupancy map cache built from the
-// scans callers insert (after a restart the caller re-sends what PlanNextView reports missing; nothing is durable).
+// scans callers insert. The service keeps nothing on disk: the caller stores what GetMapSnapshot returns (the mission
+// service, in PostgreSQL) and after a restart loads it back with LoadMapSnapshot, then re-sends only the scans after
+// it, which PlanNextView reports missing.
 
+#include <algorithm>
 #include <cmath>
 #include <list>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -31,6 +36,7 @@ struct ServiceLimits {
   std::uint64_t max_points_per_scan = 1u << 24;
   double default_max_range_m = 70.0;
   double default_scanner_height_m = 1.5;
+  std::uint64_t max_snapshot_bytes = 1ull << 31;  // a snapshot's map, uncompressed
 };
 
 struct MissionMap {
@@ -38,13 +44,32 @@ struct MissionMap {
   std::mutex mutex;  // one insertion or plan of a mission at a time; missions run in parallel
   nbv::OccupancyMap map;
   std::set<std::string> scan_ids;
+  std::vector<std::string> scan_order;  // scan_ids in insertion order, as a snapshot lists them
 };
+
+v1::MapStats StatsOf(const MissionMap& mission) {
+  const nbv::VoxelGrid voxels = mission.map.Snapshot(mission.map.ComputeRegionOfInterest());
+  v1::MapStats stats;
+  stats.set_resolution_m(mission.map.resolution_m());
+  stats.set_occupied_voxels(voxels.CountState(nbv::VoxelState::kOccupied));
+  stats.set_free_voxels(voxels.CountState(nbv::VoxelState::kFree));
+  stats.set_unknown_voxels(voxels.CountState(nbv::VoxelState::kUnknown));
+  stats.set_scans(static_cast<std::uint32_t>(mission.scan_ids.size()));
+  return stats;
+}
 
 // Least-recently-used set of mission maps; an evicted mission is rebuilt from the scans its caller re-sends.
 class MissionMaps {
  public:
   MissionMaps(std::size_t max_missions, nbv::OccupancyMapSettings settings)
       : max_missions_(max_missions), settings_(settings) {}
+
+  // The mission's map, if the cache holds one (without creating it).
+  std::shared_ptr<MissionMap> Find(const std::string& mission_id) {
+    const std::lock_guard lock(mutex_);
+    const auto found = maps_.find(mission_id);
+    return found == maps_.end() ? nullptr : found->second;
+  }
 
   std::shared_ptr<MissionMap> Get(const std::string& mission_id) {
     const std::lock_guard lock(mutex_);
@@ -203,6 +228,7 @@ class PlannerService final : public v1::Planner::Service {
     const std::lock_guard lock(mission->mutex);
     if (mission->scan_ids.insert(request->scan_id()).second) {
       mission->map.InsertScan(mission_points, pose.translation(), max_range_m);
+      mission->scan_order.push_back(request->scan_id());
     }
     response->set_scans_in_map(static_cast<std::uint32_t>(mission->scan_ids.size()));
     spdlog::info("event=scan_inserted mission={} scan={} points={} resolution_m={} scans_in_map={}",
@@ -261,6 +287,57 @@ class PlannerService final : public v1::Planner::Service {
         v1::Phase_Name(response->plan().phase()), settings.resolution_m, result.stop, result.stop_reason,
         result.next_pose.x, result.next_pose.y, result.gain, result.unknown_voxels, result.candidates_evaluated,
         result.reachable_cells, result.path_length_m, result.planning_time_s);
+    return grpc::Status::OK;
+  }
+
+  grpc::Status GetMapSnapshot(grpc::ServerContext*, const v1::GetMapSnapshotRequest* request,
+                              v1::MapSnapshot* response) override {
+    if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
+    const std::shared_ptr<MissionMap> mission = maps_.Find(request->mission_id());
+    if (!mission) return {grpc::StatusCode::NOT_FOUND, "no map for mission " + request->mission_id()};
+    const std::lock_guard lock(mission->mutex);
+    if (mission->scan_ids.empty()) return {grpc::StatusCode::NOT_FOUND, "the map holds no scans"};
+    response->set_mission_id(request->mission_id());
+    for (const std::string& id : mission->scan_order) response->add_scan_ids(id);
+    response->set_data(mission->map.Serialize());
+    *response->mutable_stats() = StatsOf(*mission);
+    spdlog::info("event=map_snapshot mission={} scans={} bytes={} resolution_m={}", request->mission_id(),
+                 mission->scan_order.size(), response->data().size(), mission->map.resolution_m());
+    return grpc::Status::OK;
+  }
+
+  grpc::Status LoadMapSnapshot(grpc::ServerContext*, const v1::LoadMapSnapshotRequest* request,
+                               v1::LoadMapSnapshotResponse* response) override {
+    const v1::MapSnapshot& snapshot = request->snapshot();
+    if (snapshot.mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
+    const std::set<std::string> ids(snapshot.scan_ids().begin(), snapshot.scan_ids().end());
+    if (ids.size() != static_cast<std::size_t>(snapshot.scan_ids_size())) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "the snapshot lists a scan twice"};
+    }
+    const std::shared_ptr<MissionMap> mission = maps_.Get(snapshot.mission_id());
+    const std::lock_guard lock(mission->mutex);
+    // A map that has every scan of the snapshot is as new or newer: keep it.
+    const bool newer = std::includes(mission->scan_ids.begin(), mission->scan_ids.end(), ids.begin(), ids.end());
+    if (!newer) {
+      std::optional<nbv::OccupancyMap> loaded;
+      try {
+        loaded.emplace(nbv::OccupancyMap::Deserialize(snapshot.data(), limits_.max_snapshot_bytes));
+      } catch (const std::exception& error) {
+        return {grpc::StatusCode::INVALID_ARGUMENT, std::string("the snapshot cannot be read: ") + error.what()};
+      }
+      if (loaded->scan_count() != ids.size()) {
+        return {grpc::StatusCode::INVALID_ARGUMENT,
+                fmt::format("the snapshot lists {} scans but its map holds {}", ids.size(), loaded->scan_count())};
+      }
+      mission->map = std::move(*loaded);
+      mission->scan_ids = ids;
+      mission->scan_order.assign(snapshot.scan_ids().begin(), snapshot.scan_ids().end());
+    }
+    response->set_loaded(!newer);
+    response->set_scans_in_map(static_cast<std::uint32_t>(mission->scan_ids.size()));
+    *response->mutable_stats() = StatsOf(*mission);
+    spdlog::info("event=map_snapshot_loaded mission={} loaded={} scans_in_map={} resolution_m={}",
+                 snapshot.mission_id(), !newer, mission->scan_ids.size(), mission->map.resolution_m());
     return grpc::Status::OK;
   }
 

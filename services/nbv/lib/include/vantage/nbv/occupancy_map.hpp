@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <unordered_set>
 #include <vector>
 
@@ -68,6 +70,13 @@ class OccupancyMap {
   RegionOfInterest ComputeRegionOfInterest() const;
   // Dense snapshot of the octree over the ROI (voxel-aligned with the octree), with the scans' viewpoints.
   VoxelGrid Snapshot(const RegionOfInterest& roi) const;
+
+  // The whole map (settings, both octrees with every node's log-odds, the stored scans, the obstacle cells) as one
+  // zstd-compressed blob, and back: a map read back equals the one written, so the scans inserted after it and the
+  // plans made on it come out as they would have without the round trip (occupancy_map_io.cpp).
+  std::string Serialize() const;
+  // Throws std::runtime_error naming what is wrong with a truncated, corrupt or oversized blob.
+  static OccupancyMap Deserialize(const std::string& bytes, std::uint64_t max_raw_bytes = 1ull << 31);
 
  private:
   struct StoredScan {
