@@ -50,7 +50,7 @@ vantage_unit_test(registration_pose_graph_test vantage_registration)
 vantage_unit_test(registration_sim_test vantage_registration vantage_sim)
 vantage_unit_test(registration_imu_test vantage_registration vantage_sim)
 # The lidar-degraded `narrow` room: ICP from drifted odometry against NDT from an IMU-integrated guess.
-vantage_unit_test(registration_narrow_test vantage_registration vantage_sim)
+vantage_unit_test(registration_narrow_test vantage_registration vantage_sim vantage_agent)
 
 # The service binding, driven over loopback with simulated scans.
 vantage_unit_test(registration_server_test vantage_common vantage_proto vantage_registration vantage_sim)

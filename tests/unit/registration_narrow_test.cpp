@@ -1,13 +1,19 @@
 // The lidar-degraded `narrow` room (3 × 3 × 3 m, four bare walls): scans chained through the room, each registered
 // against the map of the earlier ones, from a drifted odometry prior by ICP and from an IMU-integrated guess by NDT.
-// The IMU readings are synthesized from the true motion with bias and noise (the simulator has no IMU driver yet).
+// The IMU is the simulator's (sim/sim_imu: per-unit bias, white noise) riding the true motion between the scans,
+// integrated as the robot's agent does it (agent/imu_leg): biases from a minute at rest, then the leg.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "agent/imu_leg.hpp"
 #include "registration_sim_sequence.hpp"
+#include "sim/motion.hpp"
+#include "sim/sim_imu.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/imu_integration.hpp"
@@ -23,6 +29,26 @@ struct Chain {
 };
 
 enum class Prior { kOdometry, kImu };
+
+drivers::Waypoint PlanarOf(const Eigen::Isometry3d& pose) {
+  return {pose.translation().x(), pose.translation().y(), YawOf(pose)};
+}
+
+// The scanner's motion from `from` to `to` as the simulated IMU on the base measures it: a minute at rest (the scan
+// at `from`), then the drive, at 0.4 m/s and 30 °/s mean rates.
+Eigen::Isometry3d ImuMotion(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, std::uint64_t seed) {
+  constexpr double kRestS = 60.0;
+  const drivers::Waypoint start = PlanarOf(from), end = PlanarOf(to);
+  const double turn_rad = std::abs(std::remainder(end.yaw_rad - start.yaw_rad, 2 * M_PI));
+  const double duration_s =
+      2.0 * std::max({std::hypot(end.x - start.x, end.y - start.y) / 0.4, turn_rad / (30.0 * M_PI / 180.0), 1.0});
+  sim::MotionTimeline timeline(start);
+  timeline.Add({kRestS, duration_s, start, end});
+  sim::SimImu imu([&timeline](double t) { return timeline.At(t); }, seed);
+  const std::vector<ImuReading> at_rest = agent::ToReadings(imu.ReadUntil(kRestS));
+  const std::vector<ImuReading> leg = agent::ToReadings(imu.ReadUntil(kRestS + duration_s + 1.0));
+  return IntegrateLeg(leg, from, EstimateBiasAtRest(at_rest, from.linear()));
+}
 
 class NarrowRoom : public ::testing::Test {
  protected:
@@ -59,9 +85,7 @@ class NarrowRoom : public ::testing::Test {
       if (prior == Prior::kOdometry) {
         guess = testing::WithOdometryError(scans[i].truth, odometry_m, odometry_deg, random);
       } else {
-        const testing::SimImuLeg imu = testing::SimulateImuLeg(scans[i - 1].truth, scans[i].truth, {}, random);
-        const Eigen::Isometry3d& start = chain.poses.back();
-        guess = start * IntegrateLeg(imu.leg, start, EstimateBiasAtRest(imu.at_rest, start.linear()));
+        guess = chain.poses.back() * ImuMotion(scans[i - 1].truth, scans[i].truth, 40 + i);
       }
       const RegistrationResult result =
           RegisterScan({scans[i].points, false, guess, scans[i].truth.translation().z()}, map, {}, settings);
