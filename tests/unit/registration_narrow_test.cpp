@@ -114,7 +114,8 @@ std::vector<testing::SimScan>* NarrowRoom::scans_ = nullptr;
 // on the spot in a tight room slips by that much; the gyro keeps heading to a tenth of a degree. So ICP from the
 // drifted odometry maps the room wrongly while NDT from the IMU-integrated guess maps it — and the controls show
 // honestly that the IMU guess is what does it: NDT from the same odometry fails the same way, ICP from the IMU guess
-// maps it too.
+// maps it too. The fit a quarter turn off is perfect, so only its distance from the prior gives it away: the gate
+// rejects it (the mission rescans instead of merging it).
 TEST_F(NarrowRoom, IcpFromDriftedOdometryTakesTheWrongWallWhereNdtFromTheImuMapsIt) {
   ASSERT_GE(scans_->size(), 3u);
   const double drift_m = 0.3, drift_deg = 50.0;
@@ -134,6 +135,13 @@ TEST_F(NarrowRoom, IcpFromDriftedOdometryTakesTheWrongWallWhereNdtFromTheImuMaps
 
   EXPECT_GT(icp_odometry.largest_deg, 45.0);
   EXPECT_GT(icp_odometry.largest_m, 0.5);
+  for (std::size_t i = 1; i < scans_->size(); ++i) {
+    if (RotationAngleDeg(icp_odometry.poses[i], (*scans_)[i].truth) > 45.0) {
+      EXPECT_FALSE(icp_odometry.quality[i].passed) << "scan " << i << " merged a quarter turn off";
+      EXPECT_NE(icp_odometry.quality[i].reason.find("away from its prior"), std::string::npos)
+          << icp_odometry.quality[i].reason;
+    }
+  }
   for (std::size_t i = 1; i < scans_->size(); ++i) {
     EXPECT_LE(TranslationDistance(ndt_imu.poses[i], (*scans_)[i].truth), 0.005) << "scan " << i;
     EXPECT_LE(RotationAngleDeg(ndt_imu.poses[i], (*scans_)[i].truth), 0.05) << "scan " << i;

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
+#include "vantage/common/pose.hpp"
 #include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
@@ -52,6 +54,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
       std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.radii_m.front()) {
     result.pose.translation().z() = scan.scanner_height_m;
   }
+  const Eigen::Isometry3d prior = result.pose;
   // Line 3: crop the combined map around the robot's position.
   auto step = std::chrono::steady_clock::now();
   MapCrop crop = map.Crop(result.pose.translation(), settings.crop_radius_m, map_scan_ids);
@@ -102,6 +105,16 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   };
   if (!icp.ok) fail("ICP ran out of correspondences");
   if (!aligned) fail("NDT did not converge");
+  const double moved_m = TranslationDistance(result.pose, prior);
+  const double moved_deg = RotationAngleDeg(result.pose, prior);
+  if (moved_m > settings.gate.max_prior_translation_m || moved_deg > settings.gate.max_prior_rotation_deg) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "aligned %.2f m / %.1f deg away from its prior (at most %.2f m / %.1f deg): likely a wrong but "
+                  "alike fit (a symmetric room)",
+                  moved_m, moved_deg, settings.gate.max_prior_translation_m, settings.gate.max_prior_rotation_deg);
+    fail(why);
+  }
   result.quality.time_s = SecondsSince(start);
   return result;
 }

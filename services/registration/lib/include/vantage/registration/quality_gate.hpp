@@ -39,6 +39,11 @@ struct QualityGateSettings {
   double min_overlap = 0.1;
   double min_inliers_of_overlap = 0.38;  // fitness / overlap
   double min_hessian_eigenvalue = 0.01;
+  // A scan aligned much farther from its prior than odometry errs (BIMBot: 20–40 cm and a few degrees per leg) more
+  // likely fits a wrong but alike structure — a bare symmetric room a quarter turn off fits perfectly — than the
+  // prior was that wrong: such a scan is rescanned, not merged.
+  double max_prior_translation_m = 1.0;
+  double max_prior_rotation_deg = 20.0;
 };
 
 // Measures fitness, RMSE, overlap and the Hessian's smallest eigenvalue of `source` (scanner frame) at `pose`.
