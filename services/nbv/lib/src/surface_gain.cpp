@@ -190,7 +190,10 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
   started = std::chrono::steady_clock::now();
   field.stale.assign(grid.states.size(), 0);
   GainSettings all_round = settings.rays;
-  all_round.fov_min_deg = -90.0;
+  // Candidates look no lower than the phase's field of view from the scanner height every scan was taken at: when
+  // that is above the horizon (MEP), the unknown voxels they meet beyond min range lie above that height, where no
+  // scan's downward ray reaches.
+  all_round.fov_min_deg = settings.rays.fov_min_deg > 0.0 ? 0.0 : -90.0;
   all_round.fov_max_deg = 90.0;
   // Stale voxels are the ones rays meet: as dense as a room's far wall needs, whatever the phase's candidate rays.
   all_round.ray_spacing_range_m = std::max(all_round.ray_spacing_range_m, 8.0);
