@@ -23,20 +23,40 @@ Eigen::Vector3i CoordOf(const VoxelGrid& grid, std::size_t index) {
   return {static_cast<int>(index % sx), static_cast<int>((index / sx) % sy), static_cast<int>(index / (sx * sy))};
 }
 
+// The 26 neighbour offsets of a voxel and their unit directions, in a fixed order (bit i of a neighbour mask).
+struct NeighbourOffsets {
+  Eigen::Vector3i offset[26];
+  Eigen::Vector3d unit[26];
+  NeighbourOffsets() {
+    int i = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          offset[i] = Eigen::Vector3i(dx, dy, dz);
+          unit[i] = offset[i].cast<double>().normalized();
+          ++i;
+        }
+  }
+};
+const NeighbourOffsets kNeighbours;
+
+// Which of a voxel's 26 neighbours are free: what its surface normal is estimated from, whoever looks at it.
+std::uint32_t FreeNeighbours(const VoxelGrid& grid, const Eigen::Vector3i& voxel) {
+  std::uint32_t mask = 0;
+  for (int i = 0; i < 26; ++i) {
+    const Eigen::Vector3i next = voxel + kNeighbours.offset[i];
+    if (grid.Contains(next) && grid.At(next) == VoxelState::kFree) mask |= 1u << i;
+  }
+  return mask;
+}
+
 // The outward normal of the surface in an occupied voxel, as seen from `towards_viewer`: the mean offset of the
 // free neighbours on the viewer's side (a wall voxel has free space in front of it). Falls back to facing the viewer.
-Eigen::Vector3d FaceNormal(const VoxelGrid& grid, const Eigen::Vector3i& voxel, const Eigen::Vector3d& towards_viewer) {
+Eigen::Vector3d FaceNormal(std::uint32_t free_neighbours, const Eigen::Vector3d& towards_viewer) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Eigen::Vector3i offset(dx, dy, dz);
-        const Eigen::Vector3i next = voxel + offset;
-        if (offset.dot(offset) == 0 || !grid.Contains(next) || grid.At(next) != VoxelState::kFree) continue;
-        const Eigen::Vector3d unit = offset.cast<double>().normalized();
-        if (unit.dot(towards_viewer) > 0.0) sum += unit;
-      }
-    }
+  for (int i = 0; i < 26; ++i) {
+    if ((free_neighbours >> i & 1u) != 0 && kNeighbours.unit[i].dot(towards_viewer) > 0.0) sum += kNeighbours.unit[i];
   }
   const double norm = sum.norm();
   return norm > 1e-9 ? Eigen::Vector3d(sum / norm) : towards_viewer;
@@ -168,6 +188,7 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
       const std::size_t index = occupied[n];
       const Eigen::Vector3i voxel = CoordOf(grid, index);
       const Eigen::Vector3d centre = grid.CentreOf(voxel);
+      const std::uint32_t free_neighbours = FreeNeighbours(grid, voxel);
       for (std::size_t i = 0; i < count; ++i) {
         const ScanViewpoint& scan = scans[first + i];
         const Eigen::Vector3d offset = centre - scan.origin;
@@ -178,7 +199,7 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
         const double elevation = std::asin(std::clamp(direction.z(), -1.0, 1.0));
         if (elevation < scan.min_elevation_deg * kDegToRad || elevation > scan.max_elevation_deg * kDegToRad) continue;
         if (images[i].At(std::atan2(direction.y(), direction.x()), elevation) < range - neighbour_m) continue;
-        const Eigen::Vector3d normal = FaceNormal(grid, voxel, -direction);
+        const Eigen::Vector3d normal = FaceNormal(free_neighbours, -direction);
         const double quality = SamplingQuality(range, normal.dot(-direction), settings);
         float& captured = field.captured[6 * index + static_cast<std::size_t>(SideOf(normal))];
         captured = static_cast<float>(1.0 - (1.0 - captured) * (1.0 - quality));
@@ -249,7 +270,7 @@ SurfaceView EstimateSurfaceView(const VoxelGrid& grid, const SurfaceField& field
         if (scratch.stamps[index] != stamp) {
           scratch.stamps[index] = stamp;
           const Eigen::Vector3i voxel = CoordOf(grid, index);
-          const Eigen::Vector3d normal = FaceNormal(grid, voxel, -direction);
+          const Eigen::Vector3d normal = FaceNormal(FreeNeighbours(grid, voxel), -direction);
           const double incidence = normal.dot(-direction);
           const double quality = SamplingQuality(range_m, incidence, settings);
           const double missing = 1.0 - field.At(index, SideOf(normal));
