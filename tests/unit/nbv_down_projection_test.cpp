@@ -1,6 +1,8 @@
 // The down-projection on synthetic voxel grids: a 2D cell is free only where the whole floor..robot-height band of
 // its column is known, and the footprint keeps off unknown cells as it keeps off obstacles.
 
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "vantage/nbv/down_projection.hpp"
@@ -85,6 +87,25 @@ TEST(NbvDownProjection, UnderTheScannersBlindConeIsWhereTheBaseStood) {
   // A layer the lowest ray did reach there (a table top at 0.8..1.2 m, 0.2 m from the scanner) stays unknown.
   SetColumn(voxels, 5, 5, 2, 2, VoxelState::kUnknown);
   EXPECT_EQ(DownProject(voxels, {}, 0.1, kBand).states[grid.Index({21, 21})], CellState::kUnknown);
+}
+
+TEST(NbvDownProjection, FreeSpaceComesFromTheFinerOctreeWhenTheMapKeepsOne) {
+  // A shelf fills the north 0.1 m of a 0.4 m voxel no scan has seen inside: rays along the aisle crossed the voxel's
+  // south part, so the coarse voxel is free; the 0.1 m band (the MEP octree) knows the shelf's part is unknown.
+  VoxelGrid voxels = OpenRoom();
+  auto band = std::make_shared<VoxelGrid>();
+  band->resolution_m = 0.1;
+  band->size = Eigen::Vector3i(40, 40, 16);
+  band->states.assign(static_cast<std::size_t>(band->size.prod()), VoxelState::kFree);
+  for (int z = 0; z < 16; ++z)
+    for (int y = 23; y < 24; ++y)
+      for (int x = 20; x < 24; ++x) band->states[band->Index({x, y, z})] = VoxelState::kUnknown;
+  EXPECT_TRUE(DownProject(voxels, {}, 0.1, kBand).IsTraversable({21, 22}));  // the coarse voxel alone
+  voxels.fine_band = band;
+  const Grid2D grid = DownProject(voxels, {}, 0.1, kBand);
+  EXPECT_EQ(grid.states[grid.Index({21, 23})], CellState::kUnknown);
+  EXPECT_FALSE(grid.IsTraversable({21, 21}));  // 0.2 m from the unknown cells
+  EXPECT_TRUE(grid.IsTraversable({21, 20}));   // 0.3 m
 }
 
 }  // namespace

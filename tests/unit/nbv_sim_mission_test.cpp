@@ -66,10 +66,10 @@ TEST(NbvSimMission, RandomPosesAreReachableAndPathsCollisionFree) {
   ExpectReachableAndCollisionFree(Strategy::kRandom);
 }
 TEST(NbvSimMission, LabBimbotPosesAreReachableAndPathsCollisionFree) {
-  ExpectReachableAndCollisionFree(Strategy::kBimbot, "lab", 3);
+  ExpectReachableAndCollisionFree(Strategy::kBimbot, "lab", 2);
 }
 TEST(NbvSimMission, LabVantagePosesAreReachableAndPathsCollisionFree) {
-  ExpectReachableAndCollisionFree(Strategy::kVantage, "lab", 3);
+  ExpectReachableAndCollisionFree(Strategy::kVantage, "lab", 2);
 }
 
 }  // namespace

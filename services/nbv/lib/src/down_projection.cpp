@@ -31,7 +31,8 @@ bool UnderBlindCone(const std::vector<ScanViewpoint>& viewpoints, const Eigen::V
 // chair seat, a shelf board or a table top the scans have not seen yet may sit in an unknown layer above free floor.
 // An occupied layer counts as known: the measured points in it (the obstacle cells) say where in the voxel the
 // obstacle lies, so the rest of a wall's voxel stays open for a door.
-bool BandKnown(const VoxelGrid& voxels, const Eigen::Vector2d& xy, int layer_first, int layer_last) {
+bool BandKnown(const VoxelGrid& voxels, const std::vector<ScanViewpoint>& viewpoints, const Eigen::Vector2d& xy,
+               int layer_first, int layer_last) {
   if (layer_first > layer_last) return false;
   const Eigen::Vector3i column = voxels.VoxelAt({xy.x(), xy.y(), voxels.min_corner.z()});
   for (int layer = layer_first; layer <= layer_last; ++layer) {
@@ -39,7 +40,7 @@ bool BandKnown(const VoxelGrid& voxels, const Eigen::Vector2d& xy, int layer_fir
     if (!voxels.Contains(voxel)) return false;
     if (voxels.At(voxel) != VoxelState::kUnknown) continue;
     const double top_z = voxels.min_corner.z() + (layer + 1) * voxels.resolution_m;
-    if (!UnderBlindCone(voxels.viewpoints, xy, top_z)) return false;
+    if (!UnderBlindCone(viewpoints, xy, top_z)) return false;
   }
   return true;
 }
@@ -78,10 +79,12 @@ Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vect
   grid.states.assign(grid.cell_count(), CellState::kUnknown);
   grid.traversable.assign(grid.cell_count(), 0);
 
-  const auto [layer_first, layer_last] = BandLayers(voxels, settings);
+  // Free space from the finest octree the map keeps (see VoxelGrid::fine_band).
+  const VoxelGrid& band = voxels.fine_band ? *voxels.fine_band : voxels;
+  const auto [layer_first, layer_last] = BandLayers(band, settings);
   for (int y = 0; y < grid.size.y(); ++y) {
     for (int x = 0; x < grid.size.x(); ++x) {
-      if (BandKnown(voxels, grid.CentreOf({x, y}), layer_first, layer_last)) {
+      if (BandKnown(band, voxels.viewpoints, grid.CentreOf({x, y}), layer_first, layer_last)) {
         grid.states[grid.Index({x, y})] = CellState::kFree;
       }
     }

@@ -108,26 +108,37 @@ RegionOfInterest OccupancyMap::ComputeRegionOfInterest() const {
 }
 
 VoxelGrid OccupancyMap::Snapshot(const RegionOfInterest& roi) const {
-  VoxelGrid grid;
-  grid.resolution_m = settings_.resolution_m;
+  VoxelGrid grid = SnapshotOf(*tree_, roi);
   grid.viewpoints = Viewpoints();
+  if (prepared_ && prepared_resolution_m_ < settings_.resolution_m && !roi.empty()) {
+    RegionOfInterest band = roi;
+    band.min.z() = std::max(roi.min.z(), settings_.obstacle_min_z_m - prepared_resolution_m_);
+    band.max.z() = std::min(roi.max.z(), settings_.obstacle_max_z_m + prepared_resolution_m_);
+    if (!band.empty()) grid.fine_band = std::make_shared<const VoxelGrid>(SnapshotOf(*prepared_, band));
+  }
+  return grid;
+}
+
+VoxelGrid OccupancyMap::SnapshotOf(const octomap::OcTree& tree, const RegionOfInterest& roi) {
+  const double resolution = tree.getResolution();
+  VoxelGrid grid;
+  grid.resolution_m = resolution;
   if (roi.empty()) return grid;
-  const double resolution = settings_.resolution_m;
   const double half = 0.5 * resolution;
   // Align the grid with the octree's voxels: its corners are voxel corners.
   const octomap::OcTreeKey min_key =
-      tree_->coordToKey(octomap::point3d(static_cast<float>(roi.min.x() + half), static_cast<float>(roi.min.y() + half),
-                                         static_cast<float>(roi.min.z() + half)));
+      tree.coordToKey(octomap::point3d(static_cast<float>(roi.min.x() + half), static_cast<float>(roi.min.y() + half),
+                                       static_cast<float>(roi.min.z() + half)));
   const octomap::OcTreeKey max_key =
-      tree_->coordToKey(octomap::point3d(static_cast<float>(roi.max.x() - half), static_cast<float>(roi.max.y() - half),
-                                         static_cast<float>(roi.max.z() - half)));
-  const octomap::point3d min_centre = tree_->keyToCoord(min_key);
+      tree.coordToKey(octomap::point3d(static_cast<float>(roi.max.x() - half), static_cast<float>(roi.max.y() - half),
+                                       static_cast<float>(roi.max.z() - half)));
+  const octomap::point3d min_centre = tree.keyToCoord(min_key);
   grid.min_corner = Eigen::Vector3d(min_centre.x() - half, min_centre.y() - half, min_centre.z() - half);
   grid.size = Eigen::Vector3i(max_key[0] - min_key[0] + 1, max_key[1] - min_key[1] + 1, max_key[2] - min_key[2] + 1);
   grid.states.assign(static_cast<std::size_t>(grid.size.prod()), VoxelState::kUnknown);
 
-  for (auto it = tree_->begin_leafs_bbx(min_key, max_key), end = tree_->end_leafs_bbx(); it != end; ++it) {
-    const VoxelState state = tree_->isNodeOccupied(*it) ? VoxelState::kOccupied : VoxelState::kFree;
+  for (auto it = tree.begin_leafs_bbx(min_key, max_key), end = tree.end_leafs_bbx(); it != end; ++it) {
+    const VoxelState state = tree.isNodeOccupied(*it) ? VoxelState::kOccupied : VoxelState::kFree;
     // A pruned leaf covers several voxels: fill all of them that lie in the grid.
     const octomap::point3d centre = it.getCoordinate();
     const double leaf_half = 0.5 * it.getSize();

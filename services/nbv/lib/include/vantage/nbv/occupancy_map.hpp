@@ -68,7 +68,8 @@ class OccupancyMap {
   // for a building runs from the floor layer to the ceiling layer and wall to wall. Unknown space outside it cannot
   // be inside the building as sensed so far; it grows as scans see further.
   RegionOfInterest ComputeRegionOfInterest() const;
-  // Dense snapshot of the octree over the ROI (voxel-aligned with the octree), with the scans' viewpoints.
+  // Dense snapshot of the octree over the ROI (voxel-aligned with the octree), with the scans' viewpoints and, when a
+  // finer octree is kept beside it, the robot's height band from that one.
   VoxelGrid Snapshot(const RegionOfInterest& roi) const;
 
   // The whole map (settings, both octrees with every node's log-odds, the stored scans, the obstacle cells) as one
@@ -87,6 +88,7 @@ class OccupancyMap {
     double max_elevation_deg;
   };
   static void Insert(octomap::OcTree& tree, const StoredScan& scan);
+  static VoxelGrid SnapshotOf(const octomap::OcTree& tree, const RegionOfInterest& roi);
 
   OccupancyMapSettings settings_;
   std::unique_ptr<octomap::OcTree> tree_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,10 @@ struct VoxelGrid {
   std::vector<VoxelState> states;  // x fastest, then y, then z
   // The scans the map holds: where the base stood (the down-projection needs it under the scanner's blind cone).
   std::vector<ScanViewpoint> viewpoints;
+  // The robot's height band from the map's finer octree (the MEP one, kept beside the 0.4 m one), when it has one:
+  // the down-projection reads free space from it, since a 0.4 m voxel is free once rays crossed any part of it, and
+  // one beside a shelf can reach 0.25 m into the shelf. Null when the map has none.
+  std::shared_ptr<const VoxelGrid> fine_band;
 
   bool Contains(const Eigen::Vector3i& voxel) const {
     return (voxel.array() >= 0).all() && (voxel.array() < size.array()).all();
