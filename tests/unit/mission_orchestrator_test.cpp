@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "mission/orchestrator.hpp"
 #include "mission/testing/test_database.hpp"
@@ -45,15 +46,17 @@ class MissionOrchestratorTest : public ::testing::Test {
   }
 
   // Scans at a true world pose and stores the scan as the robot would upload it, with the drifted odometry pose.
+  // `imu_motion`: the motion since the previous scan as the robot's IMU measured it.
   v1::ScanHeader ScanAndStore(std::uint32_t sequence, const Eigen::Isometry3d& true_scanner_world,
-                              const Eigen::Isometry3d& odom_from_world) {
+                              const Eigen::Isometry3d& odom_from_world,
+                              std::optional<Eigen::Isometry3d> imu_motion = std::nullopt) {
     drivers::ScanSettings scan_settings;
     scan_settings.horizontal_step_deg = 0.5;
     scan_settings.vertical_step_deg = 0.5;
     const drivers::Scan scan = scanner_.CaptureAt(true_scanner_world, scan_settings);
     const std::vector<v1::PackedCloud> chunks = PackChunks(scan.points);
     v1::ScanHeader header;
-    header.set_scan_id("scan-" + std::to_string(sequence));
+    header.set_scan_id(mission_.mission_id().substr(0, 8) + "-scan-" + std::to_string(sequence));
     header.set_robot_id(mission_.robot_id());
     header.set_mission_id(mission_.mission_id());
     header.set_sequence(sequence);
@@ -63,6 +66,10 @@ class MissionOrchestratorTest : public ::testing::Test {
     header.mutable_scanner()->set_max_range_m(70.0);
     header.set_chunk_count(static_cast<std::uint32_t>(chunks.size()));
     header.set_point_count(scan.points.size());
+    if (imu_motion) {
+      *header.mutable_imu_motion() = ToProto(*imu_motion, "previous_scan");
+      header.set_imu_motion_from_scan_id(mission_.mission_id().substr(0, 8) + "-scan-" + std::to_string(sequence - 1));
+    }
     std::map<std::uint32_t, v1::PackedCloud> by_index;
     for (std::size_t i = 0; i < chunks.size(); ++i) by_index[static_cast<std::uint32_t>(i)] = chunks[i];
     EXPECT_TRUE(store_->StoreScan(header, by_index).complete);
@@ -157,6 +164,58 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
     EXPECT_EQ(rescan->plan.path_size(), 1);
     EXPECT_EQ(after.state(), v1::MISSION_STATE_MOVING);
     EXPECT_EQ(after.scans_registered(), 1u);
+  }
+}
+
+// A mission set to NDT registers each scan from the motion the robot's IMU measured (stored with the scan), so an
+// odometry whose heading slipped by 40° on the way does not matter; the same scans in an ICP mission start from that
+// odometry and are not merged (the gate rejects a fit that far from its prior).
+TEST_F(MissionOrchestratorTest, NdtMissionRegistersFromTheImuMotionStoredWithTheScan) {
+  for (const std::string method : {"ndt", "icp"}) {
+    v1::MissionSettings settings;
+    settings.set_horizontal_step_deg(0.5);
+    settings.set_vertical_step_deg(0.5);
+    settings.set_registration_method(method);
+    mission_ = store_->CreateMission(store_->RegisterRobot("sim-" + method).robot_id(), method, WithDefaults(settings));
+    const Eigen::Isometry3d first_world =
+        PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
+    ScanAndStore(1, first_world, Eigen::Isometry3d::Identity());
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+    const std::vector<v1::ScanRecord> first = store_->ListScans(mission_.mission_id());
+    ASSERT_EQ(first.size(), 1u);
+    const std::optional<StoredPlan> plan = store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL);
+    ASSERT_TRUE(plan.has_value() && !plan->plan.stop());
+    const Eigen::Isometry3d world_from_mission = first_world * ToIsometry(first[0].estimated_pose()).inverse();
+    const v1::Pose2D& next = plan->plan.next_pose();
+    const Eigen::Isometry3d second_world = world_from_mission * PlanarPose(next.x(), next.y(), next.yaw_rad(), 1.4);
+
+    // The odometry reports the true leg followed by a slip of 10 cm and 40°; the IMU the true leg within 3 cm / 0.05°.
+    const Eigen::Isometry3d slip = PlanarPose(0.1, 0.05, 40.0 * M_PI / 180.0);
+    const Eigen::Isometry3d odom_from_world = second_world * slip * second_world.inverse();
+    const Eigen::Isometry3d imu_motion =
+        first_world.inverse() * second_world * PlanarPose(0.03, -0.01, 0.05 * M_PI / 180.0);
+    store_->TransitionMission(mission_.mission_id(), v1::MISSION_STATE_SCANNING, "robot scans");
+    ScanAndStore(2, second_world, odom_from_world, imu_motion);
+    RunUntilIdle(*orchestrator);
+
+    const std::vector<v1::ScanRecord> scans = store_->ListScans(mission_.mission_id());
+    ASSERT_EQ(scans.size(), 2u);
+    ASSERT_TRUE(scans[1].header().has_imu_motion()) << "the IMU motion is stored with the scan";
+    const Eigen::Isometry3d truth_mission = world_from_mission.inverse() * second_world;
+    const Eigen::Isometry3d estimated = ToIsometry(scans[1].estimated_pose());
+    std::printf("%s: scan 2 passed=%d error %.4f m %.3f deg; %s\n", method.c_str(), scans[1].quality().passed(),
+                TranslationDistance(estimated, truth_mission), RotationAngleDeg(estimated, truth_mission),
+                scans[1].quality().reason().c_str());
+    if (method == "ndt") {
+      EXPECT_TRUE(scans[1].quality().passed()) << scans[1].quality().reason();
+      EXPECT_LT(TranslationDistance(estimated, truth_mission), 0.01);
+      EXPECT_LT(RotationAngleDeg(estimated, truth_mission), 0.1);
+    } else {
+      EXPECT_FALSE(scans[1].quality().passed() && TranslationDistance(estimated, truth_mission) < 0.01)
+          << "ICP from an odometry 40 deg off was not expected to land; the IMU would not be what makes NDT work";
+      EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 1u) << "nothing wrong is merged";
+    }
   }
 }
 
