@@ -7,7 +7,7 @@
 
 #include "mission/fleet_service.hpp"
 #include "mission/robot_gateway.hpp"
-#include "mission/testing/test_database.hpp"
+#include "mission/testing/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/pose.hpp"
 
@@ -15,14 +15,10 @@ namespace vantage::mission {
 namespace {
 
 // The gateway and fleet services behind a real gRPC server on a loopback port, over a real database.
-class MissionGatewayTest : public ::testing::Test {
+class MissionGatewayTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
-    url_ = testing::TestDatabaseUrl();
-    testing::ResetTestDatabase(url_);
-    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
-    store_ = std::make_unique<Store>(*pool_);
-    store_->Migrate();
+    StoreFixture::SetUp();
     RobotGatewaySettings settings;
     settings.limits.max_points_per_chunk = 1000;
     settings.limits.max_chunks_per_scan = 16;
@@ -109,9 +105,6 @@ class MissionGatewayTest : public ::testing::Test {
     return task;
   }
 
-  std::string url_;
-  std::unique_ptr<ConnectionPool> pool_;
-  std::unique_ptr<Store> store_;
   ChangeNotifier notifier_;
   std::unique_ptr<RobotGateway> gateway_;
   std::unique_ptr<FleetService> fleet_;

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "mission/orchestrator.hpp"
-#include "mission/testing/test_database.hpp"
+#include "mission/testing/store_fixture.hpp"
 #include "service_process.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
@@ -19,14 +19,10 @@
 namespace vantage::mission {
 namespace {
 
-class MissionOrchestratorTest : public ::testing::Test {
+class MissionOrchestratorTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
-    url_ = testing::TestDatabaseUrl();
-    testing::ResetTestDatabase(url_);
-    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
-    store_ = std::make_unique<Store>(*pool_);
-    store_->Migrate();
+    StoreFixture::SetUp();
     registration_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_REGISTRATION_BINARY);
     planner_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_NBV_BINARY);
     const v1::Robot robot = store_->RegisterRobot("sim-1");
@@ -81,9 +77,6 @@ class MissionOrchestratorTest : public ::testing::Test {
     }
   }
 
-  std::string url_;
-  std::unique_ptr<ConnectionPool> pool_;
-  std::unique_ptr<Store> store_;
   ChangeNotifier notifier_;
   std::unique_ptr<vantage::testing::ServiceProcess> registration_;
   std::unique_ptr<vantage::testing::ServiceProcess> planner_;

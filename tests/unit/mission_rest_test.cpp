@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "mission/http/http_stack.hpp"
-#include "mission/testing/test_database.hpp"
+#include "mission/testing/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 
 namespace vantage::mission::http {
@@ -65,14 +65,10 @@ std::uint32_t UintAt(const std::string& bytes, std::size_t offset) {
 
 constexpr char kToken[] = "operator-test-token";
 
-class MissionRestTest : public ::testing::Test {
+class MissionRestTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
-    url_ = testing::TestDatabaseUrl();
-    testing::ResetTestDatabase(url_);
-    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
-    store_ = std::make_unique<Store>(*pool_);
-    store_->Migrate();
+    StoreFixture::SetUp();
     fleet_ = std::make_unique<FleetService>(*store_, notifier_);
     robot_ = store_->RegisterRobot("rest-robot");
     mission_ = store_->CreateMission(robot_.robot_id(), "rest mission", {});
@@ -117,9 +113,6 @@ class MissionRestTest : public ::testing::Test {
 
   std::string MissionPath(const std::string& rest = "") const { return "/v1/missions/" + mission_.mission_id() + rest; }
 
-  std::string url_;
-  std::unique_ptr<ConnectionPool> pool_;
-  std::unique_ptr<Store> store_;
   ChangeNotifier notifier_;
   std::unique_ptr<FleetService> fleet_;
   v1::Robot robot_;

@@ -3,22 +3,18 @@
 #include <thread>
 
 #include "mission/state_machine.hpp"
-#include "mission/store/store.hpp"
 #include "mission/store/migrations.hpp"
-#include "mission/testing/test_database.hpp"
+#include "mission/store/store.hpp"
+#include "mission/testing/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 
 namespace vantage::mission {
 namespace {
 
-class MissionStoreTest : public ::testing::Test {
+// Not migrated by the fixture: some tests are about migrating.
+class MissionStoreTest : public testing::StoreFixture {
  protected:
-  void SetUp() override {
-    url_ = testing::TestDatabaseUrl();
-    testing::ResetTestDatabase(url_);
-    pool_ = std::make_unique<ConnectionPool>(ConnectionPoolSettings{.database_url = url_});
-    store_ = std::make_unique<Store>(*pool_);
-  }
+  MissionStoreTest() : StoreFixture(/*migrate=*/false) {}
 
   long Count(const std::string& sql) {
     pqxx::connection connection(url_);
@@ -62,9 +58,6 @@ class MissionStoreTest : public ::testing::Test {
     return chunks;
   }
 
-  std::string url_;
-  std::unique_ptr<ConnectionPool> pool_;
-  std::unique_ptr<Store> store_;
   int robots_ = 0;
 };
 
