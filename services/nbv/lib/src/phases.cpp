@@ -13,6 +13,7 @@ NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase) {
   out.stop_surface_fraction = chosen.stop_surface_fraction;
   out.explore_unknown_m2 = chosen.explore_unknown_m2;
   out.ray_spacing_range_m = chosen.ray_spacing_range_m;
+  out.stop_window_m = chosen.stop_window_m;
   return out;
 }
 

@@ -157,21 +157,35 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   plan.best_value = surface_stop ? best_value : best_gain;
   plan.stop_threshold = surface_stop ? settings.stop_surface_fraction * plan.captured_faces
                                      : static_cast<double>(settings.stop_unknown_voxels);
+  if (surface_stop && settings.stop_window_m > 0.0) {
+    // The view that adds the most for the surface captured around it decides (at least the paper's threshold).
+    const CapturedNearby nearby(voxels, surface->captured);
+    double best_ratio = -1.0;
+    for (const ScoredCandidate& c : scored) {
+      const double threshold = std::max(settings.stop_surface_fraction * nearby.Around(c.xy, settings.stop_window_m),
+                                        static_cast<double>(settings.stop_unknown_voxels));
+      if (c.value / threshold > best_ratio) {
+        best_ratio = c.value / threshold;
+        plan.best_value = c.value;
+        plan.stop_threshold = threshold;
+      }
+    }
+  }
   StopDecision decision =
       DecideStop(plan.best_value, plan.stop_threshold, surface_stop ? "stop_surface_fraction" : "stop_unknown_voxels",
                  map.scan_count(), settings.max_scans);
-  // The surface share says the views left are not worth a scan, but some view would still open unexplored space
-  // (a room behind a door): the phase goes on, to the best of those views only.
+  // While some view would still open unexplored space (a room behind a door), the phase goes on, to the best of those
+  // views: exploring first and finishing the surfaces after saves driving back and forth, and one view through a
+  // door sees only part of the room it opens, so its one-scan gain undervalues it.
   const double explore_faces = settings.explore_unknown_m2 / (settings.resolution_m * settings.resolution_m);
   const bool capped = settings.max_scans > 0 && map.scan_count() >= settings.max_scans;
-  const bool explore_only =
-      decision.stop && surface_stop && !capped && explore_faces > 0.0 && plan.best_unknown_gain >= explore_faces;
-  if (explore_only) decision = {};
+  const bool exploring = surface_stop && !capped && explore_faces > 0.0 && plan.best_unknown_gain >= explore_faces;
+  if (exploring) decision = {};
   if (decision.stop) return finish(decision);
 
   // Line 12: the next scan position (kRandom: any coarse candidate), and the path to it over the inflated grid.
   ScoredCandidate best = scored.front();
-  if (explore_only) {
+  if (exploring) {
     best = *std::find_if(scored.begin(), scored.end(),
                          [&](const ScoredCandidate& c) { return c.unknown_gain >= explore_faces; });
   }

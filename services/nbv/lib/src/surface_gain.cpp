@@ -98,6 +98,7 @@ struct RangeImage {
   int width = 0;
   int height = 0;
   std::vector<float> nearest;
+  std::vector<double> row_cos;  // per row, the cosine of its edge nearest the horizon (azimuth widens by its inverse)
   int Row(double elevation) const {
     return std::clamp(static_cast<int>((elevation + std::numbers::pi / 2) / bin_rad), 0, height - 1);
   }
@@ -119,6 +120,11 @@ void BuildRangeImage(const VoxelGrid& grid, const std::vector<std::size_t>& occu
   image.width = static_cast<int>(std::ceil(2.0 * std::numbers::pi / bin_rad));
   image.height = static_cast<int>(std::ceil(std::numbers::pi / bin_rad));
   image.nearest.assign(static_cast<std::size_t>(image.width) * image.height, std::numeric_limits<float>::infinity());
+  image.row_cos.resize(static_cast<std::size_t>(image.height));
+  for (int row = 0; row < image.height; ++row) {
+    const double row_low = -std::numbers::pi / 2 + row * bin_rad;
+    image.row_cos[static_cast<std::size_t>(row)] = std::max(std::cos(row_low), std::cos(row_low + bin_rad));
+  }
   const double half = 0.5 * grid.resolution_m;
   // A voxel occludes up to the range of any voxel it may hide: beyond max range + a voxel no target lies.
   const double reach = max_range_m + grid.resolution_m;
@@ -133,9 +139,7 @@ void BuildRangeImage(const VoxelGrid& grid, const std::vector<std::size_t>& occu
     const float value = static_cast<float>(range);
     const int row_first = image.Row(elevation - radius), row_last = image.Row(elevation + radius);
     for (int row = row_first; row <= row_last; ++row) {
-      const double row_low = -std::numbers::pi / 2 + row * bin_rad;
-      // Azimuth widens by 1 / cos(elevation); the row's edge nearest the horizon is the narrowest.
-      const double cos_elevation = std::max(std::cos(row_low), std::cos(row_low + bin_rad));
+      const double cos_elevation = image.row_cos[static_cast<std::size_t>(row)];
       float* line = image.nearest.data() + static_cast<std::size_t>(row) * image.width;
       const double azimuth_half = radius / std::max(cos_elevation, 1e-6);
       if (azimuth_half >= std::numbers::pi) {

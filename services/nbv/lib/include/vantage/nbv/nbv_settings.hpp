@@ -54,6 +54,9 @@ struct NbvSettings {
   // share above grows with the building, while a room behind a door is worth the same in a large building as in a
   // small one, and one view through the door sees only part of it. 0 = off.
   double explore_unknown_m2 = 8.0;
+  // > 0: the share is of the surface captured within this of the view (a square window, wall to wall of a room or
+  // two), so each part of a large building is finished; 0: of all the surface captured so far.
+  double stop_window_m = 0.0;
   // kVantage: a scan from (nearly) where one was taken repeats it and adds nothing the estimate may still promise.
   double revisit_radius_m = 0.5;
   // Goals the robot was sent to and did not reach (the mission sees it in the next scan's registered pose): no

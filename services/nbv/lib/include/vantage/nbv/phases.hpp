@@ -25,12 +25,14 @@ struct PhaseSettings {
   // Gain rays lie a voxel apart at this range: the far wall of a room (structural); the ceiling, which the MEP
   // phase's upward rays meet within a few metres, so a finer map does not need 16 times the rays.
   double ray_spacing_range_m = 8.0;
+  // See NbvSettings. The MEP phase's share is of the whole building: its upward views each see a small patch.
+  double stop_window_m = 0.0;
 };
 
 struct PhasedSettings {
   NbvSettings common;  // strategy, robot, scanner and decay; the phase fields of it are overwritten per phase
-  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015, 8.0, 8.0};
-  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002, 0.0, 4.0};
+  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015, 8.0, 8.0, 10.0};
+  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002, 0.0, 4.0, 0.0};
   bool mep_phase = true;  // false: the mission completes when the structural phase stops
   // Keep the MEP map up to date during the structural phase, so the switch is immediate (costs insertion time).
   bool prepare_mep_map = true;

@@ -4,6 +4,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vantage/nbv/voxel_grid.hpp"
 
 namespace vantage::nbv {
 
@@ -19,5 +24,23 @@ struct StopDecision {
 // in the reason. Also stops when no candidate is reachable, or at the scan cap.
 StopDecision DecideStop(std::optional<double> best_gain, double threshold, std::string_view threshold_name,
                         std::size_t scans_taken, std::uint32_t max_scans);
+
+// The surface captured so far near a point: per xy column of the voxel grid, summed over a square window in constant
+// time (a summed-area table). What a view adds is judged against the surface of its own part of the building, so
+// the rooms of a large building are finished as a small building would be.
+class CapturedNearby {
+ public:
+  // `captured`: 6 face shares per voxel of `voxels` (SurfaceField::captured).
+  CapturedNearby(const VoxelGrid& voxels, const std::vector<float>& captured);
+  // Captured faces in the columns within `half_width_m` of `xy` (along x and y).
+  double Around(const Eigen::Vector2d& xy, double half_width_m) const;
+
+ private:
+  double At(int x, int y) const;  // sum over columns [0, x) x [0, y)
+  Eigen::Vector2d min_corner_;
+  double resolution_m_ = 0.0;
+  int width_ = 0, height_ = 0;
+  std::vector<double> sums_;  // (width + 1) x (height + 1)
+};
 
 }  // namespace vantage::nbv
