@@ -5,6 +5,7 @@
 #include "two_room_world.hpp"
 #include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
+#include "vantage/nbv/stopping.hpp"
 
 namespace vantage::nbv {
 namespace {
@@ -235,6 +236,39 @@ TEST(NbvPlan, VantageGoesThroughTheDoorToAnUnexploredRoom) {
   // ... where without the rule it would have.
   settings.explore_unknown_m2 = 0.0;
   EXPECT_TRUE(PlanNextView(map, robot, settings).stop);
+}
+
+// The structural stop judges a view against the surface captured around it: the window sums every face of the
+// columns within reach and nothing beyond, wherever the window is clipped by the grid.
+TEST(NbvPlan, CapturedNearbySumsTheColumnsAroundAPoint) {
+  VoxelGrid voxels;
+  voxels.resolution_m = 0.5;
+  voxels.min_corner = Eigen::Vector3d(-2.0, 1.0, 0.0);
+  voxels.size = Eigen::Vector3i(20, 10, 3);
+  voxels.states.assign(static_cast<std::size_t>(voxels.size.prod()), VoxelState::kFree);
+  std::vector<float> captured(6 * voxels.states.size(), 0.0f);
+  double total = 0.0;
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 20; ++x)
+        for (int side = 0; side < 6; ++side) {
+          const float value = 0.01f * static_cast<float>((x + 2 * y + 3 * z + side) % 7);
+          captured[6 * voxels.Index({x, y, z}) + static_cast<std::size_t>(side)] = value;
+          total += value;
+        }
+  const CapturedNearby nearby(voxels, captured);
+  const auto brute = [&](int x0, int y0, int x1, int y1) {  // columns [x0, x1) x [y0, y1)
+    double sum = 0.0;
+    for (int z = 0; z < 3; ++z)
+      for (int y = std::max(y0, 0); y < std::min(y1, 10); ++y)
+        for (int x = std::max(x0, 0); x < std::min(x1, 20); ++x)
+          for (int side = 0; side < 6; ++side) sum += captured[6 * voxels.Index({x, y, z}) + side];
+    return sum;
+  };
+  // Centre of column (6, 4) is (1.25, 3.25); 1 m either side covers columns 4..8 and 2..6.
+  EXPECT_NEAR(nearby.Around({1.25, 3.25}, 1.0), brute(4, 2, 9, 7), 1e-6);
+  EXPECT_NEAR(nearby.Around({-1.75, 1.25}, 1.0), brute(0, 0, 3, 3), 1e-6);  // clipped at the grid's corner
+  EXPECT_NEAR(nearby.Around({3.0, 3.5}, 100.0), total, 1e-6);
 }
 
 TEST(NbvPlan, RandomStrategyGoesToAReachableRoofedCellAndIsSeeded) {
