@@ -338,6 +338,8 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
             status, {details.missing_scan_ids().begin(), details.missing_scan_ids().end()}, ScanIds(registered));
         spdlog::info("mission={} scan={} event=planner_resync missing={}", mission_id, scan_id,
                      missing.empty() ? registered.size() : missing.size());
+        // A planner that lost the map (restarted) takes the stored snapshot; it then names only the scans after it.
+        if (round == 0 && ResumePlannerFromSnapshot(mission_id, registered)) continue;
         for (const std::string& id : missing.empty() ? ScanIds(registered) : missing) {
           InsertIntoPlannerMap(mission, id, FindRegistered(registered, id)->estimated_pose, max_range_m);
         }
@@ -351,6 +353,10 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
     plan.set_phase(mission.phase());
   }
   store_.SavePlan(mission_id, plan, "nbv");
+  if (settings_.map_snapshot_every_scans > 0 && !plan.stop() &&
+      registered.size() % settings_.map_snapshot_every_scans == 0) {
+    SaveMapSnapshot(mission_id);
+  }
   spdlog::info(
       "mission={} scan={} event=planned stop={} next=({:.2f},{:.2f}) gain={:.1f} unknown_voxels={} "
       "time_s={:.3f} reason=\"{}\"",
@@ -358,6 +364,51 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
       plan.planning_time_s(), plan.stop_reason());
   ApplyPlan(mission, plan);
   notifier_.Notify();
+}
+
+void Orchestrator::SaveMapSnapshot(const std::string& mission_id) {
+  v1::GetMapSnapshotRequest request;
+  request.set_mission_id(mission_id);
+  v1::MapSnapshot snapshot;
+  const grpc::Status status = CallWithRetry(
+      "Planner.GetMapSnapshot", settings_.map_update_deadline, settings_.retry, calls_,
+      [&](grpc::ClientContext& context) { return planner_->GetMapSnapshot(&context, request, &snapshot); });
+  // A snapshot only saves work after a planner restart: failing to take one must not stop the mission.
+  if (!status.ok()) {
+    spdlog::warn("mission={} event=map_snapshot_failed reason=\"{}\"", mission_id, status.error_message());
+    return;
+  }
+  try {
+    store_.SaveMapSnapshot(snapshot);
+    spdlog::info("mission={} event=map_snapshot_saved scans={} bytes={}", mission_id, snapshot.scan_ids_size(),
+                 snapshot.data().size());
+  } catch (const std::exception& error) {
+    spdlog::warn("mission={} event=map_snapshot_failed reason=\"{}\"", mission_id, error.what());
+  }
+}
+
+bool Orchestrator::ResumePlannerFromSnapshot(const std::string& mission_id,
+                                             const std::vector<RegisteredScan>& registered) {
+  std::optional<v1::MapSnapshot> snapshot = store_.LatestMapSnapshot(mission_id);
+  if (!snapshot) return false;
+  for (const std::string& id : snapshot->scan_ids()) {
+    if (FindRegistered(registered, id) == nullptr) return false;
+  }
+  v1::LoadMapSnapshotRequest request;
+  *request.mutable_snapshot() = std::move(*snapshot);
+  v1::LoadMapSnapshotResponse response;
+  const grpc::Status status = CallWithRetry(
+      "Planner.LoadMapSnapshot", settings_.map_update_deadline, settings_.retry, calls_,
+      [&](grpc::ClientContext& context) { return planner_->LoadMapSnapshot(&context, request, &response); });
+  if (!status.ok()) {
+    spdlog::warn("mission={} event=map_snapshot_refused reason=\"{}\"", mission_id, status.error_message());
+    return false;
+  }
+  spdlog::info("mission={} event=planner_resumed_from_snapshot scans={} loaded={}", mission_id,
+               request.snapshot().scan_ids_size(), response.loaded());
+  store_.AppendEvent(mission_id, "planner.resumed",
+                     "{\"from_snapshot_scans\": " + std::to_string(request.snapshot().scan_ids_size()) + "}");
+  return true;
 }
 
 void Orchestrator::ApplyPlan(const v1::Mission& mission, const v1::Plan& plan) {

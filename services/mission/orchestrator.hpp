@@ -32,6 +32,9 @@ struct OrchestratorSettings {
   // A goal counts as reached when the next registered scan was taken this near it (a leg's drift is up to 0.4 m);
   // goals not reached are excluded from later plans.
   double goal_reached_within_m = 0.75;
+  // Every this many registered scans the planner's map is stored (Planner.GetMapSnapshot, ≈ 1.4 MB per scan), so a
+  // restarted planner resumes from it and is re-sent only the scans after it; 0: never.
+  std::uint32_t map_snapshot_every_scans = 4;
   MissionDefaults defaults;
 };
 
@@ -64,6 +67,9 @@ class Orchestrator {
                               bool with_points);
   void InsertIntoPlannerMap(const v1::Mission& mission, const std::string& scan_id, const v1::Pose& pose,
                             double max_range_m);
+  void SaveMapSnapshot(const std::string& mission_id);
+  // Loads the mission's stored map snapshot into the planner when every scan in it is registered; false otherwise.
+  bool ResumePlannerFromSnapshot(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
 
   Store& store_;
   ChangeNotifier& notifier_;

@@ -36,6 +36,7 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     OrchestratorSettings settings;
     settings.retry.max_attempts = 20;
     settings.retry.initial_backoff = std::chrono::milliseconds(100);
+    settings.map_snapshot_every_scans = 1;
     return std::make_unique<Orchestrator>(*store_, notifier_,
                                           v1::Registration::NewStub(MakeChannel(registration_->address())),
                                           v1::Planner::NewStub(MakeChannel(planner_->address())), settings);
@@ -147,6 +148,17 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
       refined = refined || (event.type() == "poses.refined" && event.json().find("\"scans\": 2") != std::string::npos);
     }
     EXPECT_TRUE(refined) << "a poses.refined event for both scans";
+    // The restarted planner was given the map snapshot stored after scan 1, not scan 1 again.
+    const std::optional<v1::MapSnapshot> snapshot = store_->LatestMapSnapshot(mission_.mission_id());
+    ASSERT_TRUE(snapshot.has_value());
+    EXPECT_EQ(snapshot->scan_ids_size(), 2) << "the snapshot after scan 2 holds both scans";
+    EXPECT_GT(snapshot->data().size(), 1000u);
+    bool resumed = false;
+    for (const v1::MissionEvent& event : store_->ListEvents(mission_.mission_id(), 0, 1000)) {
+      resumed = resumed || (event.type() == "planner.resumed" &&
+                            event.json().find("\"from_snapshot_scans\": 1") != std::string::npos);
+    }
+    EXPECT_TRUE(resumed) << "a planner.resumed event from the one-scan snapshot";
     EXPECT_LT(TranslationDistance(ToIsometry(scans[0].estimated_pose()), first_world_in_mission), 1e-6);
     EXPECT_TRUE(after.state() == v1::MISSION_STATE_MOVING || after.state() == v1::MISSION_STATE_COMPLETED);
   } else {

@@ -14,9 +14,8 @@
 #include <chrono>
 #include <string>
 
+#include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
-
-#include "vantage/common/grpc_server.hpp"
 
 extern char** environ;
 
@@ -50,7 +49,10 @@ class ServiceProcess {
     const std::string log_level = "--log-level=warn";
     char* argv[] = {binary_.data(), const_cast<char*>(listen.c_str()), const_cast<char*>(log_level.c_str()), nullptr};
     ASSERT_EQ(posix_spawn(&pid_, binary_.c_str(), nullptr, nullptr, argv, environ), 0) << binary_;
-    auto channel = MakeChannel(address());
+    // A subchannel of its own: one shared with channels to the killed process could still look connected to it.
+    grpc::ChannelArguments arguments;
+    arguments.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+    auto channel = grpc::CreateCustomChannel(address(), grpc::InsecureChannelCredentials(), arguments);
     ASSERT_TRUE(channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(20))) << binary_;
   }
   void Kill() {

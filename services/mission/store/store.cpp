@@ -521,6 +521,51 @@ bool Store::SavePlan(const std::string& mission_id, const v1::Plan& plan, const 
   });
 }
 
+void Store::SaveMapSnapshot(const v1::MapSnapshot& snapshot) {
+  pool_.Run([&](pqxx::connection& connection) {
+    pqxx::work tx(connection);
+    // An array literal of quoted ids: libpqxx 6 passes no arrays as parameters.
+    std::string ids = "{";
+    for (const std::string& id : snapshot.scan_ids()) {
+      if (ids.size() > 1) ids += ',';
+      ids += '"';
+      for (char c : id) {
+        if (c == '"' || c == '\\') ids += '\\';
+        ids += c;
+      }
+      ids += '"';
+    }
+    ids += '}';
+    tx.exec_params(
+        "INSERT INTO map_snapshots (mission_id, scan_ids, resolution_m, stats, data) "
+        "VALUES ($1, $2::text[], $3, $4::jsonb, $5) ON CONFLICT (mission_id) DO UPDATE SET scan_ids = "
+        "EXCLUDED.scan_ids, resolution_m = EXCLUDED.resolution_m, stats = EXCLUDED.stats, data = EXCLUDED.data, "
+        "created_at = now()",
+        snapshot.mission_id(), ids, snapshot.stats().resolution_m(), ToJson(snapshot.stats()),
+        pqxx::binarystring(snapshot.data().data(), snapshot.data().size()));
+    tx.commit();
+  });
+}
+
+std::optional<v1::MapSnapshot> Store::LatestMapSnapshot(const std::string& mission_id) {
+  return pool_.Run([&](pqxx::connection& connection) -> std::optional<v1::MapSnapshot> {
+    pqxx::work tx(connection);
+    const pqxx::result rows =
+        tx.exec_params("SELECT stats::text, data FROM map_snapshots WHERE mission_id = $1", mission_id);
+    if (rows.empty()) return std::nullopt;
+    v1::MapSnapshot snapshot;
+    snapshot.set_mission_id(mission_id);
+    *snapshot.mutable_stats() = FromJson<v1::MapStats>(rows[0][0].as<std::string>());
+    const pqxx::binarystring data(rows[0][1]);
+    snapshot.set_data(data.str());
+    const pqxx::result ids = tx.exec_params(
+        "SELECT id FROM map_snapshots, unnest(scan_ids) WITH ORDINALITY AS ids(id, n) WHERE mission_id = $1 ORDER BY n",
+        mission_id);
+    for (const pqxx::row& row : ids) snapshot.add_scan_ids(row[0].as<std::string>());
+    return snapshot;
+  });
+}
+
 std::optional<StoredPlan> Store::FindPlan(const std::string& mission_id, std::uint32_t after_scan, v1::Phase phase) {
   return pool_.Run([&](pqxx::connection& connection) -> std::optional<StoredPlan> {
     pqxx::work tx(connection);

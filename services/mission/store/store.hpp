@@ -10,6 +10,7 @@
 #include "mission/store/connection_pool.hpp"
 #include "vantage/v1/fleet.pb.h"
 #include "vantage/v1/mission.pb.h"
+#include "vantage/v1/planner.pb.h"
 #include "vantage/v1/scan.pb.h"
 
 namespace vantage::mission {
@@ -119,6 +120,11 @@ class Store {
   std::optional<StoredPlan> FindPlan(const std::string& mission_id, std::uint32_t after_scan, v1::Phase phase);
   std::optional<StoredPlan> LatestPlan(const std::string& mission_id);
   std::vector<v1::Plan> ListPlans(const std::string& mission_id);
+
+  // The planner's map as of some scans (Planner.GetMapSnapshot), the latest per mission: a restarted planner resumes
+  // from it and is sent only the scans after it. Saving replaces the mission's previous snapshot.
+  void SaveMapSnapshot(const v1::MapSnapshot& snapshot);
+  std::optional<v1::MapSnapshot> LatestMapSnapshot(const std::string& mission_id);
 
   // Null when another worker (of this or another replica) holds the mission.
   std::unique_ptr<MissionLease> TryLeaseMission(const std::string& mission_id);
