@@ -46,16 +46,16 @@ TEST(NbvDownProjection, AColumnWithAnUnknownLayerIsNotFree) {
 }
 
 TEST(NbvDownProjection, TheFootprintKeepsOffUnknownCells) {
-  // An unknown column (2.0..2.4 m in x and y) in a seen room: centres within the passage radius (0.23 m + half a
-  // cell) of it cannot be driven through, within the turning radius (0.37 m + half a cell) not stood at.
+  // An unknown column (2.0..2.4 m in x and y) in a seen room: centres within the passage radius (0.23 m + a cell
+  // diagonal) of it cannot be driven through, within the turning radius (0.37 m + a cell diagonal) not stood at.
   VoxelGrid voxels = OpenRoom();
   SetColumn(voxels, 5, 5, 0, 3, VoxelState::kUnknown);
   const Grid2D grid = DownProject(voxels, {}, 0.1, kBand);
   // The unknown cells are x = 20..23 (0.1 m cells); the nearest to cell 27 is 23, 0.4 m away.
-  EXPECT_FALSE(grid.IsTraversable({25, 21}));  // 0.2 m
-  EXPECT_TRUE(grid.IsTraversable({26, 21}));   // 0.3 m
-  EXPECT_FALSE(grid.IsClear({27, 21}));        // 0.4 m
-  EXPECT_TRUE(grid.IsClear({28, 21}));         // 0.5 m
+  EXPECT_FALSE(grid.IsTraversable({26, 21}));  // 0.3 m
+  EXPECT_TRUE(grid.IsTraversable({27, 21}));   // 0.4 m
+  EXPECT_FALSE(grid.IsClear({28, 21}));        // 0.5 m
+  EXPECT_TRUE(grid.IsClear({29, 21}));         // 0.6 m
 }
 
 TEST(NbvDownProjection, OccupiedLayersAreKnownAndTheirPointsPlaceTheObstacle) {
@@ -68,7 +68,7 @@ TEST(NbvDownProjection, OccupiedLayersAreKnownAndTheirPointsPlaceTheObstacle) {
   const Grid2D grid = DownProject(voxels, obstacles, 0.1, kBand);
   EXPECT_EQ(grid.states[grid.Index({20, 9})], CellState::kOccupied);
   EXPECT_EQ(grid.states[grid.Index({23, 9})], CellState::kFree);
-  EXPECT_TRUE(grid.IsTraversable({23, 9}));  // 0.3 m from the points
+  EXPECT_TRUE(grid.IsTraversable({24, 9}));  // 0.4 m from the points
 }
 
 TEST(NbvDownProjection, UnderTheScannersBlindConeIsWhereTheBaseStood) {
@@ -104,8 +104,8 @@ TEST(NbvDownProjection, FreeSpaceComesFromTheFinerOctreeWhenTheMapKeepsOne) {
   voxels.fine_band = band;
   const Grid2D grid = DownProject(voxels, {}, 0.1, kBand);
   EXPECT_EQ(grid.states[grid.Index({21, 23})], CellState::kUnknown);
-  EXPECT_FALSE(grid.IsTraversable({21, 21}));  // 0.2 m from the unknown cells
-  EXPECT_TRUE(grid.IsTraversable({21, 20}));   // 0.3 m
+  EXPECT_FALSE(grid.IsTraversable({21, 20}));  // 0.3 m from the unknown cells
+  EXPECT_TRUE(grid.IsTraversable({21, 19}));   // 0.4 m
 }
 
 }  // namespace

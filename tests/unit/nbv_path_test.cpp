@@ -79,15 +79,16 @@ TEST(NbvDownProjection, InflatesObstaclesByTheFootprint) {
   EXPECT_EQ(grid.states[grid.Index({20, 20})], CellState::kOccupied);
   EXPECT_EQ(grid.states[grid.Index({0, 0})], CellState::kUnknown);
   EXPECT_FALSE(grid.IsTraversable({0, 0}));
-  // Centres within 0.37 m + half a cell of the obstacle's centre are not clear (no turning there); farther ones are.
-  EXPECT_FALSE(grid.IsClear({24, 20}));
-  EXPECT_TRUE(grid.IsClear({25, 20}));
-  EXPECT_FALSE(grid.IsClear({23, 22}));  // 0.36 m
-  EXPECT_TRUE(grid.IsClear({23, 23}));   // 0.42+ m
-  // Driving straight needs only the half width + margin (0.23 m + half a cell).
-  EXPECT_FALSE(grid.IsTraversable({22, 20}));  // 0.2 m
-  EXPECT_TRUE(grid.IsTraversable({23, 20}));   // 0.3 m
-  EXPECT_TRUE(grid.IsTraversable({24, 20}));
+  // Centres within 0.37 m + a cell diagonal (0.51 m) of the obstacle's centre are not clear (no turning there);
+  // farther ones are.
+  EXPECT_FALSE(grid.IsClear({25, 20}));  // 0.5 m
+  EXPECT_TRUE(grid.IsClear({26, 20}));   // 0.6 m
+  EXPECT_FALSE(grid.IsClear({23, 23}));  // 0.42 m
+  EXPECT_TRUE(grid.IsClear({24, 24}));   // 0.57 m
+  // Driving straight needs only the half width + margin (0.23 m + a cell diagonal: 0.37 m).
+  EXPECT_FALSE(grid.IsTraversable({23, 20}));  // 0.3 m
+  EXPECT_TRUE(grid.IsTraversable({24, 20}));   // 0.4 m
+  EXPECT_TRUE(grid.IsTraversable({25, 20}));
 }
 
 TEST(NbvPath, ANarrowDoorIsPassedStraightAndCornersAreWhereTheRobotCanTurn) {
@@ -120,7 +121,7 @@ TEST(NbvConnectivity, ThePathStartsWhereTheBaseCanTurn) {
   std::unordered_set<Eigen::Vector2i, Hash2i> obstacles;
   for (int y = 0; y < 40; ++y) obstacles.insert({20, y});  // wall at x = 2.0..2.1 m
   const Grid2D grid = DownProject(voxels, obstacles, 0.1, {0.1, 1.5, 0.37, 0.23});
-  const Eigen::Vector2d robot(1.65, 2.05);  // 0.35 m from the wall: traversable, not clear
+  const Eigen::Vector2d robot(1.55, 2.05);  // 0.45 m from the wall: traversable, not clear
   ASSERT_TRUE(grid.IsTraversable(grid.CellAt(robot)));
   ASSERT_FALSE(grid.IsClear(grid.CellAt(robot)));
   const std::optional<Eigen::Vector2i> start = StartCell(grid, robot, 1.0);

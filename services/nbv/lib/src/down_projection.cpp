@@ -95,10 +95,14 @@ Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vect
   }
   const std::vector<Eigen::Vector2i> obstacles = InflationSources(grid);
 
-  // Inflate: a robot centre may not lie within the radius of an obstacle or unknown cell.
+  // Inflate: a robot centre may not lie within the radius of an obstacle or unknown cell. Cells are compared centre
+  // to centre, but the obstacle lies anywhere in its cell and a straight leg crosses the robot's cells anywhere, each
+  // up to half a cell diagonal off the centre: one cell diagonal more keeps the radius wherever the two are (with half
+  // a cell, a leg along the basement's S1/S2 door leaf came to 0.14 m of it, where the half width and clearance need
+  // 0.21 m).
   const auto inflate = [&](double radius_m, std::vector<std::uint8_t>& allowed) {
     for (std::size_t i = 0; i < grid.cell_count(); ++i) allowed[i] = grid.states[i] == CellState::kFree;
-    const double reach = radius_m + 0.5 * obstacle_cell_m;
+    const double reach = radius_m + std::sqrt(2.0) * obstacle_cell_m;
     const int reach_cells = static_cast<int>(std::ceil(reach / obstacle_cell_m));
     std::vector<Eigen::Vector2i> disc;
     for (int dy = -reach_cells; dy <= reach_cells; ++dy)

@@ -58,8 +58,8 @@ struct DownProjectionSettings {
 // than the 0.4 m octree so doors stay open); free where every voxel of the octree column in the band is known (free,
 // or occupied with no point in this cell) or lies under the blind cone of a scan (below its lowest ray, where the base
 // stood); else unknown. Obstacles and unknown cells are then inflated by
-// `passage_radius_m` (traversable) and `inflation_radius_m` (clear), each + half a cell, for where in its cell the
-// obstacle lies: the footprint covers only cells known free.
+// `passage_radius_m` (traversable) and `inflation_radius_m` (clear), each + a cell diagonal, for where in their cells
+// the obstacle and the robot's centre lie: the footprint covers only cells known free.
 Grid2D DownProject(const VoxelGrid& voxels, const std::unordered_set<Eigen::Vector2i, Hash2i>& obstacle_cells,
                    double obstacle_cell_m, const DownProjectionSettings& settings);
 
