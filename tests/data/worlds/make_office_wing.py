@@ -56,37 +56,28 @@ def prism(name, axis, a, b, centre_u, centre_z, radius, sides=8):
     groups.append((name, faces))
 
 
-def wall_x(name, x0, x1, y0, y1, openings):
-    """A wall running along x (from x0 to x1, thickness y0..y1) with openings (kind, start, end, sill, head)."""
-    cursor = x0
+def wall(name, axis, a0, a1, t0, t1, openings):
+    """A wall running along `axis` ('x' or 'y') from a0 to a1, thickness t0..t1 across it, with openings
+    (kind, start, end, sill, head) along it."""
+    def piece(suffix, s0, s1, z0, z1, c0=t0, c1=t1):
+        if axis == "x":
+            box(name + suffix, s0, c0, z0, s1, c1, z1)
+        else:
+            box(name + suffix, c0, s0, z0, c1, s1, z1)
+
+    cursor = a0
     for kind, start, end, sill, head in sorted(openings, key=lambda o: o[1]):
         if start > cursor:
-            box(name, cursor, y0, 0.0, start, y1, H)
+            piece("", cursor, start, 0.0, H)
         if sill > 0:
-            box(name, start, y0, 0.0, end, y1, sill)
-        box(name, start, y0, head, end, y1, H)
+            piece("", start, end, 0.0, sill)
+        piece("", start, end, head, H)
         if kind == "window":
-            mid = (y0 + y1) / 2
-            box(name + " window glazing", start, mid - 0.01, sill, end, mid + 0.01, head)
+            mid = (t0 + t1) / 2
+            piece(" window glazing", start, end, sill, head, mid - 0.01, mid + 0.01)
         cursor = end
-    if cursor < x1:
-        box(name, cursor, y0, 0.0, x1, y1, H)
-
-
-def wall_y(name, y0, y1, x0, x1, openings):
-    cursor = y0
-    for kind, start, end, sill, head in sorted(openings, key=lambda o: o[1]):
-        if start > cursor:
-            box(name, x0, cursor, 0.0, x1, start, H)
-        if sill > 0:
-            box(name, x0, start, 0.0, x1, end, sill)
-        box(name, x0, start, head, x1, end, H)
-        if kind == "window":
-            mid = (x0 + x1) / 2
-            box(name + " window glazing", mid - 0.01, start, sill, mid + 0.01, end, head)
-        cursor = end
-    if cursor < y1:
-        box(name, x0, cursor, 0.0, x1, y1, H)
+    if cursor < a1:
+        piece("", cursor, a1, 0.0, H)
 
 
 def door(start):
@@ -102,14 +93,14 @@ for name, (x0, y0, x1, y1) in {"office": (0, 0, 16, 6), "store": (0, 6.2, 4, 9.2
     floor_quad(f"{name} floor", x0 - T, y0 - T, x1 + T, y1 + T)
     box(f"{name} ceiling slab", x0 - T, y0 - T, H, x1 + T, y1 + T, H + 0.3)
 
-wall_x("office south wall", -T, 16 + T, -T, 0.0, [window(3.0, 2.0), window(9.0, 2.0)])
-wall_x("office north wall", -T, 16 + T, 6.0, 6.2, [door(1.5), door(12.0)])
-wall_y("west wall", -T, 9.2 + T, -T, 0.0, [window(2.0, 1.5)])
-wall_y("east wall", -T, 14 + T, 16.0, 16 + T, [window(9.0, 2.5)])
-wall_x("store north wall", -T, 4 + T, 9.2, 9.2 + T, [])
-wall_y("store east wall", 6.2, 9.2 + T, 4.0, 4 + T, [])
-wall_y("wing west wall", 6.2, 14 + T, 10 - T, 10.0, [])
-wall_x("wing north wall", 10 - T, 16 + T, 14.0, 14 + T, [window(12.0, 2.0)])
+wall("office south wall", "x", -T, 16 + T, -T, 0.0, [window(3.0, 2.0), window(9.0, 2.0)])
+wall("office north wall", "x", -T, 16 + T, 6.0, 6.2, [door(1.5), door(12.0)])
+wall("west wall", "y", -T, 9.2 + T, -T, 0.0, [window(2.0, 1.5)])
+wall("east wall", "y", -T, 14 + T, 16.0, 16 + T, [window(9.0, 2.5)])
+wall("store north wall", "x", -T, 4 + T, 9.2, 9.2 + T, [])
+wall("store east wall", "y", 6.2, 9.2 + T, 4.0, 4 + T, [])
+wall("wing west wall", "y", 6.2, 14 + T, 10 - T, 10.0, [])
+wall("wing north wall", "x", 10 - T, 16 + T, 14.0, 14 + T, [window(12.0, 2.0)])
 
 # Structure inside: two columns in the office, a downstand beam across the wing.
 box("office column 1", 5.8, 4.3, 0.0, 6.2, 4.7, H)
