@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "replay/pose_prior.hpp"
 #include "vantage/common/ply.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
@@ -339,22 +339,11 @@ TEST(Preprocess, DropsNonFiniteOutOfRangeAndIsolatedPoints) {
   for (const Eigen::Vector3d& p : out.points) EXPECT_LT(std::abs(p.z()), 0.01);
 }
 
-Eigen::Isometry3d ReadMatrix(const std::string& path) {
-  std::ifstream in(path);
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) in >> m(r, c);
-  }
-  Eigen::Isometry3d transform;
-  transform.matrix() = m;
-  return transform;
-}
-
 TEST(Registration, KittiPairFromAPerturbedGuess) {
   const std::string dir = "../shared/data/kitti_pair/";
   const PointCloud source = ReadPly(dir + "source.ply");
   const PointCloud target_cloud = ReadPly(dir + "target.ply");
-  const Eigen::Isometry3d truth = ReadMatrix(dir + "T_target_source.txt");
+  const Eigen::Isometry3d truth = replay::ReadPoseFile(dir + "T_target_source.txt");
   ASSERT_GT(source.size(), 10000u);
   ASSERT_EQ(source.intensities.size(), source.size());
   // Outdoor lidar: sparse rings, metres between them, so larger radii and map spacing than the indoor TLS set.

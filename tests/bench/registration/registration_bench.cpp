@@ -16,6 +16,7 @@
 #include "../../unit/registration_sim_sequence.hpp"
 #include "drivers/scan_presets.hpp"
 #include "pcl_baselines.hpp"
+#include "replay/pose_prior.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/ply.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
@@ -330,17 +331,6 @@ void RunPoseGraph(const Flags& flags, const sim::World& world, const sim::RayCas
   std::fflush(stdout);
 }
 
-Eigen::Isometry3d ReadMatrix(const std::string& path) {
-  std::ifstream in(path);
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) in >> m(r, c);
-  }
-  Eigen::Isometry3d transform;
-  transform.matrix() = m;
-  return transform;
-}
-
 // The real-lidar pair: does another registration reach the ground truth's roll? Vantage with the unit test's settings
 // and PCL GICP with the same stages, from the test's 0.5 m / 5° guess and from the ground truth itself.
 void RunKitti(const std::string& dir) {
@@ -350,7 +340,7 @@ void RunKitti(const std::string& dir) {
   }
   const PointCloud source = ReadPly(dir + "source.ply");
   const PointCloud target_cloud = ReadPly(dir + "target.ply");
-  const Eigen::Isometry3d truth = ReadMatrix(dir + "T_target_source.txt");
+  const Eigen::Isometry3d truth = replay::ReadPoseFile(dir + "T_target_source.txt");
   const double map_voxel_m = 0.1;
   const PointCloud target_points = VoxelDownsample(target_cloud, map_voxel_m);
   const registration::IcpTarget target(target_points.points, {}, map_voxel_m, registration::NormalSettings{15, 0.2});
