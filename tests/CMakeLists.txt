@@ -1,4 +1,5 @@
 # Module unit tests are registered by each module's CMakeLists; shared ones and the integration tests live here.
+add_subdirectory(support/database)
 vantage_unit_test(codec_test vantage_common)
 
 # The whole stack on loopback with a real PostgreSQL (see the script's header for what it asserts).

@@ -1,28 +1,44 @@
-# The mission service: the PostgreSQL store (the only SQL in the project), the mission state machine, the robot
-# gateway and fleet gRPC APIs, and the orchestrator that drives registration and planning.
+# The mission service, in layers: lib/ (the mission's pure logic: state machine, step decision, poses and routes),
+# store/ (PostgreSQL, the only SQL in the project), grpc/ (the robot gateway and fleet APIs, the orchestrator that
+# calls registration and planning), http/ (REST, Server-Sent Events, the dashboard's files) and main.cpp.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(absl CONFIG REQUIRED)
+
+add_library(vantage_mission_lib STATIC
+  lib/state_machine.cpp
+  lib/mission_step.cpp
+  lib/mission_settings.cpp
+  lib/task_pose.cpp
+  lib/rescan_route.cpp
+  lib/unreached_goals.cpp
+  lib/combined_cloud.cpp
+  lib/change_notifier.cpp)
+target_include_directories(vantage_mission_lib PUBLIC ${PROJECT_SOURCE_DIR}/services)
+target_link_libraries(vantage_mission_lib PUBLIC vantage_proto vantage_common Threads::Threads)
+vantage_warnings(vantage_mission_lib)
+
 add_library(vantage_mission_store STATIC
-  state_machine.cpp
   store/connection_pool.cpp
   store/migrations.cpp
-  store/proto_json.cpp
-  store/store.cpp)
-target_include_directories(vantage_mission_store PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(vantage_mission_store PUBLIC vantage_proto PkgConfig::PQXX spdlog::spdlog)
+  store/store_sql.cpp
+  store/robots.cpp
+  store/missions.cpp
+  store/scans.cpp
+  store/registrations.cpp
+  store/plans.cpp
+  store/events.cpp)
+target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::PQXX)
 vantage_warnings(vantage_mission_store)
 
-add_library(vantage_mission_service STATIC
-  mission_settings.cpp
-  task_pose.cpp
-  rescan_route.cpp
-  unreached_goals.cpp
+add_library(vantage_mission_grpc STATIC
   service_calls.cpp
-  change_notifier.cpp
-  combined_cloud.cpp
-  robot_gateway.cpp
-  fleet_service.cpp
-  orchestrator.cpp)
-target_link_libraries(vantage_mission_service PUBLIC vantage_mission_store vantage_common Threads::Threads)
-vantage_warnings(vantage_mission_service)
+  grpc/robot_gateway.cpp
+  grpc/fleet_service.cpp
+  grpc/orchestrator.cpp
+  grpc/service_maps.cpp)
+target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_common spdlog::spdlog)
+vantage_warnings(vantage_mission_grpc)
 
 # The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
 # Beast, which is header-heavy).
@@ -40,29 +56,34 @@ add_library(vantage_mission_http STATIC
   http/http_gateway.cpp
   http/http_server.cpp
   http/http_stack.cpp)
-target_link_libraries(vantage_mission_http PUBLIC vantage_mission_service Boost::headers PRIVATE OpenSSL::Crypto)
+target_link_libraries(vantage_mission_http PUBLIC vantage_mission_grpc Boost::headers absl::status
+                      PRIVATE OpenSSL::Crypto)
 vantage_warnings(vantage_mission_http)
 
 add_executable(vantage-mission main.cpp)
-target_link_libraries(vantage-mission PRIVATE vantage_mission_service vantage_mission_http)
+target_link_libraries(vantage-mission PRIVATE vantage_mission_grpc vantage_mission_http PkgConfig::PQXX)
 vantage_warnings(vantage-mission)
 
-# A throwaway PostgreSQL for the tests (scripts/pg-start.sh) unless VANTAGE_TEST_DATABASE_URL names one.
-add_library(vantage_mission_testing STATIC testing/test_database.cpp)
-target_link_libraries(vantage_mission_testing PUBLIC vantage_mission_store GTest::gtest)
-vantage_warnings(vantage_mission_testing)
+# Pure: no database, no process.
+vantage_unit_test(mission_state_machine_test vantage_mission_lib)
+vantage_unit_test(mission_step_test vantage_mission_lib)
+vantage_unit_test(mission_task_pose_test vantage_mission_lib)
+vantage_unit_test(mission_rescan_route_test vantage_mission_lib)
+vantage_unit_test(mission_unreached_goals_test vantage_mission_lib)
+vantage_unit_test(mission_settings_test vantage_mission_lib)
+vantage_unit_test(mission_service_calls_test vantage_mission_grpc)
+# The REST gateway's routing, auth, errors and formats alone.
+vantage_unit_test(mission_http_test vantage_mission_http)
 
-vantage_unit_test(mission_state_machine_test vantage_mission_store)
-vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
-vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)
-vantage_unit_test(mission_orchestration_test vantage_mission_service)
+# Over a real PostgreSQL (the test binaries start a throwaway cluster, tests/support/database).
+vantage_unit_test(mission_store_test vantage_test_database vantage_common)
+vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
+vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
+set_tests_properties(mission_store_test mission_gateway_test mission_rest_test PROPERTIES LABELS db)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
-vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_mission_testing vantage_sim)
+vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim)
 target_compile_definitions(mission_orchestrator_test PRIVATE
   VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)
-
-# The REST gateway: routing, auth, errors and formats alone; then over a real database and a loopback socket.
-vantage_unit_test(mission_http_test vantage_mission_http)
-vantage_unit_test(mission_rest_test vantage_mission_http vantage_mission_testing)
+set_tests_properties(mission_orchestrator_test PROPERTIES LABELS "db;process")

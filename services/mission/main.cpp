@@ -3,11 +3,12 @@
 // token configured, also the REST API, the mission event stream and the dashboard over HTTP.
 #include <spdlog/spdlog.h>
 
-#include "mission/change_notifier.hpp"
-#include "mission/fleet_service.hpp"
+#include "mission/grpc/fleet_service.hpp"
+#include "mission/grpc/orchestrator.hpp"
+#include "mission/grpc/robot_gateway.hpp"
 #include "mission/http/http_stack.hpp"
-#include "mission/orchestrator.hpp"
-#include "mission/robot_gateway.hpp"
+#include "mission/lib/change_notifier.hpp"
+#include "mission/store/connection_pool.hpp"
 #include "mission/store/store.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/grpc_server.hpp"

@@ -50,9 +50,4 @@ bool IsRetryable(grpc::StatusCode code);
 grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds deadline, const RetrySettings& retry,
                            CallCanceller& canceller, const std::function<grpc::Status(grpc::ClientContext&)>& call);
 
-// The scan ids among `candidates` that a FAILED_PRECONDITION answer names as missing: those in `missing_field` (the
-// response the service serialized into the status details) and those named whole in the status message.
-std::vector<std::string> MissingScanIds(const grpc::Status& status, const std::vector<std::string>& missing_field,
-                                        const std::vector<std::string>& candidates);
-
 }  // namespace vantage::mission

@@ -5,9 +5,9 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "mission/fleet_service.hpp"
-#include "mission/robot_gateway.hpp"
-#include "mission/testing/store_fixture.hpp"
+#include "mission/grpc/fleet_service.hpp"
+#include "mission/grpc/robot_gateway.hpp"
+#include "support/database/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/pose.hpp"
 

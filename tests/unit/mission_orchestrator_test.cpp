@@ -6,12 +6,12 @@
 #include <cmath>
 #include <optional>
 
-#include "mission/orchestrator.hpp"
-#include "mission/testing/store_fixture.hpp"
+#include "mission/grpc/orchestrator.hpp"
 #include "service_process.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
+#include "support/database/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/pose.hpp"

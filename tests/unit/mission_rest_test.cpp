@@ -4,16 +4,18 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <thread>
 
 #include "mission/http/http_stack.hpp"
-#include "mission/testing/store_fixture.hpp"
+#include "support/database/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 
 namespace vantage::mission::http {
@@ -26,9 +28,15 @@ struct Reply {
 };
 
 // One request on its own connection ("Connection: close"), read to the end.
+// With a receive timeout, a reply that does not end within it is cut off there (recv gives up) instead of blocking.
 Reply Exchange(int port, const std::string& method, const std::string& target, const std::string& token = "",
-               const std::string& body = "") {
+               const std::string& body = "", std::chrono::milliseconds receive_timeout = std::chrono::milliseconds(0)) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (receive_timeout.count() > 0) {
+    const timeval timeout{.tv_sec = static_cast<time_t>(receive_timeout.count() / 1000),
+                          .tv_usec = static_cast<suseconds_t>(receive_timeout.count() % 1000 * 1000)};
+    EXPECT_EQ(setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout)), 0);
+  }
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -264,14 +272,18 @@ TEST_F(MissionRestTest, EventStreamSendsTheEventsAndEndsWhenTheMissionEnds) {
 }
 
 TEST_F(MissionRestTest, StopEndsAnOpenEventStream) {
-  // A live mission's stream stays open; stopping the server must still return promptly and close it.
-  std::thread client([&] {
-    const Reply reply = Exchange(port_, "GET", MissionPath("/events"), kToken);
-    EXPECT_EQ(reply.status, 200);
-  });
+  // A live mission's stream stays open; stopping the server must still return promptly and close it. The client
+  // gives up after 5 s, so a stream left open fails the time bound below instead of hanging the test.
+  Reply reply;
+  std::thread client(
+      [&] { reply = Exchange(port_, "GET", MissionPath("/events"), kToken, "", std::chrono::milliseconds(5000)); });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto stopping = std::chrono::steady_clock::now();
   http_->Stop();
   client.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - stopping, std::chrono::milliseconds(2000))
+      << "the server stopped and closed the stream";
+  EXPECT_EQ(reply.status, 200);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "mission/state_machine.hpp"
+#include "mission/lib/state_machine.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -40,6 +40,7 @@ TEST(MissionStateMachine, TerminalStatesAreFinal) {
   }
   try {
     CheckTransition(v1::MISSION_STATE_COMPLETED, v1::MISSION_STATE_ABORTED);
+    FAIL() << "completed -> aborted must be rejected";
   } catch (const TransitionError& error) {
     EXPECT_EQ(std::string(error.what()), "mission is already completed; it cannot become aborted");
   }
@@ -63,6 +64,16 @@ TEST(MissionStateMachine, RepeatingAStepIsHarmless) {
   for (int state = v1::MISSION_STATE_CREATED; state <= v1::MISSION_STATE_PAUSED; ++state) {
     EXPECT_NO_THROW(CheckTransition(static_cast<S>(state), static_cast<S>(state)));
   }
+}
+
+TEST(MissionStateMachine, StatesAndPhasesAreNamedInLowerCase) {
+  EXPECT_EQ(StateName(v1::MISSION_STATE_REGISTERING), "registering");
+  EXPECT_EQ(StateName(v1::MISSION_STATE_PAUSED), "paused");
+  EXPECT_EQ(StateName(v1::MISSION_STATE_UNSPECIFIED), "unspecified");
+  EXPECT_EQ(StateName(static_cast<S>(42)), "unspecified") << "a value the proto does not know";
+  EXPECT_EQ(PhaseName(v1::PHASE_STRUCTURAL), "structural");
+  EXPECT_EQ(PhaseName(v1::PHASE_MEP), "mep");
+  EXPECT_EQ(PhaseName(v1::PHASE_UNSPECIFIED), "unspecified");
 }
 
 TEST(MissionStateMachine, UploadsOnlyWhenTheRobotIsToScan) {

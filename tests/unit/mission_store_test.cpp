@@ -2,10 +2,10 @@
 
 #include <thread>
 
-#include "mission/state_machine.hpp"
+#include "mission/lib/state_machine.hpp"
 #include "mission/store/migrations.hpp"
 #include "mission/store/store.hpp"
-#include "mission/testing/store_fixture.hpp"
+#include "support/database/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 
 namespace vantage::mission {
@@ -142,8 +142,8 @@ TEST_F(MissionStoreTest, AScanBecomesCompleteOnlyWithAllChunksAndResendingIsIdem
 
 TEST_F(MissionStoreTest, WrongSequenceAndInconsistentPointCountsStoreNothing) {
   const v1::Mission mission = NewMission();
-  EXPECT_THROW(store_->StoreScan(Header(mission, "scan-b", 2, 3, 30), Chunks()), StoreConflict);
-  EXPECT_THROW(store_->StoreScan(Header(mission, "scan-c", 1, 3, 31), Chunks()), StoreInvalid);
+  EXPECT_THROW(store_->StoreScan(Header(mission, "scan-b", 2, 3, 30), Chunks()), store::Conflict);
+  EXPECT_THROW(store_->StoreScan(Header(mission, "scan-c", 1, 3, 31), Chunks()), store::Invalid);
   EXPECT_EQ(Count("SELECT count(*) FROM scans"), 0);
   EXPECT_EQ(Count("SELECT count(*) FROM scan_chunks"), 0);
   EXPECT_EQ(store_->GetMission(mission.mission_id())->state(), v1::MISSION_STATE_CREATED);

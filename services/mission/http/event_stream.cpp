@@ -1,6 +1,6 @@
 #include "mission/http/event_stream.hpp"
 
-#include "mission/state_machine.hpp"
+#include "mission/lib/state_machine.hpp"
 #include "mission/store/proto_json.hpp"
 
 namespace vantage::mission::http {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "mission/change_notifier.hpp"
 #include "mission/http/http_message.hpp"
+#include "mission/lib/change_notifier.hpp"
 #include "mission/store/store.hpp"
 
 namespace vantage::mission::http {

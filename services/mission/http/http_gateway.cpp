@@ -1,9 +1,9 @@
 #include "mission/http/http_gateway.hpp"
 
 #include <spdlog/spdlog.h>
-#include <pqxx/except>
 
 #include "mission/http/json_error.hpp"
+#include "mission/store/store_errors.hpp"
 
 namespace vantage::mission::http {
 
@@ -37,7 +37,7 @@ HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
   }
   try {
     return api_.Dispatch(request);
-  } catch (const pqxx::broken_connection& error) {
+  } catch (const store::Unavailable& error) {
     spdlog::error("event=http_error method={} path={} reason=\"{}\"", request.method, request.path, error.what());
     return ErrorResponse(503, "UNAVAILABLE", "the database is not reachable; try again");
   } catch (const std::exception& error) {

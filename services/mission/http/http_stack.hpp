@@ -4,8 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "mission/change_notifier.hpp"
-#include "mission/fleet_service.hpp"
+#include "mission/grpc/fleet_service.hpp"
 #include "mission/http/bearer_auth.hpp"
 #include "mission/http/event_stream.hpp"
 #include "mission/http/http_gateway.hpp"
@@ -13,6 +12,7 @@
 #include "mission/http/map_view.hpp"
 #include "mission/http/router.hpp"
 #include "mission/http/static_files.hpp"
+#include "mission/lib/change_notifier.hpp"
 #include "mission/store/store.hpp"
 
 namespace vantage::mission::http {

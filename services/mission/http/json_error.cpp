@@ -1,13 +1,15 @@
 #include "mission/http/json_error.hpp"
 
-#include "mission/store/proto_json.hpp"
+#include <absl/status/status.h>
+#include <nlohmann/json.hpp>
 
 namespace vantage::mission::http {
 
 HttpResponse ErrorResponse(int http_status, const std::string& code, const std::string& message) {
   HttpResponse response;
   response.status = http_status;
-  response.body = "{\"error\":{\"code\":" + JsonQuote(code) + ",\"message\":" + JsonQuote(message) + "}}";
+  const nlohmann::json body = {{"error", {{"code", code}, {"message", message}}}};
+  response.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   if (http_status == 401) response.headers.emplace_back("WWW-Authenticate", "Bearer realm=\"vantage\"");
   return response;
 }
@@ -49,42 +51,9 @@ int HttpStatusOf(grpc::StatusCode code) {
 }
 
 std::string StatusCodeName(grpc::StatusCode code) {
-  switch (code) {
-    case grpc::StatusCode::OK:
-      return "OK";
-    case grpc::StatusCode::CANCELLED:
-      return "CANCELLED";
-    case grpc::StatusCode::INVALID_ARGUMENT:
-      return "INVALID_ARGUMENT";
-    case grpc::StatusCode::DEADLINE_EXCEEDED:
-      return "DEADLINE_EXCEEDED";
-    case grpc::StatusCode::NOT_FOUND:
-      return "NOT_FOUND";
-    case grpc::StatusCode::ALREADY_EXISTS:
-      return "ALREADY_EXISTS";
-    case grpc::StatusCode::PERMISSION_DENIED:
-      return "PERMISSION_DENIED";
-    case grpc::StatusCode::RESOURCE_EXHAUSTED:
-      return "RESOURCE_EXHAUSTED";
-    case grpc::StatusCode::FAILED_PRECONDITION:
-      return "FAILED_PRECONDITION";
-    case grpc::StatusCode::ABORTED:
-      return "ABORTED";
-    case grpc::StatusCode::OUT_OF_RANGE:
-      return "OUT_OF_RANGE";
-    case grpc::StatusCode::UNIMPLEMENTED:
-      return "UNIMPLEMENTED";
-    case grpc::StatusCode::UNAVAILABLE:
-      return "UNAVAILABLE";
-    case grpc::StatusCode::DATA_LOSS:
-      return "DATA_LOSS";
-    case grpc::StatusCode::UNAUTHENTICATED:
-      return "UNAUTHENTICATED";
-    case grpc::StatusCode::INTERNAL:
-      return "INTERNAL";
-    default:
-      return "UNKNOWN";
-  }
+  // gRPC's codes are absl's, number for number; absl names the codes it knows and gives "" for any other value.
+  const std::string name = absl::StatusCodeToString(static_cast<absl::StatusCode>(code));
+  return name.empty() ? "UNKNOWN" : name;
 }
 
 }  // namespace vantage::mission::http

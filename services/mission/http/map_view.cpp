@@ -5,7 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "mission/combined_cloud.hpp"
+#include "mission/lib/combined_cloud.hpp"
 #include "mission/store/proto_json.hpp"
 
 namespace vantage::mission::http {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <google/protobuf/util/json_util.h>
+#include <nlohmann/json.hpp>
 
 #include "mission/http/json_error.hpp"
 #include "mission/store/proto_json.hpp"
@@ -57,7 +58,7 @@ HttpResponse Plans(Store& store, const std::string& mission_id) {
   const std::optional<StoredPlan> latest = store.LatestPlan(mission_id);
   body.append(latest ? RestJson(latest->plan) : std::string("null"));
   body.append(",\"latest_kind\":");
-  body.append(latest ? JsonQuote(latest->kind) : std::string("null"));
+  body.append((latest ? nlohmann::json(latest->kind) : nlohmann::json()).dump());
   // Every plan's figures without its path and candidates, for the progress curves.
   body.append(",\"history\":[");
   bool first = true;

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "mission/change_notifier.hpp"
-#include "mission/fleet_service.hpp"
+#include "mission/grpc/fleet_service.hpp"
 #include "mission/http/event_stream.hpp"
 #include "mission/http/map_view.hpp"
 #include "mission/http/router.hpp"
+#include "mission/lib/change_notifier.hpp"
 #include "mission/store/store.hpp"
 
 namespace vantage::mission::http {

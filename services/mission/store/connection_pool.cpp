@@ -13,6 +13,10 @@ std::unique_ptr<pqxx::connection> ConnectionPool::Acquire() {
       if (connection->is_open()) return connection;
     }
   }
+  return Connect();
+}
+
+std::unique_ptr<pqxx::connection> ConnectionPool::Connect() const {
   return std::make_unique<pqxx::connection>(settings_.database_url);
 }
 

@@ -8,6 +8,8 @@
 
 #include <pqxx/pqxx>
 
+#include "mission/store/store_errors.hpp"
+
 namespace vantage::mission {
 
 struct ConnectionPoolSettings {
@@ -23,9 +25,27 @@ class ConnectionPool {
   explicit ConnectionPool(ConnectionPoolSettings settings);
 
   // Runs `work` on a borrowed connection. On pqxx::broken_connection the connection is discarded and `work` runs
-  // again on a fresh one (the transaction inside `work` was rolled back by the server, so this is safe).
+  // again on a fresh one (the transaction inside `work` was rolled back by the server, so this is safe). What still
+  // fails leaves as the store's own errors (store_errors.hpp), so no caller needs to know pqxx.
   template <typename Work>
   auto Run(Work&& work) -> decltype(work(std::declval<pqxx::connection&>())) {
+    try {
+      return RunReconnecting(work);
+    } catch (const pqxx::broken_connection& error) {
+      throw store::Unavailable(error.what());
+    } catch (const pqxx::unique_violation& error) {
+      throw store::Concurrent(error.what());
+    }
+  }
+
+  const std::string& database_url() const { return settings_.database_url; }
+
+  // A connection of its own, outside the pool (for a session lock that lives as long as the caller holds it).
+  std::unique_ptr<pqxx::connection> Connect() const;
+
+ private:
+  template <typename Work>
+  auto RunReconnecting(Work& work) -> decltype(work(std::declval<pqxx::connection&>())) {
     for (int attempt = 0;; ++attempt) {
       std::unique_ptr<pqxx::connection> connection = Acquire();
       try {
@@ -47,9 +67,6 @@ class ConnectionPool {
     }
   }
 
-  const std::string& database_url() const { return settings_.database_url; }
-
- private:
   std::unique_ptr<pqxx::connection> Acquire();
   void Release(std::unique_ptr<pqxx::connection> connection);
 

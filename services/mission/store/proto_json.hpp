@@ -29,7 +29,4 @@ Message FromJson(const std::string& json) {
   return message;
 }
 
-// Escapes a string for a JSON string literal (event payloads are built by hand, they are small and flat).
-std::string JsonQuote(const std::string& text);
-
 }  // namespace vantage::mission

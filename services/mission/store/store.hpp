@@ -2,28 +2,21 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "mission/store/connection_pool.hpp"
+#include <nlohmann/json.hpp>
+
+#include "mission/lib/mission_records.hpp"
+#include "mission/store/store_errors.hpp"
 #include "vantage/v1/fleet.pb.h"
 #include "vantage/v1/mission.pb.h"
 #include "vantage/v1/planner.pb.h"
 #include "vantage/v1/scan.pb.h"
 
 namespace vantage::mission {
-
-// The store refused a write because the data no longer fits what the database says (wrong state, wrong sequence,
-// a header that contradicts the stored one). The API answers it with FAILED_PRECONDITION.
-struct StoreConflict : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-// The data itself is inconsistent (e.g. the chunks' points do not add up to the header's count): INVALID_ARGUMENT.
-struct StoreInvalid : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct StoredScanStatus {
   v1::ScanHeader header;
@@ -37,40 +30,19 @@ struct StoreScanResult {
   bool newly_complete = false;  // this call's commit completed the scan
 };
 
-// A scan with a registration that passed its gate: what the orchestrator needs for priors and map lists.
-struct RegisteredScan {
-  std::string scan_id;
-  std::uint32_t sequence = 0;
-  v1::Pose odometry_pose;
-  v1::Pose estimated_pose;  // mission frame
-  v1::ScannerSettings scanner;
-};
-
-// The last scan that has a registration (passed or not), to decide what follows it.
-struct LastRegistration {
-  v1::ScanHeader header;
-  v1::Pose estimated_pose;
-  v1::RegistrationQuality quality;
-  bool passed = false;
-};
-
-struct StoredPlan {
-  v1::Plan plan;
-  std::string kind;  // "nbv" from the planner, "rescan" after a failed registration
-};
-
 // Exclusive right to work on one mission, across replicas: a PostgreSQL session advisory lock held by a connection
 // of its own, released when the lease (and so the connection) ends, even if the process dies.
 class MissionLease {
  public:
-  explicit MissionLease(std::unique_ptr<pqxx::connection> connection) : connection_(std::move(connection)) {}
-
- private:
-  std::unique_ptr<pqxx::connection> connection_;
+  virtual ~MissionLease() = default;
 };
 
-// All SQL of the project. Plain structs and proto messages in and out; each method is one transaction.
-class Store {
+class ConnectionPool;
+
+// All SQL of the project. Plain structs and proto messages in and out; each method is one transaction. Errors leave
+// as the types in store_errors.hpp (and TransitionError), never as the database library's. The methods are defined
+// one aggregate a file: robots.cpp, missions.cpp, scans.cpp, registrations.cpp, plans.cpp, events.cpp.
+class Store : public ChunkSource {
  public:
   explicit Store(ConnectionPool& pool);
 
@@ -89,6 +61,8 @@ class Store {
   std::vector<std::string> ActiveMissionIds();
   // The robot's oldest non-terminal mission, or else its most recent one.
   std::optional<v1::Mission> CurrentMissionOfRobot(const std::string& robot_id);
+  // The mission and what its next step depends on (see DecideStep); nullopt when there is no such mission.
+  std::optional<StoredMissionState> ReadMissionState(const std::string& mission_id);
   // Checks the state machine under a row lock, updates, and records a `state.changed` event. A no-op when the
   // mission already is in `to` (and the phase, when given, is unchanged).
   v1::Mission TransitionMission(const std::string& mission_id, v1::MissionState to, const std::string& reason,
@@ -100,7 +74,7 @@ class Store {
   // Stores validated chunks of one scan in one transaction (re-sent chunks are ignored), and marks the scan
   // complete once every chunk is stored; completion records `scan.stored` and moves the mission to scanning.
   StoreScanResult StoreScan(const v1::ScanHeader& header, const std::map<std::uint32_t, v1::PackedCloud>& chunks);
-  std::vector<v1::PackedCloud> LoadChunks(const std::string& scan_id);
+  std::vector<v1::PackedCloud> LoadChunks(const std::string& scan_id) override;
   std::vector<v1::ScanRecord> ListScans(const std::string& mission_id);
   // The lowest-sequence complete scan with no registration yet.
   std::optional<v1::ScanHeader> NextUnregisteredScan(const std::string& mission_id);
@@ -130,7 +104,7 @@ class Store {
   std::unique_ptr<MissionLease> TryLeaseMission(const std::string& mission_id);
 
   // Events.
-  void AppendEvent(const std::string& mission_id, const std::string& type, const std::string& json);
+  void AppendEvent(const std::string& mission_id, const std::string& type, const nlohmann::json& payload);
   std::vector<v1::MissionEvent> ListEvents(const std::string& mission_id, std::int64_t after_event_id,
                                            std::size_t limit = 500);
 

@@ -1,0 +1,243 @@
+#include "mission/grpc/robot_gateway.hpp"
+
+#include <map>
+
+#include <spdlog/spdlog.h>
+
+#include "mission/lib/state_machine.hpp"
+#include "mission/lib/task_pose.hpp"
+#include "vantage/common/codec.hpp"
+
+namespace vantage::mission {
+namespace {
+
+grpc::Status Error(grpc::StatusCode code, const std::string& message) { return grpc::Status(code, message); }
+
+}  // namespace
+
+RobotGateway::RobotGateway(Store& store, ChangeNotifier& notifier, RobotGatewaySettings settings)
+    : store_(store), notifier_(notifier), settings_(std::move(settings)) {}
+
+grpc::Status RobotGateway::RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest* request,
+                                         v1::RegisterRobotResponse* response) {
+  if (request->name().empty()) return Error(grpc::StatusCode::INVALID_ARGUMENT, "robot name is empty");
+  const v1::Robot robot = store_.RegisterRobot(request->name());
+  response->set_robot_id(robot.robot_id());
+  spdlog::info("event=robot_registered robot={} name={}", robot.robot_id(), robot.name());
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest* request,
+                                     v1::HeartbeatResponse*) {
+  if (!store_.Heartbeat(request->robot_id(), request->odometry_pose())) {
+    return Error(grpc::StatusCode::NOT_FOUND, "robot " + request->robot_id() + " is not registered");
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::CheckHeader(const v1::ScanHeader& header, bool& already_complete,
+                                       v1::UploadScanResponse& response) {
+  already_complete = false;
+  if (header.scan_id().empty()) return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan header has no scan_id");
+  const std::optional<v1::Mission> mission = store_.GetMission(header.mission_id());
+  if (!mission) return Error(grpc::StatusCode::NOT_FOUND, "mission '" + header.mission_id() + "' does not exist");
+  if (mission->robot_id() != header.robot_id()) {
+    return Error(grpc::StatusCode::PERMISSION_DENIED, "mission " + mission->mission_id() + " belongs to robot " +
+                                                          mission->robot_id() + ", not to '" + header.robot_id() + "'");
+  }
+  const std::optional<StoredScanStatus> stored = store_.FindScan(header.scan_id());
+  if (stored) {
+    if (stored->header.mission_id() != header.mission_id()) {
+      return Error(grpc::StatusCode::FAILED_PRECONDITION,
+                   "scan " + header.scan_id() + " belongs to mission " + stored->header.mission_id());
+    }
+    if (stored->complete) {
+      already_complete = true;
+      response.set_scan_id(header.scan_id());
+      response.set_chunks_stored(stored->chunks_stored);
+      response.set_complete(true);
+      return grpc::Status::OK;
+    }
+  }
+  if (!AcceptsUploads(mission->state())) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION,
+                 "mission " + mission->mission_id() + " is " + StateName(mission->state()) + ", not expecting a scan");
+  }
+  const std::uint32_t expected = store_.ExpectedSequence(mission->mission_id());
+  const std::uint32_t sequence = stored ? stored->header.sequence() : header.sequence();
+  if (sequence != expected) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION, "scan " + header.scan_id() + " has sequence " +
+                                                            std::to_string(sequence) + ", mission expects " +
+                                                            std::to_string(expected));
+  }
+  const UploadLimits& limits = settings_.limits;
+  if (header.chunk_count() == 0) return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan header has chunk_count 0");
+  if (header.chunk_count() > limits.max_chunks_per_scan) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.chunk_count()) +
+                                                           " chunks, the limit is " +
+                                                           std::to_string(limits.max_chunks_per_scan));
+  }
+  if (header.point_count() > limits.max_points_per_scan) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.point_count()) +
+                                                           " points, the limit is " +
+                                                           std::to_string(limits.max_points_per_scan));
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::CheckChunk(const v1::ScanHeader& header, const v1::UploadScanRequest& message,
+                                      std::uint64_t& points_so_far) const {
+  const UploadLimits& limits = settings_.limits;
+  const std::string where = "chunk " + std::to_string(message.chunk_index()) + " of scan " + header.scan_id();
+  if (message.chunk_index() >= header.chunk_count()) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT,
+                 where + ": index out of range, the scan has " + std::to_string(header.chunk_count()) + " chunks");
+  }
+  if (message.chunk().point_count() > limits.max_points_per_chunk) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, where + " has " + std::to_string(message.chunk().point_count()) +
+                                                           " points, the limit is " +
+                                                           std::to_string(limits.max_points_per_chunk));
+  }
+  points_so_far += message.chunk().point_count();
+  if (points_so_far > limits.max_points_per_scan) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan " + header.scan_id() + " exceeds the limit of " +
+                                                           std::to_string(limits.max_points_per_scan) + " points");
+  }
+  try {
+    UnpackCloud(message.chunk(), limits.max_points_per_chunk);
+  } catch (const CodecError& error) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, where + ": " + error.what());
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::ServerReader<v1::UploadScanRequest>* reader,
+                                      v1::UploadScanResponse* response) {
+  v1::UploadScanRequest message;
+  if (!reader->Read(&message)) return Error(grpc::StatusCode::INVALID_ARGUMENT, "upload stream has no messages");
+  if (!message.has_header()) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "the first message of an upload must carry the scan header");
+  }
+  const v1::ScanHeader header = message.header();
+  bool already_complete = false;
+  if (grpc::Status status = CheckHeader(header, already_complete, *response); !status.ok()) {
+    spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
+                 header.scan_id(), static_cast<int>(status.error_code()), status.error_message());
+    return status;
+  }
+  if (already_complete) {
+    // A re-send of a stored scan: the robot missed the acknowledgement. Drain the stream, answer what is stored.
+    while (reader->Read(&message)) {
+    }
+    spdlog::info("event=upload_repeated mission={} scan={}", header.mission_id(), header.scan_id());
+    return grpc::Status::OK;
+  }
+
+  // Every chunk is decoded and checked before anything of the stream is written (bad input changes nothing).
+  std::map<std::uint32_t, v1::PackedCloud> chunks;
+  std::uint64_t points = 0;
+  do {
+    if (!message.has_chunk()) continue;
+    if (grpc::Status status = CheckChunk(header, message, points); !status.ok()) {
+      spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
+                   header.scan_id(), static_cast<int>(status.error_code()), status.error_message());
+      return status;
+    }
+    chunks.emplace(message.chunk_index(), std::move(*message.mutable_chunk()));
+  } while (reader->Read(&message));
+  if (context->IsCancelled()) return Error(grpc::StatusCode::CANCELLED, "upload cancelled; nothing stored");
+
+  try {
+    const StoreScanResult result = store_.StoreScan(header, chunks);
+    response->set_scan_id(header.scan_id());
+    response->set_chunks_stored(result.chunks_stored);
+    response->set_complete(result.complete);
+    if (result.newly_complete) notifier_.Notify();
+    spdlog::info("event=scan_upload mission={} scan={} sequence={} chunks_stored={}/{} complete={}",
+                 header.mission_id(), header.scan_id(), header.sequence(), result.chunks_stored, header.chunk_count(),
+                 result.complete);
+  } catch (const store::Conflict& error) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const store::Invalid& error) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, error.what());
+  } catch (const TransitionError& error) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const store::Concurrent&) {
+    return Error(grpc::StatusCode::ABORTED, "another upload of this mission's scan " +
+                                                std::to_string(header.sequence()) + " committed first; ask NextTask");
+  } catch (const store::Unavailable& error) {
+    return Error(grpc::StatusCode::UNAVAILABLE, std::string("database unreachable, nothing stored: ") + error.what());
+  }
+  return grpc::Status::OK;
+}
+
+v1::Task RobotGateway::CurrentTask(const std::string& robot_id) {
+  v1::Task task;
+  const std::optional<v1::Mission> mission = store_.CurrentMissionOfRobot(robot_id);
+  if (!mission) {
+    task.set_kind(v1::Task::KIND_WAIT);
+    task.set_reason("no mission for this robot yet");
+    return task;
+  }
+  task.set_mission_id(mission->mission_id());
+  task.set_mission_state(mission->state());
+  if (IsTerminal(mission->state())) {
+    task.set_kind(v1::Task::KIND_DONE);
+    task.set_reason(mission->stop_reason().empty() ? "mission " + StateName(mission->state()) : mission->stop_reason());
+    return task;
+  }
+  if (!AcceptsUploads(mission->state()) || store_.NextUnregisteredScan(mission->mission_id())) {
+    task.set_kind(v1::Task::KIND_WAIT);
+    task.set_reason("mission is " + StateName(mission->state()));
+    return task;
+  }
+  const std::uint32_t sequence = store_.ExpectedSequence(mission->mission_id());
+  task.set_kind(v1::Task::KIND_SCAN);
+  task.set_scan_sequence(sequence);
+  *task.mutable_scanner() = ScannerSettingsFor(mission->settings(), mission->phase(), settings_.defaults);
+  task.set_reason(sequence == 1 ? "first scan at the start position" : "next best view");
+  if (const std::optional<StoredPlan> plan = store_.LatestPlan(mission->mission_id());
+      plan && plan->plan.after_scan() + 1 == sequence && !plan->plan.stop()) {
+    *task.mutable_path() = plan->plan.path();
+    if (plan->kind == "rescan") task.set_reason("the last scan failed registration; rescan nearer the registered map");
+  }
+  const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission->mission_id());
+  if (!registered.empty()) *task.mutable_odom_from_mission() = OdomFromMission(registered.back());
+  if (mission->state() != v1::MISSION_STATE_SCANNING) {
+    store_.TransitionMission(mission->mission_id(), v1::MISSION_STATE_SCANNING,
+                             "robot told to take scan " + std::to_string(sequence));
+    task.set_mission_state(v1::MISSION_STATE_SCANNING);
+    notifier_.Notify();
+  }
+  return task;
+}
+
+grpc::Status RobotGateway::NextTask(grpc::ServerContext* context, const v1::NextTaskRequest* request,
+                                    v1::Task* response) {
+  if (!store_.GetRobot(request->robot_id())) {
+    return Error(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' is not registered");
+  }
+  using Clock = std::chrono::system_clock;
+  // Answer a little before the caller's deadline so the WAIT reaches it instead of DEADLINE_EXCEEDED.
+  Clock::time_point until = Clock::now() + settings_.max_long_poll;
+  const Clock::time_point caller_deadline = context->deadline() - std::chrono::milliseconds(300);
+  if (caller_deadline < until) until = caller_deadline;
+  try {
+    for (;;) {
+      const std::uint64_t seen = notifier_.Version();
+      *response = CurrentTask(request->robot_id());
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+      if (response->kind() != v1::Task::KIND_WAIT || left.count() <= 0 || context->IsCancelled()) break;
+      notifier_.WaitForChange(seen, std::min(left, settings_.poll_interval));
+    }
+  } catch (const TransitionError& error) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const store::Conflict& error) {
+    return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
+  } catch (const store::Unavailable& error) {
+    return Error(grpc::StatusCode::UNAVAILABLE, std::string("database unreachable: ") + error.what());
+  }
+  return grpc::Status::OK;
+}
+
+}  // namespace vantage::mission

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "mission/lib/change_notifier.hpp"
+#include "mission/lib/mission_settings.hpp"
+#include "mission/store/store.hpp"
+#include "vantage/v1/robot_gateway.grpc.pb.h"
+
+namespace vantage::mission {
+
+// Explicit limits on what one upload may hold (DESIGN §7); breaking one is RESOURCE_EXHAUSTED.
+struct UploadLimits {
+  std::uint32_t max_points_per_chunk = 1u << 20;
+  std::uint32_t max_chunks_per_scan = 4096;
+  std::uint64_t max_points_per_scan = 1ull << 25;
+};
+
+struct RobotGatewaySettings {
+  UploadLimits limits;
+  std::chrono::milliseconds max_long_poll{10000};
+  std::chrono::milliseconds poll_interval{200};  // how often a long poll re-reads the database (other replicas)
+  MissionDefaults defaults;
+};
+
+// The edge agent's API: registration, heartbeats, durable scan upload, and the long-polled next task.
+class RobotGateway final : public v1::RobotGateway::Service {
+ public:
+  RobotGateway(Store& store, ChangeNotifier& notifier, RobotGatewaySettings settings = {});
+
+  grpc::Status RegisterRobot(grpc::ServerContext* context, const v1::RegisterRobotRequest* request,
+                             v1::RegisterRobotResponse* response) override;
+  grpc::Status Heartbeat(grpc::ServerContext* context, const v1::HeartbeatRequest* request,
+                         v1::HeartbeatResponse* response) override;
+  grpc::Status UploadScan(grpc::ServerContext* context, grpc::ServerReader<v1::UploadScanRequest>* reader,
+                          v1::UploadScanResponse* response) override;
+  grpc::Status NextTask(grpc::ServerContext* context, const v1::NextTaskRequest* request, v1::Task* response) override;
+
+ private:
+  // Checks the header against the mission and what is stored; OK with `already_complete` for a re-sent scan.
+  grpc::Status CheckHeader(const v1::ScanHeader& header, bool& already_complete, v1::UploadScanResponse& response);
+  // Decodes one chunk fully (CRC, size, finite coordinates) and checks it against the limits.
+  grpc::Status CheckChunk(const v1::ScanHeader& header, const v1::UploadScanRequest& message,
+                          std::uint64_t& points_so_far) const;
+  // What the robot should do now, without waiting; KIND_WAIT when the mission is busy.
+  v1::Task CurrentTask(const std::string& robot_id);
+
+  Store& store_;
+  ChangeNotifier& notifier_;
+  RobotGatewaySettings settings_;
+};
+
+}  // namespace vantage::mission
