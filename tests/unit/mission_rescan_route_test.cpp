@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mission/lib/rescan_route.hpp"
+#include "vantage/common/pose.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -34,6 +35,24 @@ TEST(MissionRescanRoute, EachFailureRetreatsHalfwayBackAlongThePlannedPath) {
   // A path without length gives no route (the orchestrator then nudges sideways).
   EXPECT_TRUE(RetreatAlongPath({At(1, 1)}, 1).empty());
   EXPECT_TRUE(RetreatAlongPath({}, 1).empty());
+}
+
+TEST(MissionRescanRoute, WithoutAPathTheRobotStepsSidewaysAlternatingSides) {
+  // Facing +Y at (2, 1): the first failure steps to its left (-X), the second to its right (+X).
+  const Eigen::Isometry3d prior = PlanarPose(2.0, 1.0, M_PI / 2, 1.4);
+  const v1::Pose2D left = Sidestep(prior, 1, 0.3);
+  EXPECT_NEAR(left.x(), 1.7, 1e-9);
+  EXPECT_NEAR(left.y(), 1.0, 1e-9);
+  EXPECT_NEAR(left.yaw_rad(), M_PI / 2, 1e-9) << "still facing the way the scan faced";
+  const v1::Pose2D right = Sidestep(prior, 2, 0.3);
+  EXPECT_NEAR(right.x(), 2.3, 1e-9);
+  EXPECT_NEAR(right.y(), 1.0, 1e-9);
+}
+
+TEST(MissionRescanRoute, ARouteIsAsLongAsItsLegs) {
+  EXPECT_DOUBLE_EQ(RouteLength({At(0, 0), At(6, 0), At(6, 4)}), 10.0);
+  EXPECT_DOUBLE_EQ(RouteLength({At(1, 1)}), 0.0);
+  EXPECT_DOUBLE_EQ(RouteLength({}), 0.0);
 }
 
 }  // namespace
