@@ -5,13 +5,6 @@
 namespace vantage::mission {
 namespace {
 
-v1::Pose2D At(double x, double y) {
-  v1::Pose2D pose;
-  pose.set_x(x);
-  pose.set_y(y);
-  return pose;
-}
-
 RegisteredScan ScanAt(std::uint32_t sequence, double x, double y) {
   RegisteredScan scan;
   scan.sequence = sequence;
@@ -23,7 +16,8 @@ RegisteredScan ScanAt(std::uint32_t sequence, double x, double y) {
 v1::Plan PlanAfter(std::uint32_t scan, double x, double y) {
   v1::Plan plan;
   plan.set_after_scan(scan);
-  *plan.mutable_next_pose() = At(x, y);
+  plan.mutable_next_pose()->set_x(x);
+  plan.mutable_next_pose()->set_y(y);
   return plan;
 }
 
