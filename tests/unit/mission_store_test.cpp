@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "mission/lib/state_machine.hpp"
 #include "mission/store/migrations.hpp"
 #include "mission/store/store.hpp"
@@ -205,6 +207,36 @@ TEST_F(MissionStoreTest, RegistrationsAndPlansAreStoredOnce) {
   EXPECT_EQ(stored->plan.path_size(), 2);
   EXPECT_DOUBLE_EQ(stored->plan.next_pose().x(), 3.0);
   EXPECT_EQ(store_->ListPlans(mission.mission_id()).size(), 1u);
+}
+
+TEST_F(MissionStoreTest, EventPayloadsCarryTypedValues) {
+  const v1::Mission mission = NewMission();
+  // A reason may quote anything (a robot's input, a service's message): it must come back as it went in.
+  const std::string reason = "operator said \"stop\"\n\tnow \\ \x01";
+  store_->StoreScan(Header(mission, "scan-a", 1, 3, 30), Chunks());
+  store_->TransitionMission(mission.mission_id(), v1::MISSION_STATE_ABORTED, reason);
+  const std::vector<v1::MissionEvent> events = store_->ListEvents(mission.mission_id(), 0);
+  ASSERT_EQ(events.size(), 5u);  // created, → scanning, scan.stored, → aborted, mission.aborted
+  const nlohmann::json created = nlohmann::json::parse(events[0].json());
+  EXPECT_EQ(created["robot_id"], mission.robot_id());
+  EXPECT_EQ(created["name"], "lab");
+  EXPECT_DOUBLE_EQ(created["settings"]["scanner_height_m"].get<double>(), 1.4);
+  const nlohmann::json stored = nlohmann::json::parse(events[2].json());
+  EXPECT_EQ(events[2].type(), "scan.stored");
+  EXPECT_EQ(stored, nlohmann::json({{"scan_id", "scan-a"}, {"sequence", 1}, {"point_count", 30}, {"chunk_count", 3}}));
+  const nlohmann::json changed = nlohmann::json::parse(events[3].json());
+  EXPECT_EQ(changed,
+            nlohmann::json({{"from", "scanning"}, {"to", "aborted"}, {"phase", "structural"}, {"reason", reason}}));
+  EXPECT_EQ(nlohmann::json::parse(events[4].json()), nlohmann::json({{"reason", reason}}));
+}
+
+TEST(MissionStoreErrors, AnUnreachableDatabaseIsUnavailableNotAPqxxError) {
+  // Nothing listens on port 1: every connection attempt is refused at once.
+  ConnectionPool pool({.database_url = "postgresql://127.0.0.1:1/none?connect_timeout=2", .reconnect_attempts = 2});
+  Store store(pool);
+  EXPECT_THROW(store.ListRobots(), store::Unavailable);
+  EXPECT_THROW(store.GetMission("00000000-0000-0000-0000-000000000001"), store::Unavailable);
+  EXPECT_THROW(store.TryLeaseMission("00000000-0000-0000-0000-000000000001"), store::Unavailable);
 }
 
 TEST_F(MissionStoreTest, OnlyOneWorkerLeasesAMission) {
