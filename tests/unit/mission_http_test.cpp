@@ -71,6 +71,30 @@ TEST(JsonError, BodyHasCodeAndEscapedMessage) {
   EXPECT_EQ(HttpStatusOf(grpc::StatusCode::INTERNAL), 500);
 }
 
+TEST(JsonError, EveryStatusCodeHasItsCanonicalName) {
+  // The names the hand-written table gave, now absl's.
+  const std::vector<std::pair<grpc::StatusCode, std::string>> names = {
+      {grpc::StatusCode::OK, "OK"},
+      {grpc::StatusCode::CANCELLED, "CANCELLED"},
+      {grpc::StatusCode::UNKNOWN, "UNKNOWN"},
+      {grpc::StatusCode::INVALID_ARGUMENT, "INVALID_ARGUMENT"},
+      {grpc::StatusCode::DEADLINE_EXCEEDED, "DEADLINE_EXCEEDED"},
+      {grpc::StatusCode::NOT_FOUND, "NOT_FOUND"},
+      {grpc::StatusCode::ALREADY_EXISTS, "ALREADY_EXISTS"},
+      {grpc::StatusCode::PERMISSION_DENIED, "PERMISSION_DENIED"},
+      {grpc::StatusCode::RESOURCE_EXHAUSTED, "RESOURCE_EXHAUSTED"},
+      {grpc::StatusCode::FAILED_PRECONDITION, "FAILED_PRECONDITION"},
+      {grpc::StatusCode::ABORTED, "ABORTED"},
+      {grpc::StatusCode::OUT_OF_RANGE, "OUT_OF_RANGE"},
+      {grpc::StatusCode::UNIMPLEMENTED, "UNIMPLEMENTED"},
+      {grpc::StatusCode::INTERNAL, "INTERNAL"},
+      {grpc::StatusCode::UNAVAILABLE, "UNAVAILABLE"},
+      {grpc::StatusCode::DATA_LOSS, "DATA_LOSS"},
+      {grpc::StatusCode::UNAUTHENTICATED, "UNAUTHENTICATED"}};
+  for (const auto& [code, name] : names) EXPECT_EQ(StatusCodeName(code), name);
+  EXPECT_EQ(StatusCodeName(static_cast<grpc::StatusCode>(99)), "UNKNOWN") << "a code no version defines";
+}
+
 TEST(BearerAuth, AcceptsOnlyTheConfiguredTokenAndKeepsItsDigest) {
   BearerAuth auth;
   auth.Add(Role::kOperator, DigestOf("s3cret-token"));
