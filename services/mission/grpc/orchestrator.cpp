@@ -309,34 +309,15 @@ void Orchestrator::Rescan(const v1::Mission& mission, const LastRegistration& la
     throw StepFailed(std::to_string(failures) +
                      " consecutive scans failed registration; last: " + last.quality.reason());
   }
-  v1::Plan plan;
-  plan.set_after_scan(last.header.sequence());
-  plan.set_phase(mission.phase());
-  plan.set_scanner_height_m(mission.settings().scanner_height_m());
   const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
-  std::vector<v1::Pose2D> retreat;
-  if (!registered.empty()) {
-    const std::optional<StoredPlan> away = store_.FindPlan(mission_id, registered.back().sequence, mission.phase());
-    if (away && away->kind == "nbv") {
-      retreat = RetreatAlongPath({away->plan.path().begin(), away->plan.path().end()}, failures);
-    }
-  }
-  if (!retreat.empty()) {
-    for (const v1::Pose2D& waypoint : retreat) *plan.add_path() = waypoint;
-    *plan.mutable_next_pose() = retreat.back();
-    plan.set_path_length_m(RouteLength(retreat));
-  } else if (!registered.empty()) {
-    const v1::Pose2D nudged =
-        Sidestep(PriorFromOdometry(registered.back(), last.header.odometry_pose()), failures, settings_.rescan_nudge_m);
-    *plan.mutable_next_pose() = nudged;
-    *plan.add_path() = nudged;
-    plan.set_path_length_m(settings_.rescan_nudge_m);
-  }
-  store_.SavePlan(mission_id, plan, "rescan");
+  const std::optional<StoredPlan> away =
+      registered.empty() ? std::nullopt : store_.FindPlan(mission_id, registered.back().sequence, mission.phase());
+  const RescanPlan rescan = PlanRescan(mission, last, registered, away, failures, settings_.rescan_nudge_m);
+  store_.SavePlan(mission_id, rescan.plan, "rescan");
   store_.TransitionMission(mission_id, v1::MISSION_STATE_MOVING,
                            "scan " + std::to_string(last.header.sequence()) + " failed registration (" +
                                last.quality.reason() + "); rescanning " +
-                               (retreat.empty() ? "from a nudged pose" : "back along the path, nearer the map"));
+                               (rescan.retreats ? "back along the path, nearer the map" : "from a nudged pose"));
   spdlog::warn("mission={} scan={} event=rescan reason=\"{}\"", mission_id, last.header.scan_id(),
                last.quality.reason());
   notifier_.Notify();

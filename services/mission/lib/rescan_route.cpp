@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mission/lib/task_pose.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::mission {
@@ -68,6 +69,33 @@ double RouteLength(const std::vector<v1::Pose2D>& route) {
   double length_m = 0.0;
   for (std::size_t i = 1; i < route.size(); ++i) length_m += Distance(route[i - 1], route[i]);
   return length_m;
+}
+
+RescanPlan PlanRescan(const v1::Mission& mission, const LastRegistration& failed,
+                      const std::vector<RegisteredScan>& registered, const std::optional<StoredPlan>& away,
+                      std::uint32_t failures, double nudge_m) {
+  RescanPlan rescan;
+  v1::Plan& plan = rescan.plan;
+  plan.set_after_scan(failed.header.sequence());
+  plan.set_phase(mission.phase());
+  plan.set_scanner_height_m(mission.settings().scanner_height_m());
+  if (registered.empty()) return rescan;
+  const std::vector<v1::Pose2D> retreat =
+      away && away->kind == "nbv" ? RetreatAlongPath({away->plan.path().begin(), away->plan.path().end()}, failures)
+                                  : std::vector<v1::Pose2D>{};
+  rescan.retreats = !retreat.empty();
+  if (rescan.retreats) {
+    for (const v1::Pose2D& waypoint : retreat) *plan.add_path() = waypoint;
+    *plan.mutable_next_pose() = retreat.back();
+    plan.set_path_length_m(RouteLength(retreat));
+    return rescan;
+  }
+  const v1::Pose2D nudged =
+      Sidestep(PriorFromOdometry(registered.back(), failed.header.odometry_pose()), failures, nudge_m);
+  *plan.mutable_next_pose() = nudged;
+  *plan.add_path() = nudged;
+  plan.set_path_length_m(nudge_m);
+  return rescan;
 }
 
 }  // namespace vantage::mission

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "mission/lib/mission_records.hpp"
 
 #include "vantage/v1/mission.pb.h"
 
@@ -23,5 +26,17 @@ v1::Pose2D Sidestep(const Eigen::Isometry3d& prior, std::uint32_t failures, doub
 
 // The length of a route in the plane, waypoint to waypoint.
 double RouteLength(const std::vector<v1::Pose2D>& route);
+
+struct RescanPlan {
+  v1::Plan plan;          // kind "rescan": where to go, after the failed scan, in the mission's phase
+  bool retreats = false;  // back along the path that led away from the map; else a sidestep (or nothing to go by)
+};
+
+// The plan after the scan `failed` failed registration for the `failures`-th time in a row: back along `away` (the
+// NBV plan that led from the last registered scan, if that is what it was), else a sidestep from where odometry puts
+// the failed scan. With nothing registered yet it rescans where it stands.
+RescanPlan PlanRescan(const v1::Mission& mission, const LastRegistration& failed,
+                      const std::vector<RegisteredScan>& registered, const std::optional<StoredPlan>& away,
+                      std::uint32_t failures, double nudge_m);
 
 }  // namespace vantage::mission
