@@ -30,7 +30,6 @@ find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 
@@ -43,14 +42,17 @@ function(vantage_warnings target)
 endfunction()
 
 enable_testing()
+include(tests/test_kinds.cmake)
 
-# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests.
+# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests; labelled `unit` unless
+# tests/test_kinds.cmake lists it as needing a database, a process or a socket.
 function(vantage_unit_test name)
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/unit/${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   vantage_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
+  vantage_test_labels(${name} labels)
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600 LABELS "${labels}")
 endfunction()
 
 add_subdirectory(proto)

@@ -45,8 +45,9 @@ web: deps web/dist/index.html
 test: build node-deps web
 	@cd $(BUILD) && ctest --output-on-failure --timeout 1800
 
+# The tests that need no database, process or socket (tests/test_kinds.cmake): under a minute.
 unit-test: build
-	@cd $(BUILD) && ctest --output-on-failure -LE integration
+	@cd $(BUILD) && ctest --output-on-failure -L '^unit$$'
 
 demo: build web
 	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay)

@@ -10,6 +10,7 @@ set_tests_properties(integration_mission PROPERTIES WORKING_DIRECTORY ${PROJECT_
 # The dashboard in a real browser (Debian's chromium via playwright-core) against the whole stack, while a mission
 # runs (see tests/web/dashboard.test.mjs for what it asserts).
 add_test(NAME web_dashboard COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin)
-set_tests_properties(web_dashboard PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 400 LABELS integration)
+set_tests_properties(web_dashboard PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 400
+                     LABELS "browser;integration")
 
 add_subdirectory(bench)

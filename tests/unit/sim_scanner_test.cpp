@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "drivers/scan_presets.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
@@ -72,7 +75,18 @@ TEST(SimScanner, NarrowFieldOfViewLooksUpOnly) {
   drivers::ScanSettings settings = CoarseSettings();
   settings.fov_min_deg = 30;
   const auto scan = scanner.Capture(settings);
-  for (const auto& point : scan.points.points) EXPECT_GT(point.z(), 0.0);
+  // 360 azimuths × the 61 elevations from 30° to 90°: every ray meets a wall or the ceiling of the closed room.
+  ASSERT_EQ(scan.points.size(), 360u * 61u);
+  constexpr double kRoomHeightM = 3.0;
+  const double lowest_sine = std::sin(30.0 * std::numbers::pi / 180.0);
+  std::size_t on_ceiling = 0;
+  for (const auto& point : scan.points.points) {
+    EXPECT_GE(point.z() / point.norm(), lowest_sine - 1e-9);
+    const Eigen::Vector3d world_point = *scan.true_pose_world * point;
+    if (world_point.z() > kRoomHeightM - 0.01) ++on_ceiling;
+  }
+  // Looking up, most of the rays reach the ceiling rather than a wall.
+  EXPECT_GT(on_ceiling, scan.points.size() / 2);
 }
 
 TEST(ScanPresets, StepsPointCountsAndDurationsFollowTheFaro) {
