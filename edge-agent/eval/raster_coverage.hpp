@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/surface_sampling.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
 
 namespace vantage::eval {
 

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "sim/mesh.hpp"
-#include "sim/surface_sampling.hpp"
+#include "sim/mesh_io/mesh.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
 
 namespace vantage::eval {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 
 #include "eval/visibility_settings.hpp"
-#include "sim/world.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::eval {
 

@@ -7,8 +7,8 @@
 
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility_settings.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::eval {
 

@@ -1,12 +1,18 @@
 # nlohmann-json reads the small side files that map a mesh file's names to classes.
 find_package(nlohmann_json 3 REQUIRED)
 
-# Simulated worlds and drivers (scanner, base) behind the driver interfaces.
+# The simulated robot, in four parts: mesh_io/ (triangle meshes, their surface classes, mesh files), worlds/ (the
+# buildings and what stands in them), sensors/ (ray caster, scanner, lidar, IMU, thermal camera) and base/ (the
+# wheeled base and its motion). One library: the parts are small and always used together.
 add_library(vantage_sim STATIC
-  surface_class.cpp mesh.cpp floor_grid.cpp world.cpp two_rooms.cpp surface_sampling.cpp thermal_field.cpp
-  box_model.cpp building.cpp corridor_building.cpp lab.cpp basement.cpp narrow.cpp hall.cpp
-  sweep.cpp huge_pages.cpp mesh_file.cpp obj_reader.cpp ply_mesh.cpp stl_reader.cpp mesh_world.cpp
-  motion.cpp sim_imu.cpp sim_lidar.cpp calibration_target.cpp ray_caster.cpp sim_scanner.cpp sim_thermal_camera.cpp sim_base.cpp)
+  mesh_io/surface_class.cpp mesh_io/mesh.cpp mesh_io/surface_sampling.cpp mesh_io/mesh_file.cpp mesh_io/obj_reader.cpp
+  mesh_io/ply_mesh.cpp mesh_io/stl_reader.cpp
+  worlds/floor_grid.cpp worlds/world.cpp worlds/two_rooms.cpp worlds/thermal_field.cpp worlds/box_model.cpp
+  worlds/building.cpp worlds/corridor_building.cpp worlds/lab.cpp worlds/basement.cpp worlds/narrow.cpp worlds/hall.cpp
+  worlds/mesh_world.cpp worlds/calibration_target.cpp
+  sensors/sweep.cpp sensors/huge_pages.cpp sensors/ray_caster.cpp sensors/sim_scanner.cpp sensors/sim_lidar.cpp
+  sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
+  base/motion.cpp base/sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)

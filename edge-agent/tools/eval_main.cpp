@@ -18,7 +18,7 @@
 #include "eval/report.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
-#include "sim/world.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/grpc_server.hpp"

@@ -2,9 +2,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/common/ply.hpp"
 #include "vantage/common/pose.hpp"

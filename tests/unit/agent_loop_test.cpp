@@ -8,10 +8,10 @@
 
 #include "agent/agent.hpp"
 #include "agent/step_times.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_base.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/base/sim_base.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/pose.hpp"
 

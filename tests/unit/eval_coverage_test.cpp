@@ -2,7 +2,7 @@
 
 #include "eval/coverage.hpp"
 #include "eval/raster_coverage.hpp"
-#include "sim/mesh.hpp"
+#include "sim/mesh_io/mesh.hpp"
 
 namespace vantage::eval {
 namespace {

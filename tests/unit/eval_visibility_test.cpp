@@ -4,10 +4,10 @@
 #include "eval/sampled_surface.hpp"
 #include "eval/viewpoints.hpp"
 #include "eval/visibility.hpp"
-#include "sim/mesh.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/surface_sampling.hpp"
+#include "sim/mesh_io/mesh.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
 
 namespace vantage::eval {
 namespace {

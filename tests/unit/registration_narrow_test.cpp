@@ -12,8 +12,8 @@
 
 #include "agent/imu_leg.hpp"
 #include "registration_sim_sequence.hpp"
-#include "sim/motion.hpp"
-#include "sim/sim_imu.hpp"
+#include "sim/base/motion.hpp"
+#include "sim/sensors/sim_imu.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/imu_integration.hpp"

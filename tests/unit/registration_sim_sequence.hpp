@@ -14,9 +14,9 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/point_cloud.hpp"
 #include "vantage/common/pose.hpp"
 #include "vantage/registration/imu_integration.hpp"

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/building.hpp"
-#include "sim/sim_base.hpp"
+#include "sim/base/sim_base.hpp"
+#include "sim/worlds/building.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/box_model.hpp"
-#include "sim/building.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/worlds/box_model.hpp"
+#include "sim/worlds/building.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/building.hpp"
-#include "sim/sim_base.hpp"
-#include "sim/sim_imu.hpp"
+#include "sim/base/sim_base.hpp"
+#include "sim/sensors/sim_imu.hpp"
+#include "sim/worlds/building.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "sim/building.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_base.hpp"
-#include "sim/sim_lidar.hpp"
-#include "sim/world.hpp"
+#include "sim/base/sim_base.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_lidar.hpp"
+#include "sim/worlds/building.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {

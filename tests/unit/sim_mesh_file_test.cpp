@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/mesh_file.hpp"
-#include "sim/mesh_world.hpp"
-#include "sim/world.hpp"
+#include "sim/mesh_io/mesh_file.hpp"
+#include "sim/worlds/mesh_world.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "sim/ray_caster.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -5,9 +5,9 @@
 #include <numbers>
 
 #include "drivers/scan_presets.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {

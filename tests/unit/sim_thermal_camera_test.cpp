@@ -6,11 +6,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "drivers/scan_presets.hpp"
-#include "sim/calibration_target.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/sim_thermal_camera.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/sensors/sim_thermal_camera.hpp"
+#include "sim/worlds/calibration_target.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {

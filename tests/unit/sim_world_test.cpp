@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/ray_caster.hpp"
-#include "sim/surface_sampling.hpp"
-#include "sim/world.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/worlds/world.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/nbv/phases.hpp"
 

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "sim/corridor_building.hpp"
+#include "sim/worlds/corridor_building.hpp"
 
 namespace vantage::nbv::bench {
 

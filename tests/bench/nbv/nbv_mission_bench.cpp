@@ -15,7 +15,7 @@
 #include "eval/coverage.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
-#include "sim/surface_sampling.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
 #include "sim_mission.hpp"
 #include "vantage/common/flags.hpp"
 #include "vantage/nbv/candidate_scoring.hpp"

@@ -9,11 +9,11 @@
 #include <thread>
 
 #include "drivers/scan_presets.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_lidar.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/sim_thermal_camera.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_lidar.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/sensors/sim_thermal_camera.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace {
