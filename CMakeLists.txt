@@ -30,6 +30,8 @@ find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(GTest REQUIRED)
+# nlohmann-json: the mesh files' class side files and the evaluator's summary.json.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 

@@ -2,7 +2,7 @@
 add_library(vantage_eval STATIC
   coverage.cpp raster_coverage.cpp sampled_surface.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
 target_include_directories(vantage_eval PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb)
+target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_eval)
 
 add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp)
@@ -16,4 +16,4 @@ vantage_warnings(vantage-sim-scan)
 vantage_unit_test(eval_coverage_test vantage_eval)
 vantage_unit_test(eval_errors_test vantage_eval)
 vantage_unit_test(eval_visibility_test vantage_eval)
-vantage_unit_test(eval_report_test vantage_eval)
+vantage_unit_test(eval_report_test vantage_eval nlohmann_json::nlohmann_json)

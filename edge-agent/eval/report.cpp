@@ -1,26 +1,21 @@
 #include "eval/report.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace vantage::eval {
 namespace {
 
-std::string Quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+using Json = nlohmann::ordered_json;  // keeps the keys in the order below, which readers of summary.json expect
+
+// Nine significant digits, as summary.json has always had: a run's figures diff cleanly against an earlier run's.
+double Rounded(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return std::strtod(text, nullptr);
 }
 
 std::string Number(double value) {
@@ -37,34 +32,25 @@ void PoseColumns(std::ostringstream& out, const Eigen::Isometry3d& pose) {
 }
 
 // {"structural": 0.97, ...} for the groups the world has.
-std::string GroupShares(const CoverageResult& coverage) {
-  std::ostringstream out;
-  out << "{";
-  const char* separator = "";
+Json GroupShares(const CoverageResult& coverage) {
+  Json shares = Json::object();
   for (int g = 0; g < sim::kClassGroupCount; ++g) {
     if (coverage.by_group[g].total_m2 <= 0.0) continue;  // a group the world does not have
-    out << separator << "\n    " << Quoted(std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g)))) << ": "
-        << Number(coverage.by_group[g].share());
-    separator = ",";
+    shares[std::string(sim::ClassGroupName(static_cast<sim::ClassGroup>(g)))] = Rounded(coverage.by_group[g].share());
   }
-  out << "\n  }";
-  return out.str();
+  return shares;
 }
 
 // {"wall": {"share": 0.98, "area_m2": 120.5}, ...} for the classes the world has.
-std::string ClassShares(const CoverageResult& coverage) {
-  std::ostringstream out;
-  out << "{";
-  const char* separator = "";
+Json ClassShares(const CoverageResult& coverage) {
+  Json shares = Json::object();
   for (int c = 0; c < sim::kSurfaceClassCount; ++c) {
     const AreaShare& share = coverage.by_class[c];
     if (share.total_m2 <= 0.0) continue;
-    out << separator << "\n    " << Quoted(std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c))))
-        << ": {\"share\": " << Number(share.share()) << ", \"area_m2\": " << Number(share.total_m2) << "}";
-    separator = ",";
+    shares[std::string(sim::SurfaceClassName(static_cast<sim::SurfaceClass>(c)))] = {
+        {"share", Rounded(share.share())}, {"area_m2", Rounded(share.total_m2)}};
   }
-  out << "\n  }";
-  return out.str();
+  return shares;
 }
 
 struct StepTotals {
@@ -81,86 +67,99 @@ StepTotals Totals(const std::vector<StepRow>& steps) {
   return totals;
 }
 
-std::string SimulatedTimeJson(const std::vector<StepRow>& steps) {
+Json SimulatedTimeJson(const std::vector<StepRow>& steps) {
   const StepTotals totals = Totals(steps);
-  std::ostringstream out;
-  out << "{\"scans_taken\": " << steps.size() << ", \"scan_s\": " << Number(totals.scan_s)
-      << ", \"drive_s\": " << Number(totals.drive_s) << ", \"drive_m\": " << Number(totals.drive_m)
-      << ", \"total_s\": " << Number(totals.scan_s + totals.drive_s) << ",\n    \"steps\": [";
-  const char* separator = "";
+  Json rows = Json::array();
   for (const StepRow& step : steps) {
-    out << separator << "\n      {\"scan\": " << step.sequence << ", \"drive_m\": " << Number(step.drive_m)
-        << ", \"drive_s\": " << Number(step.drive_s) << ", \"reached\": " << (step.reached ? "true" : "false")
-        << ", \"scan_s\": " << Number(step.scan_s) << "}";
-    separator = ",";
+    rows.push_back({{"scan", step.sequence},
+                    {"drive_m", Rounded(step.drive_m)},
+                    {"drive_s", Rounded(step.drive_s)},
+                    {"reached", step.reached},
+                    {"scan_s", Rounded(step.scan_s)}});
   }
-  out << "\n    ]}";
-  return out.str();
+  return {{"scans_taken", steps.size()},
+          {"scan_s", Rounded(totals.scan_s)},
+          {"drive_s", Rounded(totals.drive_s)},
+          {"drive_m", Rounded(totals.drive_m)},
+          {"total_s", Rounded(totals.scan_s + totals.drive_s)},
+          {"steps", rows}};
+}
+
+Json VisibleSurfaceJson(const VisibleCoverage& visible, double surface_m2) {
+  const double area_m2 = visible.coverage.overall.total_m2;
+  return {{"area_m2", Rounded(area_m2)},
+          {"share_of_surface", Rounded(surface_m2 > 0 ? area_m2 / surface_m2 : 0.0)},
+          {"viewpoints", visible.viewpoint_count},
+          {"viewpoint_spacing_m", Rounded(visible.viewpoint_spacing_m)},
+          {"time_s", Rounded(visible.time_s)}};
+}
+
+Json TimingsJson(const EvalReport& report) {
+  Json registration = Json::array();
+  double registration_total = 0.0;
+  for (const ScanRow& scan : report.scans) {
+    if (!scan.registered) continue;
+    registration_total += scan.registration_time_s;
+    registration.push_back({{"scan", scan.sequence},
+                            {"time_s", Rounded(scan.registration_time_s)},
+                            {"points", scan.point_count},
+                            {"fitness", Rounded(scan.fitness)},
+                            {"inlier_rmse_m", Rounded(scan.inlier_rmse_m)},
+                            {"passed", scan.quality_passed}});
+  }
+  Json planning = Json::array();
+  double planning_total = 0.0;
+  for (const PlanRow& plan : report.plans) {
+    planning_total += plan.planning_time_s;
+    planning.push_back({{"after_scan", plan.after_scan},
+                        {"time_s", Rounded(plan.planning_time_s)},
+                        {"stop", plan.stop},
+                        {"stop_reason", plan.stop_reason}});
+  }
+  return {{"registration", registration},
+          {"registration_total_s", Rounded(registration_total)},
+          {"planning", planning},
+          {"planning_total_s", Rounded(planning_total)}};
 }
 
 }  // namespace
 
 std::string SummaryJson(const EvalReport& report) {
-  std::ostringstream out;
-  out << "{\n  \"mission_id\": " << Quoted(report.mission_id) << ",\n  \"world\": " << Quoted(report.world)
-      << ",\n  \"seed\": " << report.seed << ",\n  \"state\": " << Quoted(report.state)
-      << ",\n  \"scans\": " << report.scans.size() << ",\n  \"cloud_points\": " << report.cloud_points
-      << ",\n  \"coverage_distance_m\": " << Number(report.coverage_distance_m)
-      << ",\n  \"coverage\": " << Number(report.coverage.overall.share())
-      << ",\n  \"coverage_by_class\": " << GroupShares(report.coverage)
-      << ",\n  \"coverage_by_surface_class\": " << ClassShares(report.coverage);
+  Json summary = {{"mission_id", report.mission_id},
+                  {"world", report.world},
+                  {"seed", report.seed},
+                  {"state", report.state},
+                  {"scans", report.scans.size()},
+                  {"cloud_points", report.cloud_points},
+                  {"coverage_distance_m", Rounded(report.coverage_distance_m)},
+                  {"coverage", Rounded(report.coverage.overall.share())},
+                  {"coverage_by_class", GroupShares(report.coverage)},
+                  {"coverage_by_surface_class", ClassShares(report.coverage)}};
   if (report.visible) {
     const CoverageResult& visible = report.visible->coverage;
-    const double surface_m2 = report.coverage.overall.total_m2;
-    out << ",\n  \"coverage_visible\": " << Number(visible.overall.share())
-        << ",\n  \"coverage_visible_by_class\": " << GroupShares(visible)
-        << ",\n  \"coverage_visible_by_surface_class\": " << ClassShares(visible)
-        << ",\n  \"visible_surface\": {\"area_m2\": " << Number(visible.overall.total_m2)
-        << ", \"share_of_surface\": " << Number(surface_m2 > 0 ? visible.overall.total_m2 / surface_m2 : 0.0)
-        << ", \"viewpoints\": " << report.visible->viewpoint_count
-        << ", \"viewpoint_spacing_m\": " << Number(report.visible->viewpoint_spacing_m)
-        << ", \"time_s\": " << Number(report.visible->time_s) << "}";
+    summary["coverage_visible"] = Rounded(visible.overall.share());
+    summary["coverage_visible_by_class"] = GroupShares(visible);
+    summary["coverage_visible_by_surface_class"] = ClassShares(visible);
+    summary["visible_surface"] = VisibleSurfaceJson(*report.visible, report.coverage.overall.total_m2);
   }
-  out << ",\n  \"raster_coverage\": {\"cell_m\": " << Number(report.raster.cell_m)
-      << ", \"share\": " << Number(report.raster.share()) << ", \"truth_cells\": " << report.raster.truth_cells
-      << ", \"covered_cells\": " << report.raster.covered_cells << "}";
-  out << ",\n  \"surface_area_m2\": " << Number(report.coverage.overall.total_m2)
-      << ",\n  \"registration_error_max_m\": " << Number(report.errors.max_translation_m)
-      << ",\n  \"registration_error_max_deg\": " << Number(report.errors.max_rotation_deg)
-      << ",\n  \"registration_errors\": [";
-  const char* separator = "";
+  summary["raster_coverage"] = {{"cell_m", Rounded(report.raster.cell_m)},
+                                {"share", Rounded(report.raster.share())},
+                                {"truth_cells", report.raster.truth_cells},
+                                {"covered_cells", report.raster.covered_cells}};
+  summary["surface_area_m2"] = Rounded(report.coverage.overall.total_m2);
+  summary["registration_error_max_m"] = Rounded(report.errors.max_translation_m);
+  summary["registration_error_max_deg"] = Rounded(report.errors.max_rotation_deg);
+  Json errors = Json::array();
   for (const ScanError& error : report.errors.per_scan) {
-    out << separator << "\n    {\"scan\": " << error.sequence << ", \"translation_m\": " << Number(error.translation_m)
-        << ", \"rotation_deg\": " << Number(error.rotation_deg) << "}";
-    separator = ",";
+    errors.push_back({{"scan", error.sequence},
+                      {"translation_m", Rounded(error.translation_m)},
+                      {"rotation_deg", Rounded(error.rotation_deg)}});
   }
-  out << "\n  ],\n  \"timings\": {\n    \"registration\": [";
-  separator = "";
-  double registration_total = 0.0;
-  for (const ScanRow& scan : report.scans) {
-    if (!scan.registered) continue;
-    registration_total += scan.registration_time_s;
-    out << separator << "\n      {\"scan\": " << scan.sequence << ", \"time_s\": " << Number(scan.registration_time_s)
-        << ", \"points\": " << scan.point_count << ", \"fitness\": " << Number(scan.fitness)
-        << ", \"inlier_rmse_m\": " << Number(scan.inlier_rmse_m)
-        << ", \"passed\": " << (scan.quality_passed ? "true" : "false") << "}";
-    separator = ",";
-  }
-  out << "\n    ],\n    \"registration_total_s\": " << Number(registration_total) << ",\n    \"planning\": [";
-  separator = "";
-  double planning_total = 0.0;
-  for (const PlanRow& plan : report.plans) {
-    planning_total += plan.planning_time_s;
-    out << separator << "\n      {\"after_scan\": " << plan.after_scan
-        << ", \"time_s\": " << Number(plan.planning_time_s) << ", \"stop\": " << (plan.stop ? "true" : "false")
-        << ", \"stop_reason\": " << Quoted(plan.stop_reason) << "}";
-    separator = ",";
-  }
-  out << "\n    ],\n    \"planning_total_s\": " << Number(planning_total) << "\n  }";
+  summary["registration_errors"] = errors;
+  summary["timings"] = TimingsJson(report);
   // The robot's time (drivers' simulated durations), as opposed to the computing times above.
-  if (!report.steps.empty()) out << ",\n  \"simulated_time\": " << SimulatedTimeJson(report.steps);
-  out << "\n}\n";
-  return out.str();
+  if (!report.steps.empty()) summary["simulated_time"] = SimulatedTimeJson(report.steps);
+  return summary.dump(2) + "\n";
 }
 
 std::string ScansCsv(const std::vector<ScanRow>& scans) {

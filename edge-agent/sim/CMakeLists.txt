@@ -1,6 +1,3 @@
-# nlohmann-json reads the small side files that map a mesh file's names to classes.
-find_package(nlohmann_json 3 REQUIRED)
-
 # The simulated robot, in four parts: mesh_io/ (triangle meshes, their surface classes, mesh files), worlds/ (the
 # buildings and what stands in them), sensors/ (ray caster, scanner, lidar, IMU, thermal camera) and base/ (the
 # wheeled base and its motion). One library: the parts are small and always used together.
@@ -14,7 +11,8 @@ add_library(vantage_sim STATIC
   sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
   base/motion.cpp base/sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb
+                                                             nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)
 
 vantage_unit_test(sim_world_test vantage_sim)
