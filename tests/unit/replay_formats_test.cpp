@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
 
 #include "replay/pcd.hpp"
 #include "replay/pose_prior.hpp"
@@ -72,25 +74,41 @@ TEST(Pcd, BinaryWithMixedFieldsAndHoles) {
   fs::remove(path);
 }
 
-TEST(Pcd, BrokenFilesNameTheProblem) {
+TEST(Pcd, ReadsBinaryCompressedAsPclWritesIt) {
+  pcl::PointCloud<pcl::PointXYZI> written;
+  for (int i = 0; i < 50; ++i) {
+    pcl::PointXYZI point;
+    point.x = 0.5f * static_cast<float>(i);
+    point.y = -1.0f;
+    point.z = 2.0f + 0.25f * static_cast<float>(i % 4);
+    point.intensity = static_cast<float>(i);
+    written.push_back(point);
+  }
+  const fs::path path = fs::temp_directory_path() / "vantage_replay_formats_compressed.pcd";
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path.string(), written), 0);
+  const PointCloud cloud = ReadPcd(path.string());
+  ASSERT_EQ(cloud.size(), 50u);
+  ASSERT_EQ(cloud.intensities.size(), 50u);
+  EXPECT_EQ(cloud.points[7], Eigen::Vector3d(3.5, -1.0, 2.75));
+  EXPECT_EQ(cloud.intensities[49], 49.0f);
+  fs::remove(path);
+}
+
+TEST(Pcd, BrokenFilesNameTheFile) {
+  // PCL reports the details on stderr; the error says which file and what kind of problem.
   auto path = TempFile("truncated.pcd", BinaryPcd(3, {{1, 2, 3, 4}}));
-  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("point 1 of 3: the file is truncated"), std::string::npos);
-  path = TempFile("compressed.pcd",
-                  "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
-                  "HEIGHT 1\nPOINTS 1\nDATA binary_compressed\n");
-  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("binary_compressed is not supported"), std::string::npos);
-  path = TempFile("ascii.pcd",
-                  "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n"
-                  "1 2 3\n4 x 6\n");
-  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("point 1 of 2: 'x' is not a number"), std::string::npos);
+  std::string error = ErrorOf([&] { ReadPcd(path.string()); });
+  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
   path = TempFile("fields.pcd", "VERSION .5\nFIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 0\nDATA ascii\n");
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("lack x, y or z"), std::string::npos);
   path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\n");
-  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("header line 3: SIZE has 2 values for 3 fields"),
-            std::string::npos);
+  error = ErrorOf([&] { ReadPcd(path.string()); });
+  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
   path = TempFile("text.pcd", "hello\n");
-  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("header line 1: unknown keyword 'hello'"), std::string::npos);
+  error = ErrorOf([&] { ReadPcd(path.string()); });
+  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
   fs::remove(path);
+  EXPECT_NE(ErrorOf([&] { ReadPcd("no/such/file.pcd"); }).find("no/such/file.pcd: cannot open"), std::string::npos);
 }
 
 TEST(XyzText, CommentsSeparatorsCountLineAndIntensity) {
