@@ -7,7 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <grpcpp/grpcpp.h>
 
@@ -46,6 +50,57 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 int Fail(const std::string& message) {
   std::cerr << "vantage-eval: " << message << "\n";
   return 1;
+}
+
+// A pass/fail threshold on one figure of the report: a flag each, negative meaning no check.
+struct Threshold {
+  std::string flag;
+  std::string help;
+  std::string figure;  // as a failure names it
+  std::string unit;    // appended to both numbers of a failure
+  bool is_maximum;     // the figure must stay at or below the threshold; otherwise at or above
+  // The figure, or nothing when the report lacks it; `unmeasured` then says why.
+  std::function<std::optional<double>(const EvalReport&)> measure;
+  std::string unmeasured;
+};
+
+std::vector<Threshold> Thresholds() {
+  const auto registered = [](const EvalReport& report, double value) {
+    return report.errors.per_scan.empty() ? std::nullopt : std::optional(value);
+  };
+  const std::string no_pose = "no registered scan with a true pose";
+  return {
+      {"require-coverage", "exit 1 when overall coverage (0..1) is below this", "coverage", "", false,
+       [](const EvalReport& report) { return std::optional(report.coverage.overall.share()); }, ""},
+      {"require-visible-coverage", "exit 1 when coverage of the visible surface (0..1) is below this",
+       "visible-surface coverage", "", false,
+       [](const EvalReport& report) {
+         return report.visible ? std::optional(report.visible->coverage.overall.share()) : std::nullopt;
+       },
+       "--require-visible-coverage needs --visible"},
+      {"max-error-m", "exit 1 when a scan's registration error exceeds this (m)", "registration error", " m", true,
+       [=](const EvalReport& report) { return registered(report, report.errors.max_translation_m); }, no_pose},
+      {"max-error-deg", "exit 1 when a scan's rotation error exceeds this (deg)", "rotation error", " deg", true,
+       [=](const EvalReport& report) { return registered(report, report.errors.max_rotation_deg); }, no_pose},
+  };
+}
+
+// The failures of the report against the thresholds set on the command line, one message each.
+std::vector<std::string> Failures(const vantage::Flags& flags, const EvalReport& report) {
+  std::vector<std::string> failures;
+  for (const Threshold& threshold : Thresholds()) {
+    const double limit = flags.GetDouble(threshold.flag);
+    if (limit < 0) continue;
+    const std::optional<double> figure = threshold.measure(report);
+    if (!figure) {
+      failures.push_back(threshold.unmeasured);
+    } else if (threshold.is_maximum ? *figure > limit : *figure < limit) {
+      failures.push_back(threshold.figure + " " + std::to_string(*figure) + threshold.unit +
+                         (threshold.is_maximum ? " exceeds the limit of " : " is below the required ") +
+                         std::to_string(limit) + threshold.unit);
+    }
+  }
+  return failures;
 }
 
 // Reads the mission's scans, plans and combined cloud (mission frame) from the fleet service; 0 or Fail's code.
@@ -112,29 +167,29 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<vantage::FlagSpec> specs{
+      {"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
+      {"mission", "", "mission id", ""},
+      {"world", "two_rooms", "simulated world the mission ran in", ""},
+      {"seed", "1", "seed of the world", ""},
+      {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
+      {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
+      {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
+      {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
+      {"visible", "true", "also report coverage against the visible surface (seen from a grid of reachable viewpoints)",
+       ""},
+      {"viewpoint-spacing-m", "1.0", "spacing of the viewpoint grid of the visible surface", ""},
+      {"scanner-height-m", "1.4", "scanner height of the visible surface's viewpoints", ""},
+      {"raster-cell-m", "0.1", "cell size of the top-down raster coverage", ""},
+      {"cloud", "", "evaluate this PLY (world frame) instead of a mission; --fleet and --mission are not used", ""},
+      {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
+      {"timeout-s", "120", "deadline of each call to the fleet service", ""}};
+  for (const Threshold& threshold : Thresholds()) {
+    specs.push_back({threshold.flag, "-1", threshold.help + "; negative: no check", ""});
+  }
   const vantage::Flags flags(
       argc, argv, "vantage-eval: coverage and registration error of a mission against the simulated world's truth",
-      {{"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
-       {"mission", "", "mission id", ""},
-       {"world", "two_rooms", "simulated world the mission ran in", ""},
-       {"seed", "1", "seed of the world", ""},
-       {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
-       {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
-       {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
-       {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
-       {"visible", "true",
-        "also report coverage against the visible surface (seen from a grid of reachable viewpoints)", ""},
-       {"viewpoint-spacing-m", "1.0", "spacing of the viewpoint grid of the visible surface", ""},
-       {"scanner-height-m", "1.4", "scanner height of the visible surface's viewpoints", ""},
-       {"raster-cell-m", "0.1", "cell size of the top-down raster coverage", ""},
-       {"cloud", "", "evaluate this PLY (world frame) instead of a mission; --fleet and --mission are not used", ""},
-       {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
-       {"timeout-s", "120", "deadline of each call to the fleet service", ""},
-       {"require-coverage", "-1", "exit 1 when overall coverage (0..1) is below this; negative: no check", ""},
-       {"require-visible-coverage", "-1",
-        "exit 1 when coverage of the visible surface (0..1) is below this; negative: no check", ""},
-       {"max-error-m", "-1", "exit 1 when a scan's registration error exceeds this (m); negative: no check", ""},
-       {"max-error-deg", "-1", "exit 1 when a scan's rotation error exceeds this (deg); negative: no check", ""}});
+      std::move(specs));
   EvalReport report;
   report.mission_id = flags.Get("mission");
   report.world = flags.Get("world");
@@ -208,35 +263,7 @@ int main(int argc, char** argv) {
   }
   std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
 
-  int failures = 0;
-  auto check = [&](bool ok, const std::string& message) {
-    if (!ok) {
-      std::cerr << "vantage-eval: FAILED: " << message << "\n";
-      ++failures;
-    }
-  };
-  if (const double required = flags.GetDouble("require-coverage"); required >= 0) {
-    check(report.coverage.overall.share() >= required, "coverage " + std::to_string(report.coverage.overall.share()) +
-                                                           " is below the required " + std::to_string(required));
-  }
-  if (const double required = flags.GetDouble("require-visible-coverage"); required >= 0) {
-    const double share = report.visible ? report.visible->coverage.overall.share() : 0.0;
-    check(report.visible.has_value() && share >= required,
-          report.visible ? "visible-surface coverage " + std::to_string(share) + " is below the required " +
-                               std::to_string(required)
-                         : "--require-visible-coverage needs --visible");
-  }
-  if (const double limit = flags.GetDouble("max-error-m"); limit >= 0) {
-    check(!poses.empty() && report.errors.max_translation_m <= limit,
-          poses.empty() ? "no registered scan with a true pose"
-                        : "registration error " + std::to_string(report.errors.max_translation_m) +
-                              " m exceeds the limit of " + std::to_string(limit) + " m");
-  }
-  if (const double limit = flags.GetDouble("max-error-deg"); limit >= 0) {
-    check(!poses.empty() && report.errors.max_rotation_deg <= limit,
-          poses.empty() ? "no registered scan with a true pose"
-                        : "rotation error " + std::to_string(report.errors.max_rotation_deg) +
-                              " deg exceeds the limit of " + std::to_string(limit) + " deg");
-  }
-  return failures == 0 ? 0 : 1;
+  const std::vector<std::string> failures = Failures(flags, report);
+  for (const std::string& failure : failures) std::cerr << "vantage-eval: FAILED: " << failure << "\n";
+  return failures.empty() ? 0 : 1;
 }

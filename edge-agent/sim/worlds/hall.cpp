@@ -5,12 +5,8 @@
 namespace vantage::sim {
 
 World MakeHall(std::uint64_t seed) {
-  BuildingSettings settings;
-  settings.height_m = 8.0;
-  settings.window_sill_m = 4.5;
-  settings.window_head_m = 6.5;
-  settings.wall_thickness_m = 0.3;
-  BuildingBuilder b("hall", seed, settings);
+  BuildingBuilder b("hall", seed,
+                    {.height_m = 8.0, .wall_thickness_m = 0.3, .window_sill_m = 4.5, .window_head_m = 6.5});
   const int hall = b.AddRoom({0.0, 0.0, 30.0, 20.0});
   b.SetStart({3.0, 10.0, 0.0});
 

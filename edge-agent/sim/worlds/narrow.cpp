@@ -5,9 +5,7 @@
 namespace vantage::sim {
 
 World MakeNarrow(std::uint64_t seed) {
-  BuildingSettings settings;
-  settings.height_m = 3.0;
-  BuildingBuilder b("narrow", seed, settings);
+  BuildingBuilder b("narrow", seed, {.height_m = 3.0});
   const int room = b.AddRoom({0.0, 0.0, 3.0, 3.0});
   b.AddDoor(room, Side::kMinX, 1.0, /*open=*/false);
   b.SetStart({1.5, 1.5, 0.0});
