@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libpcl-dev liboctomap-dev libembree-dev libnanoflann-dev libtbb-dev libzstd-dev zlib1g-dev
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   libpqxx-dev postgresql libboost-dev libboost-program-options-dev libspdlog-dev libssl-dev
-  libgtest-dev libgmock-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev nlohmann-json3-dev libassimp-dev
   python3 procps
   chromium
 )

@@ -112,6 +112,21 @@ TEST_F(MeshFileTest, ObjFacesGroupsMaterialsAndIndexForms) {
   EXPECT_EQ(world.mesh.classes[2], SurfaceClass::kWall);   // group keyword
 }
 
+TEST_F(MeshFileTest, AssimpScenesGiveNodesAsGroupsAndMaterials) {
+  // An OBJ read through Assimp stands for the formats only Assimp reads (IFC, glTF, ...): the same classification.
+  const std::string path =
+      Write("room.obj",
+            "mtllib room.mtl\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 2.5\nv 4 0 2.5\n"
+            "g Slab\nusemtl Concrete_Floor\nf 1 2 3 4\ng Wall.001\nusemtl Plaster\nf 1 6 2\n");
+  Write("room.mtl", "newmtl Concrete_Floor\nKd 0.5 0.5 0.5\nnewmtl Plaster\nKd 0.9 0.9 0.9\n");
+  const NamedMesh mesh = ReadWithAssimp(path);
+  ASSERT_EQ(mesh.mesh.triangle_count(), 3u);
+  const World world = MeshWorld("room", mesh, {});
+  const auto area = AreaByClass(world.mesh);
+  EXPECT_NEAR(area.at(SurfaceClass::kFloor), 12.0, 1e-9);  // material keyword
+  EXPECT_NEAR(area.at(SurfaceClass::kWall), 5.0, 1e-9);    // group keyword
+}
+
 TEST_F(MeshFileTest, PlyAsciiAndBinaryAgree) {
   const World narrow = MakeWorld("narrow", 1);
   for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
@@ -209,7 +224,12 @@ TEST_F(MeshFileTest, BrokenFilesNameTheFileAndLineOrElement) {
   Put(short_binary, std::uint32_t{5}, false);
   EXPECT_NE(error_of("i.stl", short_binary).find("i.stl: binary STL of 84 bytes cannot hold the 5 triangles"),
             std::string::npos);
-  EXPECT_NE(error_of("j.dae", "<collada/>").find("j.dae: unknown mesh format '.dae'"), std::string::npos);
+  // Assimp's formats: its own message, after the file's name.
+  const std::string collada_error = error_of("j.dae", "<collada/>");
+  EXPECT_EQ(collada_error.rfind(Path("j.dae") + ": ", 0), 0u) << collada_error;
+  EXPECT_GT(collada_error.size(), Path("j.dae").size() + 2) << collada_error;
+  EXPECT_NE(error_of("j.docx", "text").find("j.docx: unknown mesh format '.docx'"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadMeshFile(Path("missing.ifc")); }).find("missing.ifc: cannot open"), std::string::npos);
   EXPECT_NE(ErrorOf([&] { ReadMeshFile(Path("missing.obj")); }).find("missing.obj: cannot open"), std::string::npos);
 
   Write("k.json", R"({"classes": {"Wall": "wal"}})");

@@ -11,7 +11,7 @@ namespace vantage::sim {
 
 bool IsMeshFilePath(const std::string& path) {
   const std::string extension = LowerCaseExtension(path);
-  return extension == ".obj" || extension == ".ply" || extension == ".stl";
+  return extension == ".obj" || extension == ".ply" || extension == ".stl" || IsAssimpFormat(extension);
 }
 
 NamedMesh ReadMeshFile(const std::string& path) {
@@ -19,7 +19,12 @@ NamedMesh ReadMeshFile(const std::string& path) {
   if (extension == ".obj") return ReadObj(path);
   if (extension == ".ply") return ReadPly(path);
   if (extension == ".stl") return ReadStl(path);
-  throw MeshFileError(path + ": unknown mesh format '" + extension + "' (known: .obj, .ply, .stl)");
+  if (IsAssimpFormat(extension)) {
+    if (!std::filesystem::exists(path)) throw MeshFileError(path + ": cannot open");
+    return ReadWithAssimp(path);
+  }
+  throw MeshFileError(path + ": unknown mesh format '" + extension +
+                      "' (known: .obj, .ply, .stl and Assimp's formats)");
 }
 
 void WriteObj(const std::string& path, const TriangleMesh& mesh) {

@@ -29,12 +29,18 @@ class MeshFileError : public std::runtime_error {
 
 // Reads OBJ (v, f with any index form, negative indices, g/o/usemtl), PLY (ascii, binary little and big endian;
 // vertex x y z and a face index list, other elements and properties skipped) and STL (ascii with one or more named
-// solids, binary). The format comes from the extension, case-insensitive. Polygons are fanned into triangles.
+// solids, binary) itself, and every other format Assimp knows (IFC, glTF, COLLADA, FBX, ...) through Assimp. The format
+// comes from the extension, case-insensitive. Polygons are fanned into triangles.
 NamedMesh ReadMeshFile(const std::string& path);
 
+// The project's own readers keep the file's vertex indices and triangle order, which per-triangle data (classes,
+// temperatures) and the figures of the mesh worlds depend on, and name the line or element of a broken file.
 NamedMesh ReadObj(const std::string& path);
 NamedMesh ReadPly(const std::string& path);
 NamedMesh ReadStl(const std::string& path);
+// Through Assimp: the nodes of the scene become the groups, its materials the materials.
+NamedMesh ReadWithAssimp(const std::string& path);
+bool IsAssimpFormat(const std::string& lower_case_extension);
 
 // Writes the mesh as OBJ with one group per class (named as SurfaceClassName spells it), so ReadMeshFile gives the
 // classes back and other tools show them as layers.

@@ -6,11 +6,11 @@ namespace vantage::sim {
 
 World MakeCorridorBuilding(const std::string& name, const CorridorBuildingSettings& c, std::uint64_t seed) {
   // Basement windows: small, high in the outer wall, above the ground outside.
-  BuildingBuilder b(name, seed,
-                    {.height_m = c.height_m,
-                     .wall_thickness_m = c.wall_thickness_m,
-                     .window_sill_m = c.height_m - 0.9,
-                     .window_head_m = c.height_m - 0.3});
+  const BuildingSettings settings{.height_m = c.height_m,
+                                  .wall_thickness_m = c.wall_thickness_m,
+                                  .window_sill_m = c.height_m - 0.9,
+                                  .window_head_m = c.height_m - 0.3};
+  BuildingBuilder b(name, seed, settings);
   const double t = c.wall_thickness_m, length = c.rooms_per_side * c.room_length_m + (c.rooms_per_side - 1) * t;
   const double corridor_y0 = c.room_depth_m + t, corridor_y1 = corridor_y0 + c.corridor_width_m;
   const int corridor = b.AddRoom({0.0, corridor_y0, length, corridor_y1});

@@ -5,8 +5,8 @@
 namespace vantage::sim {
 
 World MakeHall(std::uint64_t seed) {
-  BuildingBuilder b("hall", seed,
-                    {.height_m = 8.0, .wall_thickness_m = 0.3, .window_sill_m = 4.5, .window_head_m = 6.5});
+  const BuildingSettings settings{.height_m = 8.0, .wall_thickness_m = 0.3, .window_sill_m = 4.5, .window_head_m = 6.5};
+  BuildingBuilder b("hall", seed, settings);
   const int hall = b.AddRoom({0.0, 0.0, 30.0, 20.0});
   b.SetStart({3.0, 10.0, 0.0});
 

@@ -5,7 +5,8 @@
 namespace vantage::sim {
 
 World MakeLab(std::uint64_t seed) {
-  BuildingBuilder b("lab", seed, {.height_m = 3.5});
+  const BuildingSettings settings{.height_m = 3.5};
+  BuildingBuilder b("lab", seed, settings);
   const int lab = b.AddRoom({0.0, 0.0, 16.0, 10.5});
   const int store = b.AddRoom({16.2, 0.0, 22.4, 5.0});
   b.SetStart({2.0, 5.25, 0.0});
