@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 // PCL's PCD reader knows every variant of the format (ascii, binary, binary_compressed, versions .5 and 0.7); its
@@ -49,6 +51,30 @@ double Decode(const std::uint8_t* bytes, std::uint8_t datatype) {
   }
 }
 
+// PCL 1.13's reader crashes on a header without FIELDS (any text file, say) and skips unknown keywords silently, so
+// the header's keywords are checked here first; PCL then parses the header and the data.
+void CheckHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  static const std::set<std::string> kKeywords = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                                                  "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  bool has_fields = false;
+  std::string line;
+  for (std::size_t line_number = 1; std::getline(in, line); ++line_number) {
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword) || keyword[0] == '#') continue;
+    const std::string where = path + ": header line " + std::to_string(line_number) + ": ";
+    if (kKeywords.count(keyword) == 0) throw std::runtime_error(where + "unknown keyword '" + keyword + "'");
+    if (keyword == "FIELDS" || keyword == "COLUMNS") has_fields = true;
+    if (keyword == "DATA") {
+      if (!has_fields) throw std::runtime_error(where + "DATA before any FIELDS");
+      return;
+    }
+  }
+  throw std::runtime_error(path + ": the header ends without a DATA line (not a PCD file?)");
+}
+
 const pcl::PCLPointField* Find(const pcl::PCLPointCloud2& cloud, const std::string& name) {
   for (const pcl::PCLPointField& field : cloud.fields) {
     if (field.name == name) return &field;
@@ -59,7 +85,7 @@ const pcl::PCLPointField* Find(const pcl::PCLPointCloud2& cloud, const std::stri
 }  // namespace
 
 PointCloud ReadPcd(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open");
+  CheckHeader(path);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 stored;
   // PCL reports what it found wrong on stderr and only returns a code; the message here names the file.

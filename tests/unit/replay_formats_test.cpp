@@ -95,18 +95,23 @@ TEST(Pcd, ReadsBinaryCompressedAsPclWritesIt) {
 }
 
 TEST(Pcd, BrokenFilesNameTheFile) {
-  // PCL reports the details on stderr; the error says which file and what kind of problem.
+  // PCL reports the details of a bad header or a short file on stderr; the error says which file and the kind of
+  // problem.
   auto path = TempFile("truncated.pcd", BinaryPcd(3, {{1, 2, 3, 4}}));
   std::string error = ErrorOf([&] { ReadPcd(path.string()); });
   EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
   path = TempFile("fields.pcd", "VERSION .5\nFIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 0\nDATA ascii\n");
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("lack x, y or z"), std::string::npos);
-  path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\n");
+  path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   error = ErrorOf([&] { ReadPcd(path.string()); });
   EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
   path = TempFile("text.pcd", "hello\n");
-  error = ErrorOf([&] { ReadPcd(path.string()); });
-  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("header line 1: unknown keyword 'hello'"), std::string::npos);
+  // PCL would crash on these two.
+  path = TempFile("nofields.pcd", "VERSION 0.7\nDATA ascii\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("header line 2: DATA before any FIELDS"), std::string::npos);
+  path = TempFile("nodata.pcd", "VERSION 0.7\nFIELDS x y z\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("the header ends without a DATA line"), std::string::npos);
   fs::remove(path);
   EXPECT_NE(ErrorOf([&] { ReadPcd("no/such/file.pcd"); }).find("no/such/file.pcd: cannot open"), std::string::npos);
 }
