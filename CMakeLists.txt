@@ -43,6 +43,12 @@ function(vantage_warnings target)
   endif()
 endfunction()
 
+# -Wconversion (an error too with VANTAGE_WERROR) for the targets that are clean of it: the edge agent's today. The
+# services' count is in the note of issue 9; they take it once their warnings are fixed.
+function(vantage_conversion_warnings target)
+  target_compile_options(${target} PRIVATE -Wconversion)
+endfunction()
+
 enable_testing()
 include(tests/test_kinds.cmake)
 

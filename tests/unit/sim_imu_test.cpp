@@ -47,12 +47,12 @@ TEST(SimImu, AtRestItReadsGravityAndItsBiasAtItsRate) {
   ASSERT_EQ(samples.size(), 2001u);
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero(), accel = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < samples.size(); ++k) {
-    EXPECT_DOUBLE_EQ(samples[k].time_s, k / 200.0);
+    EXPECT_DOUBLE_EQ(samples[k].time_s, static_cast<double>(k) / 200.0);
     gyro += samples[k].angular_velocity_rad_s;
     accel += samples[k].linear_acceleration_m_s2;
   }
-  gyro /= samples.size();
-  accel /= samples.size();
+  gyro /= static_cast<double>(samples.size());
+  accel /= static_cast<double>(samples.size());
   const SimImuSettings settings;
   const double n = static_cast<double>(samples.size());
   const double gyro_sigma = settings.gyro_noise_density_rad_s_sqrt_hz * std::sqrt(200.0 / n);

@@ -37,7 +37,7 @@ TEST(SimLidar, RingsAndColumnsAreTheVlp16sAnglesAndRangesHaveItsNoise) {
     ASSERT_TRUE(hit.hit);
     sum_squared += std::pow(p.norm() - hit.distance_m, 2);
   }
-  EXPECT_NEAR(std::sqrt(sum_squared / frame.points.size()), settings.range_noise_sigma_m, 0.002);
+  EXPECT_NEAR(std::sqrt(sum_squared / static_cast<double>(frame.points.size())), settings.range_noise_sigma_m, 0.002);
   EXPECT_NEAR(BeamElevationDeg(settings, 15), 15.0, 1e-12);
 }
 

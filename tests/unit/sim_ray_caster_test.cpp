@@ -41,7 +41,8 @@ TEST(RayCaster, FanAgreesWithSingleRays) {
   std::vector<Eigen::Vector3f> directions;
   for (int i = 0; i < 1000; ++i) {
     const double a = i * 0.0123, e = -1.0 + 2.5 * i / 1000.0;
-    directions.emplace_back(Eigen::Vector3f(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)));
+    directions.emplace_back(
+        Eigen::Vector3d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)).cast<float>());
   }
   const auto fan = caster.CastFan(origin, directions, 70.0);
   for (std::size_t i = 0; i < directions.size(); ++i) {

@@ -59,7 +59,7 @@ TEST(SimScanner, PointsLieOnTheWorldWithMillimetreNoise) {
     EXPECT_LT(std::abs(error), 0.006);
     sum_squared += error * error;
   }
-  const double rms = std::sqrt(sum_squared / (scan.points.size() / 17.0));
+  const double rms = std::sqrt(sum_squared / (static_cast<double>(scan.points.size()) / 17.0));
   EXPECT_NEAR(rms, 0.001, 0.0003);
   for (float intensity : scan.points.intensities) {
     EXPECT_GE(intensity, 0.0f);

@@ -79,7 +79,8 @@ TEST(SurfaceSampling, WeightsAddUpToTheArea) {
   double area = 0;
   for (const auto& sample : samples) area += sample.area_m2;
   EXPECT_NEAR(area, TotalArea(world.mesh), 1e-6);
-  EXPECT_NEAR(static_cast<double>(samples.size()), TotalArea(world.mesh) / 0.01, 0.02 * samples.size());
+  EXPECT_NEAR(static_cast<double>(samples.size()), TotalArea(world.mesh) / 0.01,
+              0.02 * static_cast<double>(samples.size()));
 }
 
 }  // namespace

@@ -142,8 +142,8 @@ drivers::DriveResult SimBase::Drive(const std::vector<drivers::Waypoint>& path_i
     truths.clear();
     std::size_t blocked = samples.size();
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const double fraction =
-          length_m > 0 ? samples[i].travelled_m / length_m : static_cast<double>(i + 1) / samples.size();
+      const double fraction = length_m > 0 ? samples[i].travelled_m / length_m
+                                           : static_cast<double>(i + 1) / static_cast<double>(samples.size());
       const drivers::Waypoint truth = truth_at(samples[i].odometry, fraction, scale);
       if (!free(truth)) {
         blocked = i;

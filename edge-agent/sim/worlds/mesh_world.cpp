@@ -187,12 +187,13 @@ World MeshWorld(const std::string& name, NamedMesh named, const MeshClassMap& ma
     ++count;
   }
   if (count == 0) throw MeshFileError(name + ": no free floor where the base could stand");
+  const double centre_x = sum_x / static_cast<double>(count), centre_y = sum_y / static_cast<double>(count);
   double best = std::numeric_limits<double>::max();
   for (std::size_t index = 0; index < turnable.free.size(); ++index) {
     if (!turnable.free[index]) continue;
     double x, y;
     centre_of(index, x, y);
-    const double d = std::hypot(x - sum_x / count, y - sum_y / count);
+    const double d = std::hypot(x - centre_x, y - centre_y);
     if (d < best) {
       best = d;
       world.default_start = {x, y, 0.0};
