@@ -30,7 +30,8 @@ find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+# nlohmann-json: the mesh files' class side files and the evaluator's summary.json.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 
@@ -42,15 +43,24 @@ function(vantage_warnings target)
   endif()
 endfunction()
 
-enable_testing()
+# -Wconversion (an error too with VANTAGE_WERROR) for the targets that are clean of it: the edge agent's today. The
+# services' count is in the note of issue 9; they take it once their warnings are fixed.
+function(vantage_conversion_warnings target)
+  target_compile_options(${target} PRIVATE -Wconversion)
+endfunction()
 
-# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests.
+enable_testing()
+include(tests/test_kinds.cmake)
+
+# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests; labelled `unit` unless
+# tests/test_kinds.cmake lists it as needing a database, a process or a socket.
 function(vantage_unit_test name)
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/unit/${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   vantage_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600)
+  vantage_test_labels(${name} labels)
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600 LABELS "${labels}")
 endfunction()
 
 add_subdirectory(proto)

@@ -8,9 +8,9 @@
 
 #include "mission/grpc/orchestrator.hpp"
 #include "service_process.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_scanner.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_scanner.hpp"
+#include "sim/worlds/world.hpp"
 #include "support/database/store_fixture.hpp"
 #include "vantage/common/codec.hpp"
 #include "vantage/common/grpc_server.hpp"

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "sim/building.hpp"
-#include "sim/ray_caster.hpp"
-#include "sim/sim_base.hpp"
-#include "sim/sim_lidar.hpp"
-#include "sim/world.hpp"
+#include "sim/base/sim_base.hpp"
+#include "sim/sensors/ray_caster.hpp"
+#include "sim/sensors/sim_lidar.hpp"
+#include "sim/worlds/building.hpp"
+#include "sim/worlds/world.hpp"
 #include "vantage/common/pose.hpp"
 
 namespace vantage::sim {
@@ -37,7 +37,7 @@ TEST(SimLidar, RingsAndColumnsAreTheVlp16sAnglesAndRangesHaveItsNoise) {
     ASSERT_TRUE(hit.hit);
     sum_squared += std::pow(p.norm() - hit.distance_m, 2);
   }
-  EXPECT_NEAR(std::sqrt(sum_squared / frame.points.size()), settings.range_noise_sigma_m, 0.002);
+  EXPECT_NEAR(std::sqrt(sum_squared / static_cast<double>(frame.points.size())), settings.range_noise_sigma_m, 0.002);
   EXPECT_NEAR(BeamElevationDeg(settings, 15), 15.0, 1e-12);
 }
 
