@@ -79,11 +79,9 @@ vantage_unit_test(mission_http_test vantage_mission_http)
 vantage_unit_test(mission_store_test vantage_test_database vantage_common)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
-set_tests_properties(mission_store_test mission_gateway_test mission_rest_test PROPERTIES LABELS db)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim)
 target_compile_definitions(mission_orchestrator_test PRIVATE
   VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)
-set_tests_properties(mission_orchestrator_test PROPERTIES LABELS "db;process")
