@@ -24,3 +24,5 @@ endforeach()
 add_library(vantage_proto STATIC ${VANTAGE_PROTO_SRCS})
 target_include_directories(vantage_proto PUBLIC ${VANTAGE_PROTO_OUT})
 target_link_libraries(vantage_proto PUBLIC protobuf::libprotobuf gRPC::grpc++ gRPC::grpc++_reflection)
+# Hand-written helpers over the generated code (enum values as the words people type).
+target_include_directories(vantage_proto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

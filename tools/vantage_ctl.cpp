@@ -2,6 +2,7 @@
 // for operators: list robots, create, watch and abort missions.
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <google/protobuf/util/json_util.h>
@@ -11,6 +12,7 @@
 #include "vantage/common/flags.hpp"
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/ply.hpp"
+#include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 
 namespace vantage {
@@ -62,6 +64,20 @@ std::string WaitForRobot(v1::Fleet::Stub& fleet, const std::string& name, double
 }
 
 int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
+  // The words people type ("bimbot", "ndt"), checked before waiting for a robot; the mission service checks the rest.
+  const std::optional<v1::PlannerStrategy> strategy = v1::EnumFromWord<v1::PlannerStrategy>(flags.Get("strategy"));
+  if (!strategy) {
+    std::cerr << "vantage-ctl: unknown --strategy '" << flags.Get("strategy")
+              << "' (known: " << v1::EnumWords<v1::PlannerStrategy>() << ")\n";
+    return 2;
+  }
+  const std::optional<v1::RegistrationMethod> method =
+      v1::EnumFromWord<v1::RegistrationMethod>(flags.Get("registration"));
+  if (!method) {
+    std::cerr << "vantage-ctl: unknown --registration '" << flags.Get("registration")
+              << "' (known: " << v1::EnumWords<v1::RegistrationMethod>() << ")\n";
+    return 2;
+  }
   std::string robot_id = flags.Get("robot-id");
   if (robot_id.empty()) robot_id = WaitForRobot(fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
   if (robot_id.empty()) {
@@ -75,9 +91,9 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
   v1::PlannerSettings& planner = *request.mutable_settings()->mutable_planner();
   planner.set_max_scans(static_cast<std::uint32_t>(flags.GetInt("max-scans")));
   planner.set_resolution_m(flags.GetDouble("resolution-m"));
-  request.mutable_settings()->set_planner_strategy(flags.Get("strategy"));
+  request.mutable_settings()->set_planner_strategy(*strategy);
   if (!flags.Get("mep-phase").empty()) request.mutable_settings()->set_mep_phase(flags.GetBool("mep-phase"));
-  request.mutable_settings()->set_registration_method(flags.Get("registration"));
+  request.mutable_settings()->set_registration_method(*method);
   grpc::ClientContext context;
   context.set_deadline(In(10));
   v1::Mission mission;

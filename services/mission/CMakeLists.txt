@@ -56,6 +56,7 @@ vantage_unit_test(mission_state_machine_test vantage_mission_store)
 vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
 vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)
 vantage_unit_test(mission_orchestration_test vantage_mission_service)
+vantage_unit_test(mission_settings_validate_test vantage_mission_service)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_mission_testing vantage_sim)

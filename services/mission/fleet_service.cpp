@@ -37,20 +37,8 @@ grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateM
     return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' does not exist");
   }
   const v1::MissionSettings settings = WithDefaults(request->settings(), settings_.defaults);
-  if (settings.planner().fov_min_deg() >= settings.planner().fov_max_deg() || settings.planner().resolution_m() < 0 ||
-      settings.scanner_height_m() < 0 || settings.horizontal_step_deg() < 0 || settings.vertical_step_deg() < 0) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        "mission settings are invalid: field of view min must be below max, sizes positive");
-  }
-  const std::string& strategy = settings.planner_strategy();
-  if (!strategy.empty() && strategy != "vantage" && strategy != "bimbot" && strategy != "random") {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        "unknown planner_strategy '" + strategy + "' (known: vantage, bimbot, random)");
-  }
-  const std::string& method = settings.registration_method();
-  if (!method.empty() && method != "icp" && method != "ndt") {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        "unknown registration_method '" + method + "' (known: icp, ndt)");
+  if (const std::optional<std::string> invalid = Validate(settings)) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "mission settings are invalid: " + *invalid);
   }
   *response = store_.CreateMission(request->robot_id(), request->name(), settings);
   notifier_.Notify();

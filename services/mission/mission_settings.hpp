@@ -1,5 +1,9 @@
 #pragma once
 
+#include <optional>
+#include <string>
+
+#include "vantage/common/scanner_defaults.hpp"
 #include "vantage/v1/mission.pb.h"
 #include "vantage/v1/scan.pb.h"
 
@@ -16,15 +20,30 @@ struct MissionDefaults {
   double lambda_per_m = 0.03;
   std::uint32_t stop_unknown_voxels = 20;
   std::uint32_t max_scans = 30;
-  double scanner_height_m = 1.4;
+  double scanner_height_m = kDefaultScannerHeightM;
   double horizontal_step_deg = 0.25;
   double vertical_step_deg = 0.25;
   double min_range_m = 0.6;
   double max_range_m = 70.0;
+
+  // Empty when every default is within its range; else the first that is not (with its value, range and unit).
+  std::optional<std::string> Validate() const;
 };
 
 // Fills every unset (zero) field with its default; set fields are kept.
 v1::MissionSettings WithDefaults(const v1::MissionSettings& settings, const MissionDefaults& defaults = {});
+// Settings as WithDefaults completes them: empty when every field is within its range and the strategy and
+// registration method are known; else the first field that is not, with its value, range and unit. CreateMission
+// (gRPC, and REST through it) refuses a mission whose settings fail it.
+std::optional<std::string> Validate(const v1::MissionSettings& settings);
+
+// The REST API spells planner_strategy and registration_method as lowercase words ("bimbot", "ndt"), proto JSON as
+// enum names (PLANNER_STRATEGY_BIMBOT). The body of a REST request with its words as names; std::invalid_argument
+// naming the field for an unknown word. A body that is not JSON is returned as given, for the parser to report.
+std::string EnumNamesFromRestWords(const std::string& json);
+// Proto JSON as printed (no whitespace) with those fields' enum names as the words.
+std::string RestWordsFromEnumNames(std::string json);
+
 // The planner's settings for a phase: the MEP phase uses its finer map and upward field of view.
 v1::PlannerSettings PlannerSettingsFor(const v1::MissionSettings& settings, v1::Phase phase,
                                        const MissionDefaults& defaults = {});

@@ -159,7 +159,7 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
     *request.mutable_prior() = ToProto(PriorFromOdometry(registered.back(), scan.odometry_pose()), "mission");
     for (const RegisteredScan& map_scan : registered) request.add_map_scan_ids(map_scan.scan_id);
     // NDT starts from the robot's IMU motion when it measured one from a scan in the map (not from a rescanned one).
-    if (request.method() == "ndt" && scan.has_imu_motion() &&
+    if (request.method() == v1::REGISTRATION_METHOD_NDT && scan.has_imu_motion() &&
         FindRegistered(registered, scan.imu_motion_from_scan_id()) != nullptr) {
       *request.mutable_relative_motion() = scan.imu_motion();
       request.set_motion_from_scan_id(scan.imu_motion_from_scan_id());
@@ -167,7 +167,8 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
   }
   spdlog::info("mission={} scan={} event=registering sequence={} first_scan={} map_scans={} method={} prior={}",
                mission_id, scan.scan_id(), scan.sequence(), request.first_scan(), registered.size(),
-               request.method().empty() ? "icp" : request.method(), request.has_relative_motion() ? "imu" : "odometry");
+               request.method() == v1::REGISTRATION_METHOD_NDT ? "ndt" : "icp",
+               request.has_relative_motion() ? "imu" : "odometry");
 
   v1::RegisterScanResponse response;
   for (int round = 0;; ++round) {

@@ -1,18 +1,24 @@
 # Next-best-view planning (BIMBot Algorithm 2): lib/ holds the algorithm steps, server/ the gRPC binding.
+# Algorithm 2's steps one file each, then the strategies (lib/src/strategies, registered in registry.cpp).
 add_library(vantage_nbv STATIC
+  lib/src/nbv_settings.cpp
   lib/src/occupancy_map.cpp
   lib/src/occupancy_map_io.cpp
   lib/src/down_projection.cpp
   lib/src/connectivity.cpp
+  lib/src/candidates.cpp
   lib/src/gain.cpp
+  lib/src/surface_gain.cpp
+  lib/src/candidate_scoring.cpp
   lib/src/stopping.cpp
   lib/src/path.cpp
-  lib/src/surface_gain.cpp
-  lib/src/strategy.cpp
-  lib/src/candidate_scoring.cpp
   lib/src/phases.cpp
-  lib/src/plan_next_view.cpp)
-target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS})
+  lib/src/plan_next_view.cpp
+  lib/src/strategies/registry.cpp
+  lib/src/strategies/vantage_strategy.cpp
+  lib/src/strategies/bimbot_strategy.cpp
+  lib/src/strategies/random_strategy.cpp)
+target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS} PRIVATE lib/src)
 target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen PRIVATE zstd::libzstd_shared)
 vantage_warnings(vantage_nbv)
 
@@ -25,6 +31,10 @@ vantage_unit_test(nbv_path_test vantage_nbv)
 vantage_unit_test(nbv_plan_test vantage_nbv)
 vantage_unit_test(nbv_down_projection_test vantage_nbv)
 vantage_unit_test(nbv_map_snapshot_test vantage_nbv)
+vantage_unit_test(nbv_settings_test vantage_nbv)
+# The strategies alone, without a planning run.
+vantage_unit_test(nbv_strategy_test vantage_nbv)
+target_include_directories(nbv_strategy_test PRIVATE testing)
 target_include_directories(nbv_map_snapshot_test PRIVATE testing)
 target_include_directories(nbv_gain_test PRIVATE testing)
 target_include_directories(nbv_plan_test PRIVATE testing)

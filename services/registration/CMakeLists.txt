@@ -44,7 +44,14 @@ add_executable(vantage-registration server/main.cpp)
 target_link_libraries(vantage-registration PRIVATE vantage_registration vantage_common vantage_proto)
 vantage_warnings(vantage-registration)
 
-vantage_unit_test(registration_test vantage_registration vantage_replay)
+# One test per module; registration_test_world.hpp holds the ray-cast rooms several of them share.
+vantage_unit_test(registration_preprocess_test vantage_registration)
+vantage_unit_test(registration_normalize_pose_test vantage_registration)
+vantage_unit_test(registration_icp_test vantage_registration)
+vantage_unit_test(registration_register_scan_test vantage_registration)
+vantage_unit_test(registration_combined_map_test vantage_registration)
+vantage_unit_test(registration_quality_gate_test vantage_registration)
+vantage_unit_test(registration_kitti_test vantage_registration vantage_replay)
 vantage_unit_test(registration_pose_graph_test vantage_registration)
 # Simulated missions: ray-cast scans of the sim worlds with known poses.
 vantage_unit_test(registration_sim_test vantage_registration vantage_sim)

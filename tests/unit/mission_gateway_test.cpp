@@ -136,10 +136,10 @@ TEST_F(MissionGatewayTest, CreateMissionFillsTheDefaults) {
   // An unknown planner strategy is refused at creation, and no mission is made.
   grpc::ClientContext bad_context;
   request.set_robot_id(mission_.robot_id());
-  request.mutable_settings()->set_planner_strategy("greedy");
+  request.mutable_settings()->set_planner_strategy(static_cast<v1::PlannerStrategy>(42));  // unknown to this build
   const grpc::Status refused = fleet_api_->CreateMission(&bad_context, request, &mission);
   EXPECT_EQ(refused.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
-  EXPECT_NE(refused.error_message().find("greedy"), std::string::npos) << refused.error_message();
+  EXPECT_NE(refused.error_message().find("unknown planner_strategy 42"), std::string::npos) << refused.error_message();
   EXPECT_EQ(store_->ListMissions(mission_.robot_id()).size(), 1u);
 }
 

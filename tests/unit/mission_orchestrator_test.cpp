@@ -15,6 +15,7 @@
 #include "vantage/common/codec.hpp"
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/v1/enum_words.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -180,7 +181,7 @@ TEST_F(MissionOrchestratorTest, NdtMissionRegistersFromTheImuMotionStoredWithThe
     v1::MissionSettings settings;
     settings.set_horizontal_step_deg(0.5);
     settings.set_vertical_step_deg(0.5);
-    settings.set_registration_method(method);
+    settings.set_registration_method(*v1::EnumFromWord<v1::RegistrationMethod>(method));
     mission_ = store_->CreateMission(store_->RegisterRobot("sim-" + method).robot_id(), method, WithDefaults(settings));
     const Eigen::Isometry3d first_world =
         PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);

@@ -146,7 +146,7 @@ TEST_F(RegistrationServer, NdtFromARelativeMotionGuess) {
   const Eigen::Isometry3d imu_end = registration::testing::WithOdometryError(scans[1].truth, 0.2, 0.2, random);
   v1::RegisterScanRequest request = RegisterRequest("s1", scans[1]);
   *request.mutable_prior() = ToProto(PlanarPose(-30.0, 40.0, 2.0, 1.4), "mission");
-  request.set_method("ndt");
+  request.set_method(v1::REGISTRATION_METHOD_NDT);
   *request.mutable_relative_motion() = ToProto(scans[0].truth.inverse() * imu_end, "s0");
   request.set_motion_from_scan_id("s0");
   v1::RegisterScanResponse registered;
@@ -160,10 +160,10 @@ TEST_F(RegistrationServer, NdtFromARelativeMotionGuess) {
   status = Register(request, registered);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   request.set_motion_from_scan_id("s0");
-  request.set_method("gicp");
+  request.set_method(static_cast<v1::RegistrationMethod>(7));  // a method this build does not know
   status = Register(request, registered);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
-  EXPECT_NE(status.error_message().find("gicp"), std::string::npos);
+  EXPECT_NE(status.error_message().find("unknown method 7"), std::string::npos) << status.error_message();
 }
 
 }  // namespace

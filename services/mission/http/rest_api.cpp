@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 
 #include <google/protobuf/util/json_util.h>
 
 #include "mission/http/json_error.hpp"
+#include "mission/mission_settings.hpp"
 #include "mission/store/proto_json.hpp"
 
 namespace vantage::mission::http {
@@ -103,7 +105,13 @@ HttpResponse CreateMission(FleetService& fleet, const HttpRequest& request) {
   v1::CreateMissionRequest create;
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;  // a misspelt setting is an error, not a silent default
-  const auto parsed = google::protobuf::util::JsonStringToMessage(request.body, &create, options);
+  std::string body;
+  try {
+    body = EnumNamesFromRestWords(request.body);
+  } catch (const std::invalid_argument& error) {
+    return ErrorResponse(400, "INVALID_ARGUMENT", error.what());
+  }
+  const auto parsed = google::protobuf::util::JsonStringToMessage(body, &create, options);
   if (!parsed.ok()) {
     return ErrorResponse(400, "INVALID_ARGUMENT",
                          "the body is not a mission request as JSON: " + std::string(parsed.message()));
@@ -123,7 +131,7 @@ std::string RestJson(const google::protobuf::Message& message) {
   if (!google::protobuf::util::MessageToJsonString(message, &json, options).ok()) {
     throw std::runtime_error("cannot print " + message.GetTypeName() + " as JSON");
   }
-  return json;
+  return RestWordsFromEnumNames(std::move(json));
 }
 
 void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier, FleetService& fleet, MapView& map,

@@ -23,9 +23,11 @@
 #include "vantage/common/logging.hpp"
 #include "vantage/common/point_cloud_ops.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 #include "vantage/nbv/phases.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
 #include "vantage/nbv/strategy.hpp"
+#include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 
 namespace vantage {
@@ -35,7 +37,7 @@ struct ServiceLimits {
   std::size_t max_missions = 16;
   std::uint64_t max_points_per_scan = 1u << 24;
   double default_max_range_m = 70.0;
-  double default_scanner_height_m = 1.5;
+  double default_scanner_height_m = kDefaultScannerHeightM;
   std::uint64_t max_snapshot_bytes = 1ull << 31;  // a snapshot's map, uncompressed
 };
 
@@ -105,6 +107,16 @@ void ApplyGiven(const v1::PlannerSettings& given, nbv::PhaseSettings& phase, nbv
   if (given.lambda_per_m() > 0.0) common.lambda_per_m = given.lambda_per_m();
   if (given.stop_unknown_voxels() > 0) phase.stop_unknown_voxels = given.stop_unknown_voxels();
   if (given.max_scans() > 0) common.max_scans = given.max_scans();
+}
+
+// The request's strategy as the lib names it (UNSPECIFIED: the default); none when unknown to the proto or the lib.
+std::optional<nbv::Strategy> StrategyOf(v1::PlannerStrategy strategy) {
+  const std::optional<std::string> word = v1::EnumWord(strategy);
+  return word ? nbv::ParseStrategy(*word) : std::nullopt;
+}
+
+v1::PlannerStrategy ProtoStrategy(nbv::Strategy strategy) {
+  return v1::EnumFromWord<v1::PlannerStrategy>(nbv::StrategyName(strategy)).value_or(v1::PLANNER_STRATEGY_UNSPECIFIED);
 }
 
 // The phases' defaults (BIMBot: structural 0.4 m, -60..90 deg; MEP 0.1 m, 30..90 deg), overridden by the request:
@@ -177,7 +189,7 @@ void FillDetails(const nbv::PhasedPlan& phased, v1::Phase phase, v1::PlanRespons
   response.set_scan_fov_max_deg(result.fov_max_deg);
   response.set_phase_advanced(phased.phase_advanced);
   response.set_mission_complete(phased.mission_complete);
-  response.set_strategy(std::string(nbv::StrategyName(result.strategy)));
+  response.set_strategy(ProtoStrategy(result.strategy));
   response.set_resolution_m(result.resolution_m);
   for (const nbv::ScoredCandidate& candidate : result.top_candidates) {
     v1::CandidateDetail* out = response.add_candidates();
@@ -239,19 +251,15 @@ class PlannerService final : public v1::Planner::Service {
 
   grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
     if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
-    const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(request->strategy());
+    const std::optional<nbv::Strategy> strategy = StrategyOf(request->strategy());
     if (!strategy) {
       return {grpc::StatusCode::INVALID_ARGUMENT,
-              "unknown strategy '" + request->strategy() + "' (known: vantage, bimbot, random)"};
+              fmt::format("unknown strategy {} (known: {})", static_cast<int>(request->strategy()),
+                          nbv::KnownStrategyNames())};
     }
     const nbv::PhasedSettings phased_settings = SettingsOf(*request, *strategy, limits_);
-    for (const nbv::PhaseSettings& phase : {phased_settings.structural, phased_settings.mep}) {
-      if (!(phase.resolution_m >= 0.02 && phase.resolution_m <= 2.0)) {
-        return {grpc::StatusCode::INVALID_ARGUMENT, "resolution_m must be within 0.02..2 m"};
-      }
-      if (!(phase.fov_min_deg < phase.fov_max_deg) || phase.fov_min_deg < -90.0 || phase.fov_max_deg > 90.0) {
-        return {grpc::StatusCode::INVALID_ARGUMENT, "the field of view must satisfy -90 <= fov_min < fov_max <= 90"};
-      }
+    if (const std::optional<std::string> invalid = phased_settings.Validate()) {
+      return {grpc::StatusCode::INVALID_ARGUMENT, "planner settings: " + *invalid};
     }
     const std::shared_ptr<MissionMap> mission = maps_.Get(request->mission_id());
     const std::lock_guard lock(mission->mutex);

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -17,9 +18,11 @@
 #include "vantage/common/grpc_server.hpp"
 #include "vantage/common/logging.hpp"
 #include "vantage/common/pose.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 #include "vantage/registration/memory.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
+#include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
 
 namespace vantage {
@@ -31,7 +34,7 @@ struct ServiceLimits {
   std::size_t max_missions = 16;
   std::size_t max_pending_scans = 4;  // per mission: registered, not yet committed by PutScan
   std::uint64_t max_points_per_scan = 1u << 24;
-  double default_scanner_height_m = 1.4;
+  double default_scanner_height_m = kDefaultScannerHeightM;
 };
 
 // The last RegisterScan of a scan id, kept so PutScan can commit it without the points being sent again.
@@ -160,11 +163,18 @@ class RegistrationService final : public v1::Registration::Service {
       }
     }
     registration::RegistrationSettings settings = settings_;
-    if (request->method() == "ndt") {
-      settings.method = registration::RegistrationMethod::kNdt;
-    } else if (!request->method().empty() && request->method() != "icp") {
-      return {grpc::StatusCode::INVALID_ARGUMENT,
-              fmt::format("unknown method '{}' (known: icp, ndt)", request->method())};
+    switch (request->method()) {
+      case v1::REGISTRATION_METHOD_UNSPECIFIED:
+      case v1::REGISTRATION_METHOD_ICP:
+        settings.method = registration::RegistrationMethod::kIcp;
+        break;
+      case v1::REGISTRATION_METHOD_NDT:
+        settings.method = registration::RegistrationMethod::kNdt;
+        break;
+      default:
+        return {grpc::StatusCode::INVALID_ARGUMENT,
+                fmt::format("unknown method {} (known: {})", static_cast<int>(request->method()),
+                            v1::EnumWords<v1::RegistrationMethod>())};
     }
     Eigen::Isometry3d prior = ToIsometry(request->prior());
     if (request->has_relative_motion() && !request->first_scan()) {
@@ -200,8 +210,8 @@ class RegistrationService final : public v1::Registration::Service {
         "iterations={} time_s={:.3f} min_hessian_eigenvalue={:.3g} points={} map_scans={} x={:.3f} y={:.3f} z={:.3f} "
         "yaw_deg={:.2f} reason=\"{}\"",
         request->mission_id(), request->scan_id(), request->first_scan(),
-        request->method().empty() ? "icp" : request->method(), q.passed, q.fitness, q.inlier_rmse_m, q.overlap,
-        q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
+        settings.method == registration::RegistrationMethod::kNdt ? "ndt" : "icp", q.passed, q.fitness, q.inlier_rmse_m,
+        q.overlap, q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
         result.pose.translation().x(), result.pose.translation().y(), result.pose.translation().z(),
         YawOf(result.pose) * 180.0 / M_PI, q.reason);
 
@@ -293,6 +303,10 @@ int main(int argc, char** argv) {
 
   vantage::registration::RegistrationSettings settings;
   settings.crop_radius_m = flags.GetDouble("crop-radius-m");
+  if (const std::optional<std::string> invalid = settings.Validate()) {
+    spdlog::error("event=invalid_settings reason=\"{}\"", *invalid);
+    return 2;
+  }
   vantage::ServiceLimits limits;
   limits.max_missions = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-missions")));
   limits.max_pending_scans = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-pending-scans")));

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -83,10 +84,10 @@ void PrintProbe(const nbv::OccupancyMap& map, const nbv::NbvPlan& plan, const nb
   const auto start = nbv::StartCell(grid, {pose.x, pose.y}, settings.start_search_radius_m);
   if (!start) return;
   const nbv::DistanceField field = nbv::Dijkstra(grid, *start, settings.narrow_cost_factor);
-  std::optional<nbv::SurfaceField> surface;
-  if (settings.strategy == nbv::Strategy::kVantage)
-    surface = nbv::EstimateSurfaceField(voxels, map.Viewpoints(), nbv::SurfaceGainSettingsOf(settings));
-  const nbv::ScoringContext context{voxels, grid, field, surface ? &*surface : nullptr, {pose.x, pose.y}, settings};
+  const std::unique_ptr<nbv::PlanningStrategy> strategy = nbv::MakeStrategy(settings);
+  nbv::NbvPlan prepared;
+  strategy->Prepare(voxels, map.Viewpoints(), prepared);
+  const nbv::ScoringContext context{voxels, grid, field, {pose.x, pose.y}, settings};
   std::vector<std::size_t> cells;
   std::size_t traversable = 0;
   for (std::size_t i = 0; i < grid.cell_count(); ++i) {
@@ -96,7 +97,7 @@ void PrintProbe(const nbv::OccupancyMap& map, const nbv::NbvPlan& plan, const nb
     ++traversable;
     if (grid.clear[i] != 0) cells.push_back(i);
   }
-  std::vector<nbv::ScoredCandidate> scored = nbv::ScoreCells(context, cells);
+  std::vector<nbv::ScoredCandidate> scored = strategy->Score(context, cells);
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   std::printf("    probe: %zu reachable cells, %zu clear%s\n", traversable, cells.size(),
               scored.empty() ? "" : (", best " + CandidateText(scored.front())).c_str());

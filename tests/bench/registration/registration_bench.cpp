@@ -344,12 +344,14 @@ void RunKitti(const std::string& dir) {
   const double map_voxel_m = 0.1;
   const PointCloud target_points = VoxelDownsample(target_cloud, map_voxel_m);
   const registration::IcpTarget target(target_points.points, {}, map_voxel_m, registration::NormalSettings{15, 0.2});
-  registration::IcpSettings icp;
-  icp.radii_m = {2.0, 1.0, 0.5, 0.25, 0.1};
-  icp.max_iterations = {80, 50, 40, 40, 30};
-  icp.source_voxel_m = {0.5, 0.3, 0.2, 0.1, 0.1};
-  icp.capture_radii_m = {};
-  icp.capture_iterations = {};
+  const registration::IcpSettings icp{
+      .stages = {{.radius_m = 2.0, .max_iterations = 80, .source_voxel_m = 0.5},
+                 {.radius_m = 1.0, .max_iterations = 50, .source_voxel_m = 0.3},
+                 {.radius_m = 0.5, .max_iterations = 40, .source_voxel_m = 0.2},
+                 {.radius_m = 0.25, .max_iterations = 40, .source_voxel_m = 0.1},
+                 {.radius_m = 0.1, .max_iterations = 30, .source_voxel_m = 0.1}},
+      .capture_stages = {},
+  };
   Eigen::Isometry3d guess = truth;
   guess.linear() = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * truth.linear();
   guess.translation() += Eigen::Vector3d(0.4, -0.3, 0.0);

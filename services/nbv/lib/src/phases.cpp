@@ -1,5 +1,7 @@
 #include "vantage/nbv/phases.hpp"
 
+#include "vantage/common/settings_check.hpp"
+
 namespace vantage::nbv {
 
 NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase) {
@@ -15,6 +17,13 @@ NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase) {
   out.ray_spacing_range_m = chosen.ray_spacing_range_m;
   out.stop_window_m = chosen.stop_window_m;
   return out;
+}
+
+std::optional<std::string> PhasedSettings::Validate() const {
+  SettingsCheck check;
+  check.Nested("structural", SettingsFor(*this, Phase::kStructural).Validate())
+      .Nested("mep", SettingsFor(*this, Phase::kMep).Validate());
+  return check.error();
 }
 
 PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase phase, const PhasedSettings& settings) {

@@ -7,16 +7,28 @@
 
 namespace vantage::nbv {
 
-StopDecision DecideStop(std::optional<double> best_gain, double threshold, std::string_view threshold_name,
-                        std::size_t scans_taken, std::uint32_t max_scans) {
-  if (max_scans > 0 && scans_taken >= max_scans) {
-    return {true, fmt::format("max scans reached ({} >= {})", scans_taken, max_scans)};
-  }
-  if (!best_gain) return {true, "no reachable candidate"};
-  if (*best_gain < threshold) {
-    return {true, fmt::format("best gain {:.4g} below {} {:.4g}", *best_gain, threshold_name, threshold)};
-  }
+namespace {
+
+std::optional<StopDecision> AtScanCap(std::size_t scans_taken, std::uint32_t max_scans) {
+  if (max_scans == 0 || scans_taken < max_scans) return std::nullopt;
+  return StopDecision{
+      true, fmt::format("max scans reached: {} scans taken, the cap (max_scans) is {}", scans_taken, max_scans)};
+}
+
+}  // namespace
+
+StopDecision DecideStop(const std::optional<std::string>& strategy_reason, std::size_t scans_taken,
+                        std::uint32_t max_scans) {
+  if (const std::optional<StopDecision> capped = AtScanCap(scans_taken, max_scans)) return *capped;
+  if (strategy_reason) return {true, *strategy_reason};
   return {};
+}
+
+StopDecision DecideStopWithoutCandidates(std::size_t scans_taken, std::uint32_t max_scans, double search_radius_m) {
+  if (const std::optional<StopDecision> capped = AtScanCap(scans_taken, max_scans)) return *capped;
+  return {true, fmt::format("no reachable candidate: the robot's cell and every free cell within {:.2f} m of it are "
+                            "blocked by the inflated obstacles",
+                            search_radius_m)};
 }
 
 CapturedNearby::CapturedNearby(const VoxelGrid& voxels, const std::vector<float>& captured)

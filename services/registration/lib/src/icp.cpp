@@ -1,8 +1,10 @@
 #include "vantage/registration/icp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Cholesky>
@@ -10,6 +12,7 @@
 #include "vantage/registration/voxel_key.hpp"
 
 #include "vantage/common/pose.hpp"
+#include "vantage/common/settings_check.hpp"
 
 namespace vantage::registration {
 namespace {
@@ -133,23 +136,31 @@ IcpStageReport AlignStage(const std::vector<Eigen::Vector3d>& source, const IcpT
   return report;
 }
 
-std::vector<IcpStage> StagesOf(const IcpSettings& settings) {
-  if (settings.radii_m.size() != settings.max_iterations.size() ||
-      settings.capture_radii_m.size() != settings.capture_iterations.size()) {
-    throw std::invalid_argument("IcpSettings: one iteration limit per radius");
-  }
-  const auto voxel_of = [](const std::vector<double>& voxels, std::size_t i) {
-    return i < voxels.size() ? voxels[i] : 0.0;
+std::optional<std::string> IcpSettings::Validate() const {
+  SettingsCheck check;
+  check.Count("stages", stages.size(), 1, 16, "stages").Count("capture_stages", capture_stages.size(), 0, 16, "stages");
+  const auto check_stages = [&](const std::vector<IcpStage>& schedule, const std::string& name) {
+    for (std::size_t i = 0; i < schedule.size(); ++i) {
+      const std::string field = fmt::format("{}[{}].", name, i);
+      check.Above(field + "radius_m", schedule[i].radius_m, 0.0, 10.0, "m")
+          .Count(field + "max_iterations", static_cast<std::uint64_t>(std::max(schedule[i].max_iterations, 0)), 1, 1000,
+                 "iterations")
+          .Range(field + "source_voxel_m", schedule[i].source_voxel_m, 0.0, 2.0, "m (0: the source as given)");
+    }
   };
-  std::vector<IcpStage> stages;
-  for (std::size_t i = 0; i < settings.capture_radii_m.size(); ++i) {
-    stages.push_back(
-        {settings.capture_radii_m[i], settings.capture_iterations[i], voxel_of(settings.capture_source_voxel_m, i)});
-  }
-  for (std::size_t i = 0; i < settings.radii_m.size(); ++i) {
-    stages.push_back({settings.radii_m[i], settings.max_iterations[i], voxel_of(settings.source_voxel_m, i)});
-  }
-  return stages;
+  check_stages(capture_stages, "capture_stages");
+  check_stages(stages, "stages");
+  check.Above("kernel_scale_of_radius", kernel_scale_of_radius, 0.0, 100.0, "(a share of the stage radius)")
+      .Above("converged_translation_m", converged_translation_m, 0.0, 1.0, "m")
+      .Above("converged_rotation_rad", converged_rotation_rad, 0.0, 1.0, "rad")
+      .Count("min_correspondences", min_correspondences, 6, 100'000'000, "correspondences");
+  return check.error();
+}
+
+std::vector<IcpStage> StagesOf(const IcpSettings& settings) {
+  std::vector<IcpStage> schedule = settings.capture_stages;
+  schedule.insert(schedule.end(), settings.stages.begin(), settings.stages.end());
+  return schedule;
 }
 
 IcpResult AlignCoarseToFine(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,

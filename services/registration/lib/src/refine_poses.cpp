@@ -30,10 +30,9 @@ bool MeasurePair(const CombinedMap& map, const std::string& from, const std::str
   if (!icp.ok) return false;
   // The figures on the last stage's sampling, as the registration gate takes them: every map point of a scan (hundreds
   // of thousands) cost more than the pair's ICP.
-  const std::vector<Eigen::Vector3d> sampled =
-      settings.icp.source_voxel_m.empty() ? source : VoxelSample(source, settings.icp.source_voxel_m.back());
-  const RegistrationQuality quality =
-      MeasureQuality(sampled, to_target, icp.pose, settings.icp.radii_m.back(), settings.icp.radii_m.front());
+  const std::vector<Eigen::Vector3d> sampled = VoxelSample(source, settings.icp.stages.back().source_voxel_m);
+  const RegistrationQuality quality = MeasureQuality(sampled, to_target, icp.pose, settings.icp.stages.back().radius_m,
+                                                     settings.icp.stages.front().radius_m);
   // Overlap is judged against the smaller scan, so a small scan wholly inside a large one still pairs; the inliers of
   // the sampling stand for their share of all the source's points.
   const double smaller = static_cast<double>(std::min(source.size(), target_scan.points.size()));

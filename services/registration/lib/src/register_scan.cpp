@@ -1,10 +1,14 @@
 #include "vantage/registration/register_scan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "vantage/common/pose.hpp"
+#include "vantage/common/settings_check.hpp"
 #include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
@@ -24,6 +28,42 @@ std::vector<Eigen::Vector3d> WithinHorizontalRange(const PointCloud& cloud, doub
 }
 
 }  // namespace
+
+std::optional<std::string> RegistrationSettings::Validate() const {
+  SettingsCheck check;
+  check.Range("preprocess.min_range_m", preprocess.min_range_m, 0.0, 1000.0, "m")
+      .Above("preprocess.max_range_m", preprocess.max_range_m, 0.0, 1000.0, "m")
+      .Require(preprocess.min_range_m < preprocess.max_range_m,
+               "preprocess.min_range_m must be below preprocess.max_range_m")
+      .Range("preprocess.voxel_m", preprocess.voxel_m, 0.0, 1.0, "m (0: no voxel filter)")
+      .Count("preprocess.outlier_neighbours", static_cast<std::uint64_t>(std::max(preprocess.outlier_neighbours, 0)), 1,
+             100, "neighbours")
+      .Above("preprocess.outlier_std_ratio", preprocess.outlier_std_ratio, 0.0, 100.0, "standard deviations")
+      .Above("normalize.floor_band_m", normalize.floor_band_m, 0.0, 10.0, "m")
+      .Above("normalize.floor_search_radius_m", normalize.floor_search_radius_m, 0.0, 1000.0, "m")
+      .Above("normalize.wall_inlier_m", normalize.wall_inlier_m, 0.0, 1.0, "m")
+      .Count("normalize.ransac_iterations", static_cast<std::uint64_t>(std::max(normalize.ransac_iterations, 0)), 1,
+             1'000'000, "iterations")
+      .Nested("icp", icp.Validate())
+      .Count("ndt.resolutions_m", ndt.resolutions_m.size(), 1, 8, "resolutions");
+  for (std::size_t i = 0; i < ndt.resolutions_m.size(); ++i) {
+    check.Above(fmt::format("ndt.resolutions_m[{}]", i), ndt.resolutions_m[i], 0.0, 10.0, "m");
+  }
+  check.Count("ndt.max_iterations", static_cast<std::uint64_t>(std::max(ndt.max_iterations, 0)), 1, 1000, "iterations")
+      .Above("ndt.step_size_m", ndt.step_size_m, 0.0, 10.0, "m")
+      .Range("ndt.source_voxel_m", ndt.source_voxel_m, 0.0, 2.0, "m")
+      .Range("ndt.target_voxel_m", ndt.target_voxel_m, 0.0, 2.0, "m")
+      .Nested("ndt_refinement", ndt_refinement.Validate())
+      .Range("gate.min_fitness", gate.min_fitness, 0.0, 1.0, "(a share of the scan's points)")
+      .Above("gate.max_inlier_rmse_m", gate.max_inlier_rmse_m, 0.0, 10.0, "m")
+      .Range("gate.min_overlap", gate.min_overlap, 0.0, 1.0, "(a share of the scan's points)")
+      .Range("gate.min_inliers_of_overlap", gate.min_inliers_of_overlap, 0.0, 1.0, "(a share of the overlap)")
+      .Range("gate.min_hessian_eigenvalue", gate.min_hessian_eigenvalue, 0.0, 1e9, "(per inlier)")
+      .Above("gate.max_prior_translation_m", gate.max_prior_translation_m, 0.0, 1000.0, "m")
+      .Above("gate.max_prior_rotation_deg", gate.max_prior_rotation_deg, 0.0, 180.0, "deg")
+      .Above("crop_radius_m", crop_radius_m, 0.0, 1000.0, "m");
+  return check.error();
+}
 
 RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& map,
                                 const std::vector<std::string>& map_scan_ids, const RegistrationSettings& settings) {
@@ -50,8 +90,8 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   result.pose = scan.prior;
   // The mission frame has its floor at z = 0 (normalization), so a prior from a planar base that left z at 0 is
   // corrected to the scanner height; ICP's first radius could not bridge that.
-  if (scan.scanner_height_m > 0.0 && !settings.icp.radii_m.empty() &&
-      std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.radii_m.front()) {
+  if (scan.scanner_height_m > 0.0 && !settings.icp.stages.empty() &&
+      std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.stages.front().radius_m) {
     result.pose.translation().z() = scan.scanner_height_m;
   }
   const Eigen::Isometry3d prior = result.pose;
@@ -92,10 +132,10 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
 
   // Quality figures at the final pose, on the final stage's source sampling; then the gate. The overlap radius is
   // BIMBot's first (0.3 m) whichever method ran, so the figures compare.
-  const std::vector<Eigen::Vector3d> final_source =
-      icp_settings.source_voxel_m.empty() ? source : VoxelSample(source, icp_settings.source_voxel_m.back());
+  const IcpStage& final_stage = icp_settings.stages.back();
+  const std::vector<Eigen::Vector3d> final_source = VoxelSample(source, final_stage.source_voxel_m);
   result.quality =
-      MeasureQuality(final_source, target, result.pose, icp_settings.radii_m.back(), settings.icp.radii_m.front());
+      MeasureQuality(final_source, target, result.pose, final_stage.radius_m, settings.icp.stages.front().radius_m);
   result.quality.iterations = iterations;
   ApplyGate(settings.gate, result.quality);
   result.timings.quality_s = SecondsSince(step);

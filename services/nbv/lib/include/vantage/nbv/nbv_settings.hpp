@@ -1,9 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "vantage/common/scanner_defaults.hpp"
 
 namespace vantage::nbv {
 
@@ -12,6 +16,7 @@ namespace vantage::nbv {
 // kVantage values what a scan adds to the captured surface (sampling density from range and incidence, faces seen
 // poorly or not at all, frontier voxels next to surfaces), decays it by the driven path length and penalizes views
 // that could not be registered. kRandom goes to a random reachable candidate: the baseline any planner must beat.
+// Each is a PlanningStrategy of its own (strategy.hpp, src/strategies/), registered by name in one place.
 enum class Strategy : std::uint8_t { kVantage, kBimbot, kRandom };
 
 // BIMBot Algorithm 2's parameters (paper defaults) plus the robot and scanner limits Vantage respects. The caller
@@ -24,8 +29,8 @@ struct NbvSettings {
   double fov_min_deg = -60.0;    // scanner's vertical field of view, elevation from the horizon
   double fov_max_deg = 90.0;
   double max_range_m = 70.0;
-  double min_range_m = 0.6;            // voxels closer than this are not resolved by a scan
-  double scanner_height_m = 1.5;       // above the floor (z = 0 in the mission frame)
+  double min_range_m = 0.6;                          // voxels closer than this are not resolved by a scan
+  double scanner_height_m = kDefaultScannerHeightM;  // above the floor (z = 0 in the mission frame)
   double ray_step_deg = 0.0;           // angular spacing of gain rays; 0 = from the resolution (see gain.hpp)
   double ray_spacing_range_m = 8.0;    // ... rays a voxel apart at this range
   double robot_radius_m = 0.32;        // circumscribed radius of the 0.52 x 0.365 m base: it turns and scans there
@@ -63,6 +68,9 @@ struct NbvSettings {
   // candidate within blocked_radius_m of one, so a goal the real world does not let the base reach is not chosen again.
   std::vector<Eigen::Vector2d> blocked_targets;
   double blocked_radius_m = 0.6;
+
+  // Empty when every field is within its range; else the first field that is not (with its value, range and unit).
+  std::optional<std::string> Validate() const;
 };
 
 }  // namespace vantage::nbv

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "vantage/nbv/nbv_settings.hpp"
 #include "vantage/nbv/occupancy_map.hpp"
@@ -31,11 +33,30 @@ struct PhaseSettings {
 
 struct PhasedSettings {
   NbvSettings common;  // strategy, robot, scanner and decay; the phase fields of it are overwritten per phase
-  PhaseSettings structural{0.4, -60.0, 90.0, 0.4, 20, 0.015, 8.0, 8.0, 10.0};
-  PhaseSettings mep{0.1, 30.0, 90.0, 0.8, 20, 0.002, 0.0, 4.0, 0.0};
+  PhaseSettings structural{.resolution_m = 0.4,
+                           .fov_min_deg = -60.0,
+                           .fov_max_deg = 90.0,
+                           .candidate_spacing_m = 0.4,
+                           .stop_unknown_voxels = 20,
+                           .stop_surface_fraction = 0.015,
+                           .explore_unknown_m2 = 8.0,
+                           .ray_spacing_range_m = 8.0,
+                           .stop_window_m = 10.0};
+  PhaseSettings mep{.resolution_m = 0.1,
+                    .fov_min_deg = 30.0,
+                    .fov_max_deg = 90.0,
+                    .candidate_spacing_m = 0.8,
+                    .stop_unknown_voxels = 20,
+                    .stop_surface_fraction = 0.002,
+                    .explore_unknown_m2 = 0.0,
+                    .ray_spacing_range_m = 4.0,
+                    .stop_window_m = 0.0};
   bool mep_phase = true;  // false: the mission completes when the structural phase stops
   // Keep the MEP map up to date during the structural phase, so the switch is immediate (costs insertion time).
   bool prepare_mep_map = true;
+
+  // Empty when every field of both phases (as SettingsFor gives them) is within its range; else the first that is not.
+  std::optional<std::string> Validate() const;
 };
 
 NbvSettings SettingsFor(const PhasedSettings& settings, Phase phase);

@@ -20,10 +20,12 @@ struct StopDecision {
 // BIMBot's stopping criterion, tested on what a scan can still resolve. The paper says "fewer than 20 unknown
 // voxels", but unknown voxels inside walls, columns and furniture can never be sensed, so the map's unknown count
 // never falls that low; the best candidate's gain (distinct unknown voxels its rays reach, or for kVantage the
-// surface it would add) is the resolvable part, and that is what is compared with `threshold`, named `threshold_name`
-// in the reason. Also stops when no candidate is reachable, or at the scan cap.
-StopDecision DecideStop(std::optional<double> best_gain, double threshold, std::string_view threshold_name,
-                        std::size_t scans_taken, std::uint32_t max_scans);
+// surface it would add) is the resolvable part: each strategy compares it with its threshold and words the reason
+// (PlanningStrategy::StopReason). Every strategy also stops at the scan cap, which comes first.
+StopDecision DecideStop(const std::optional<std::string>& strategy_reason, std::size_t scans_taken,
+                        std::uint32_t max_scans);
+// The same when no candidate is reachable: no free cell within `search_radius_m` of the robot to plan from.
+StopDecision DecideStopWithoutCandidates(std::size_t scans_taken, std::uint32_t max_scans, double search_radius_m);
 
 // The surface captured so far near a point: per xy column of the voxel grid, summed over a square window in constant
 // time (a summed-area table). What a view adds is judged against the surface of its own part of the building, so

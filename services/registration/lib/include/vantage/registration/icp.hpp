@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,20 +16,33 @@ namespace vantage::registration {
 
 enum class IcpMetric { kPointToPlane, kPointToPoint };
 
+// One stage of the schedule: a correspondence radius, its iteration limit and the source sampling it runs on.
+struct IcpStage {
+  double radius_m = 0.0;
+  int max_iterations = 0;
+  double source_voxel_m = 0.0;  // 0: the source as given
+};
+
 // BIMBot Algorithm 1: ICP five times with a shrinking correspondence radius, each stage seeded by the previous.
 struct IcpSettings {
-  std::vector<double> radii_m = {0.3, 0.1, 0.05, 0.02, 0.01};
-  std::vector<int> max_iterations = {80, 50, 40, 40, 30};
-  // Source voxel per stage: coarse stages need few points to find the basin, fine ones enough to average the noise.
-  // 5 cm at the fine stages leaves ≈ 10⁵ points of a room scan, which pin the pose to hundredths of a millimetre in
-  // the simulated lab (2 cm sampling measured no better, at 3× the ICP time).
-  std::vector<double> source_voxel_m = {0.10, 0.06, 0.05, 0.05, 0.05};
+  // The paper's radii [0.3, 0.1, 0.05, 0.02, 0.01] m and iterations [80, 50, 40, 40, 30]. Source voxel per stage:
+  // coarse stages need few points to find the basin, fine ones enough to average the noise. 5 cm at the fine stages
+  // leaves ≈ 10⁵ points of a room scan, which pin the pose to hundredths of a millimetre in the simulated lab (2 cm
+  // sampling measured no better, at 3× the ICP time).
+  std::vector<IcpStage> stages = {
+      {.radius_m = 0.3, .max_iterations = 80, .source_voxel_m = 0.10},
+      {.radius_m = 0.1, .max_iterations = 50, .source_voxel_m = 0.06},
+      {.radius_m = 0.05, .max_iterations = 40, .source_voxel_m = 0.05},
+      {.radius_m = 0.02, .max_iterations = 40, .source_voxel_m = 0.05},
+      {.radius_m = 0.01, .max_iterations = 30, .source_voxel_m = 0.05},
+  };
   // Vantage's addition before the paper's schedule: an odometry error of 40 cm and 5° leaves points up to ≈ 0.8 m from
   // their surface at 5 m range, beyond the first radius, and the 0.3 m stage then locks onto the wrong wall. Wide,
   // sparse stages pull the scan into the basin first; they cost little (a few thousand points).
-  std::vector<double> capture_radii_m = {1.0, 0.6};
-  std::vector<int> capture_iterations = {30, 30};
-  std::vector<double> capture_source_voxel_m = {0.25, 0.15};
+  std::vector<IcpStage> capture_stages = {
+      {.radius_m = 1.0, .max_iterations = 30, .source_voxel_m = 0.25},
+      {.radius_m = 0.6, .max_iterations = 30, .source_voxel_m = 0.15},
+  };
   IcpMetric metric = IcpMetric::kPointToPlane;
   // Geman–McClure scale as a share of the stage radius: residuals well inside the radius keep full weight.
   double kernel_scale_of_radius = 1.0 / 3.0;
@@ -35,14 +50,13 @@ struct IcpSettings {
   double converged_translation_m = 1e-5;
   double converged_rotation_rad = 1e-6;
   std::size_t min_correspondences = 30;
+
+  // Empty when every field is within its range; else which field is not, with its value, range and unit. At least
+  // one (paper) stage: the quality figures are taken at the last one's radius and sampling.
+  std::optional<std::string> Validate() const;
 };
 
-// One stage of the schedule: capture stages first, then the paper's.
-struct IcpStage {
-  double radius_m;
-  int max_iterations;
-  double source_voxel_m;  // 0: the source as given
-};
+// The whole schedule: capture stages first, then the paper's.
 std::vector<IcpStage> StagesOf(const IcpSettings& settings);
 
 // The map side of a registration: points, normals and the kd-tree, built once and shared by all stages (and by the

@@ -18,16 +18,13 @@ namespace vantage::registration {
 // one registration does not carry into the next.
 struct RefinementSettings {
   // Pairs are registered from their already-registered poses, so the fine stages of the schedule suffice.
-  IcpSettings icp = [] {
-    IcpSettings s;
-    s.radii_m = {0.05, 0.02, 0.01};
-    s.max_iterations = {20, 20, 20};
-    // Tens of thousands of points pin a pair down to hundredths of a millimetre; more only cost time.
-    s.source_voxel_m = {0.06, 0.04, 0.04};
-    s.capture_radii_m = {};
-    s.capture_iterations = {};
-    return s;
-  }();
+  // Tens of thousands of points pin a pair down to hundredths of a millimetre; more only cost time.
+  IcpSettings icp{
+      .stages = {{.radius_m = 0.05, .max_iterations = 20, .source_voxel_m = 0.06},
+                 {.radius_m = 0.02, .max_iterations = 20, .source_voxel_m = 0.04},
+                 {.radius_m = 0.01, .max_iterations = 20, .source_voxel_m = 0.04}},
+      .capture_stages = {},
+  };
   double max_pair_distance_m = 20.0;  // scanners farther apart are not paired (the registration crop radius)
   // A pair whose points overlap less than this share (of the smaller scan), or that is ill-conditioned, gives no edge.
   double min_pair_fitness = 0.1;

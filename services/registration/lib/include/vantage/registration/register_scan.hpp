@@ -1,11 +1,13 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "vantage/common/point_cloud.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/ndt.hpp"
@@ -27,25 +29,24 @@ struct RegistrationSettings {
   IcpSettings icp;
   NdtSettings ndt;
   // After NDT: the paper's last three radii only; NDT has already found the basin.
-  IcpSettings ndt_refinement = [] {
-    IcpSettings s;
-    s.radii_m = {0.05, 0.02, 0.01};
-    s.max_iterations = {40, 40, 30};
-    s.source_voxel_m = {0.05, 0.05, 0.05};
-    s.capture_radii_m = {};
-    s.capture_iterations = {};
-    s.capture_source_voxel_m = {};
-    return s;
-  }();
+  IcpSettings ndt_refinement{
+      .stages = {{.radius_m = 0.05, .max_iterations = 40, .source_voxel_m = 0.05},
+                 {.radius_m = 0.02, .max_iterations = 40, .source_voxel_m = 0.05},
+                 {.radius_m = 0.01, .max_iterations = 30, .source_voxel_m = 0.05}},
+      .capture_stages = {},
+  };
   QualityGateSettings gate;
   double crop_radius_m = 20.0;  // map volume around the robot; scan points beyond it are not matched either
+
+  // Empty when every field is within its range; else the first field that is not (with its value, range and unit).
+  std::optional<std::string> Validate() const;
 };
 
 struct ScanToRegister {
   const PointCloud& points;  // scanner frame, raw
   bool first_scan = false;
   Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();  // mission frame; ignored for the first scan
-  double scanner_height_m = 1.4;
+  double scanner_height_m = kDefaultScannerHeightM;
 };
 
 // Where the time of one registration went, for logs and benchmarks.
