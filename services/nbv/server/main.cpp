@@ -97,14 +97,15 @@ class MissionMaps {
   std::list<std::string> recency_;
 };
 
-// Overrides the phase's defaults with every non-zero field of the request's settings.
+// Overrides the phase's defaults with every non-zero field of the request's settings (NaN and negative values too:
+// PhasedSettings::Validate refuses them rather than this ignoring them).
 void ApplyGiven(const v1::PlannerSettings& given, nbv::PhaseSettings& phase, nbv::NbvSettings& common) {
-  if (given.resolution_m() > 0.0) phase.resolution_m = given.resolution_m();
+  if (given.resolution_m() != 0.0) phase.resolution_m = given.resolution_m();
   if (given.fov_min_deg() != 0.0 || given.fov_max_deg() != 0.0) {
     phase.fov_min_deg = given.fov_min_deg();
     phase.fov_max_deg = given.fov_max_deg();
   }
-  if (given.lambda_per_m() > 0.0) common.lambda_per_m = given.lambda_per_m();
+  if (given.lambda_per_m() != 0.0) common.lambda_per_m = given.lambda_per_m();
   if (given.stop_unknown_voxels() > 0) phase.stop_unknown_voxels = given.stop_unknown_voxels();
   if (given.max_scans() > 0) common.max_scans = given.max_scans();
 }
@@ -125,11 +126,11 @@ nbv::PhasedSettings SettingsOf(const v1::PlanRequest& request, nbv::Strategy str
   nbv::PhasedSettings settings;
   settings.common.strategy = strategy;
   settings.common.random_seed = request.random_seed();
-  if (request.scan_step_deg() > 0.0) settings.common.scan_step_deg = request.scan_step_deg();
+  if (request.scan_step_deg() != 0.0) settings.common.scan_step_deg = request.scan_step_deg();
   ApplyGiven(request.settings(), request.phase() == v1::PHASE_MEP ? settings.mep : settings.structural,
              settings.common);
   if (request.has_mep_settings()) ApplyGiven(request.mep_settings(), settings.mep, settings.common);
-  if (request.stop_surface_fraction() > 0.0) {
+  if (request.stop_surface_fraction() != 0.0) {
     settings.structural.stop_surface_fraction = request.stop_surface_fraction();
     settings.mep.stop_surface_fraction = request.stop_surface_fraction();
   }
@@ -137,9 +138,9 @@ nbv::PhasedSettings SettingsOf(const v1::PlanRequest& request, nbv::Strategy str
   for (const v1::Pose2D& blocked : request.blocked_targets()) {
     settings.common.blocked_targets.emplace_back(blocked.x(), blocked.y());
   }
-  if (request.blocked_radius_m() > 0.0) settings.common.blocked_radius_m = request.blocked_radius_m();
-  settings.common.max_range_m = request.max_range_m() > 0.0 ? request.max_range_m() : limits.default_max_range_m;
-  settings.common.scanner_height_m = request.scanner_height_m() > 0.0 ? request.scanner_height_m()
+  if (request.blocked_radius_m() != 0.0) settings.common.blocked_radius_m = request.blocked_radius_m();
+  settings.common.max_range_m = request.max_range_m() != 0.0 ? request.max_range_m() : limits.default_max_range_m;
+  settings.common.scanner_height_m = request.scanner_height_m() != 0.0 ? request.scanner_height_m()
                                      : request.robot_pose().z() > 0.0 ? request.robot_pose().z()
                                                                       : limits.default_scanner_height_m;
   return settings;
