@@ -141,8 +141,8 @@ nbv::PhasedSettings SettingsOf(const v1::PlanRequest& request, nbv::Strategy str
   if (request.blocked_radius_m() != 0.0) settings.common.blocked_radius_m = request.blocked_radius_m();
   settings.common.max_range_m = request.max_range_m() != 0.0 ? request.max_range_m() : limits.default_max_range_m;
   settings.common.scanner_height_m = request.scanner_height_m() != 0.0 ? request.scanner_height_m()
-                                     : request.robot_pose().z() > 0.0 ? request.robot_pose().z()
-                                                                      : limits.default_scanner_height_m;
+                                     : request.robot_pose().z() > 0.0  ? request.robot_pose().z()
+                                                                       : limits.default_scanner_height_m;
   return settings;
 }
 

@@ -51,7 +51,8 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   // Lines 1-4: the occupancy map holds every registered scan, inserted from its scanner centre (OccupancyMap).
   // Vantage bounds everything that follows to the region grown from sensed space, read into a dense snapshot.
   plan.region_of_interest = map.ComputeRegionOfInterest();
-  if (plan.region_of_interest.empty()) return finish({true, "the map is empty: no scan has sensed any space to plan in"});
+  if (plan.region_of_interest.empty())
+    return finish({true, "the map is empty: no scan has sensed any space to plan in"});
   const VoxelGrid voxels = map.Snapshot(plan.region_of_interest);
   plan.unknown_voxels = voxels.CountState(VoxelState::kUnknown);
   plan.timings.snapshot_s = SecondsSince(lap);
