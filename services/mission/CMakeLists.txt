@@ -79,7 +79,6 @@ vantage_unit_test(mission_http_test vantage_mission_http)
 vantage_unit_test(mission_store_test vantage_test_database vantage_common)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
-vantage_unit_test(mission_settings_validate_test vantage_mission_lib)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim)

@@ -1,6 +1,14 @@
+// Mission settings: the defaults a phase fills in, and the checks CreateMission runs (gRPC, and REST through it),
+// with the REST API's words for the strategy and registration method. No database: the functions alone.
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 #include "mission/lib/mission_settings.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -23,6 +31,51 @@ TEST(MissionSettings, ThePhaseSetsTheScannerAndPlanner) {
   const v1::MissionSettings filled = WithDefaults(settings);
   EXPECT_EQ(filled.planner().max_scans(), 12u) << "a set field is kept";
   EXPECT_EQ(filled.planner().stop_unknown_voxels(), 20u);
+}
+
+
+TEST(MissionSettingsValidate, TheDefaultsValidate) {
+  EXPECT_EQ(MissionDefaults{}.Validate(), std::nullopt);
+  EXPECT_EQ(Validate(WithDefaults({})), std::nullopt);
+  EXPECT_EQ(WithDefaults({}).scanner_height_m(), kDefaultScannerHeightM);
+}
+
+TEST(MissionSettingsValidate, NaNInfiniteAndOutOfRangeValuesAreNamedWithTheirRangeAndUnit) {
+  v1::MissionSettings nan_height;
+  nan_height.set_scanner_height_m(std::nan(""));
+  EXPECT_EQ(Validate(WithDefaults(nan_height)),
+            "scanner_height_m is nan; it must be a finite number above 0 and at most 10 m");
+  v1::MissionSettings infinite_step;
+  infinite_step.set_horizontal_step_deg(INFINITY);
+  EXPECT_EQ(Validate(WithDefaults(infinite_step)),
+            "horizontal_step_deg is inf; it must be a finite number above 0 and at most 10 deg");
+  v1::MissionSettings coarse;
+  coarse.mutable_planner()->set_resolution_m(5.0);
+  EXPECT_EQ(Validate(WithDefaults(coarse)), "planner.resolution_m is 5; it must be a finite number from 0.02 to 2 m");
+  v1::MissionSettings unknown;
+  unknown.set_registration_method(static_cast<v1::RegistrationMethod>(9));
+  EXPECT_EQ(Validate(WithDefaults(unknown)), "unknown registration_method 9 (known: icp, ndt)");
+  MissionDefaults defaults;
+  defaults.max_range_m = std::nan("");
+  EXPECT_EQ(defaults.Validate(), "max_range_m is nan; it must be a finite number above 0 and at most 1000 m");
+}
+
+TEST(MissionSettingsRestWords, TheRestApiSpeaksWordsAndProtoJsonEnumNames) {
+  const std::string named =
+      EnumNamesFromRestWords(R"({"settings": {"planner_strategy": "bimbot", "registration_method": "ndt"}})");
+  EXPECT_NE(named.find(R"("planner_strategy":"PLANNER_STRATEGY_BIMBOT")"), std::string::npos) << named;
+  EXPECT_NE(named.find(R"("registration_method":"REGISTRATION_METHOD_NDT")"), std::string::npos) << named;
+  try {
+    EnumNamesFromRestWords(R"({"settings": {"planner_strategy": "greedy"}})");
+    FAIL() << "an unknown word is refused";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "unknown planner_strategy 'greedy' (known: vantage, bimbot, random)");
+  }
+  EXPECT_EQ(EnumNamesFromRestWords(R"({"robot_id": )"), R"({"robot_id": )") << "not JSON: left for the parser";
+  EXPECT_EQ(
+      RestWordsFromEnumNames(
+          R"({"planner_strategy":"PLANNER_STRATEGY_RANDOM","registration_method":"REGISTRATION_METHOD_UNSPECIFIED"})"),
+      R"({"planner_strategy":"random","registration_method":""})");
 }
 
 }  // namespace
