@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission/http/json_error.hpp"
-#include "mission/mission_settings.hpp"
+#include "mission/lib/mission_settings.hpp"
 #include "mission/store/proto_json.hpp"
 
 namespace vantage::mission::http {
