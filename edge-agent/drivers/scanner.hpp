@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "vantage/common/point_cloud.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 
 namespace vantage::drivers {
 
@@ -16,7 +17,7 @@ struct ScanSettings {
   double fov_max_deg = 90.0;
   double min_range_m = 0.6;
   double max_range_m = 70.0;
-  double scanner_height_m = 1.4;
+  double scanner_height_m = kDefaultScannerHeightM;
 };
 
 struct Scan {

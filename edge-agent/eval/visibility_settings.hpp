@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sim/world.hpp"
+#include "vantage/common/scanner_defaults.hpp"
 
 namespace vantage::eval {
 
@@ -8,7 +9,7 @@ namespace vantage::eval {
 // mast, its full field of view and range (the TLS defaults of DESIGN §5).
 struct VisibilitySettings {
   double viewpoint_spacing_m = 1.0;  // at most one viewpoint per spacing × spacing cell of reachable floor
-  double scanner_height_m = 1.4;
+  double scanner_height_m = kDefaultScannerHeightM;
   double floor_z_m = 0.0;  // the worlds' floors are at z = 0
   double fov_min_deg = -60.0;
   double fov_max_deg = 90.0;

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "vantage/common/scanner_defaults.hpp"
+
 namespace vantage::replay {
 
 // Where the scans are and where their pose priors come from.
@@ -16,7 +18,7 @@ struct ReplaySettings {
   // (scan2 before scan10), each with a `<stem>.pose` file beside it.
   std::string poses_csv;
   // The base's odometry pose is the scanner's prior lowered by the mast height (drivers::ScannerPoseOnBase).
-  double scanner_height_m = 1.4;
+  double scanner_height_m = kDefaultScannerHeightM;
 };
 
 struct ReplayEntry {
