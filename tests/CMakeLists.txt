@@ -1,5 +1,5 @@
 # Module unit tests are registered by each module's CMakeLists; shared ones and the integration tests live here.
-vantage_unit_test(codec_test vantage_common)
+vantage_unit_test(codec_test vantage_wire)
 
 # The whole stack on loopback with a real PostgreSQL (see the script's header for what it asserts).
 add_test(NAME integration_mission
@@ -12,4 +12,5 @@ set_tests_properties(integration_mission PROPERTIES WORKING_DIRECTORY ${PROJECT_
 add_test(NAME web_dashboard COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(web_dashboard PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 400 LABELS integration)
 
+add_subdirectory(support)
 add_subdirectory(bench)

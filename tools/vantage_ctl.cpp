@@ -7,11 +7,11 @@
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
-#include "vantage/common/codec.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/ply.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage {
 namespace {

@@ -8,8 +8,10 @@
 
 #include "agent/step_times.hpp"
 #include "agent/uuid.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/retry.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::agent {
 namespace {
@@ -20,20 +22,12 @@ std::chrono::system_clock::time_point DeadlineIn(double seconds) {
   return std::chrono::system_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
 }
 
-// Codes that mean "the cloud is restarting or busy", as opposed to "the cloud will never take this".
+// Codes that mean "the cloud is restarting or busy", as opposed to "the cloud will never take this": the shared
+// retryable codes, and those a gateway killed mid-call answers with (the robot retries for as long as it runs, so it
+// errs on the side of trying again).
 bool IsTransient(grpc::StatusCode code) {
-  switch (code) {
-    case grpc::StatusCode::UNAVAILABLE:
-    case grpc::StatusCode::DEADLINE_EXCEEDED:
-    case grpc::StatusCode::ABORTED:
-    case grpc::StatusCode::INTERNAL:
-    case grpc::StatusCode::UNKNOWN:
-    case grpc::StatusCode::RESOURCE_EXHAUSTED:
-    case grpc::StatusCode::CANCELLED:
-      return true;
-    default:
-      return false;
-  }
+  return IsRetryable(code) || code == grpc::StatusCode::INTERNAL || code == grpc::StatusCode::UNKNOWN ||
+         code == grpc::StatusCode::CANCELLED;
 }
 
 double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
@@ -392,7 +386,7 @@ bool Agent::IdleTooLong() const { return Seconds(Clock::now() - last_progress_) 
 
 void Agent::Backoff(double& delay_s) {
   std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<long>(delay_s * 1000)));
-  delay_s = std::min(settings_.backoff_max_s, delay_s * 2);
+  delay_s = NextBackoff(delay_s, settings_.backoff_max_s);
 }
 
 }  // namespace vantage::agent

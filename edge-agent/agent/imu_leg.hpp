@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "drivers/imu.hpp"
-#include "vantage/registration/imu_integration.hpp"
+#include "vantage/geometry/imu_integration.hpp"
 
 namespace vantage::agent {
 
@@ -32,10 +32,10 @@ class ImuLeg {
   drivers::Imu& imu_;
   ImuLegSettings settings_;
   std::optional<Eigen::Isometry3d> start_;
-  std::vector<registration::ImuReading> at_rest_;
+  std::vector<ImuReading> at_rest_;
 };
 
 // The driver's sample as the integration reads it (the IMU sits at the scanner's origin, axes aligned).
-std::vector<registration::ImuReading> ToReadings(const std::vector<drivers::ImuSample>& samples);
+std::vector<ImuReading> ToReadings(const std::vector<drivers::ImuSample>& samples);
 
 }  // namespace vantage::agent

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 
 namespace vantage::drivers {
 

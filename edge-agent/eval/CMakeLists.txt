@@ -2,15 +2,15 @@
 add_library(vantage_eval STATIC
   coverage.cpp raster_coverage.cpp sampled_surface.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
 target_include_directories(vantage_eval PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE nanoflann::nanoflann TBB::tbb)
+target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE vantage_geometry TBB::tbb)
 vantage_warnings(vantage_eval)
 
 add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp)
-target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_common vantage_proto)
+target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_rpc)
 vantage_warnings(vantage-eval)
 
 add_executable(vantage-sim-scan ${PROJECT_SOURCE_DIR}/edge-agent/tools/sim_scan_main.cpp)
-target_link_libraries(vantage-sim-scan PRIVATE vantage_eval vantage_sim vantage_common)
+target_link_libraries(vantage-sim-scan PRIVATE vantage_eval vantage_sim vantage_wire vantage_rpc)
 vantage_warnings(vantage-sim-scan)
 
 vantage_unit_test(eval_coverage_test vantage_eval)

@@ -5,7 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "eval/point_kdtree.hpp"
+#include "vantage/geometry/kdtree.hpp"
 
 namespace vantage::eval {
 
@@ -13,15 +13,14 @@ std::vector<std::uint8_t> CoveredSamples(const std::vector<sim::SurfaceSample>& 
                                          const std::vector<Eigen::Vector3d>& points_world, double distance_m) {
   std::vector<std::uint8_t> covered(samples.size(), 0);
   if (points_world.empty()) return covered;
-  const PointListAdaptor adaptor{points_world};
-  const PointKdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const PointKdTree tree(points_world);
   const double limit_squared = distance_m * distance_m;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                        std::size_t nearest = 0;
+                        std::uint32_t nearest = 0;
                         double distance_squared = 0.0;
-                        if (tree.knnSearch(samples[i].point.data(), 1, &nearest, &distance_squared) == 1) {
+                        if (tree.KNearest(samples[i].point, 1, &nearest, &distance_squared) == 1) {
                           covered[i] = distance_squared <= limit_squared ? 1 : 0;
                         }
                       }

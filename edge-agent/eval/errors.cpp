@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::eval {
 

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "eval/point_kdtree.hpp"
 #include "eval/viewpoints.hpp"
+#include "vantage/geometry/kdtree.hpp"
 
 namespace vantage::eval {
 
@@ -47,19 +48,19 @@ std::vector<std::uint8_t> VisibleSamples(const sim::RayCaster& caster, const Sam
   constexpr std::size_t kNearestFirst = 8;
   std::vector<std::uint8_t> visible(surface.samples.size(), 0);
   if (viewpoints.empty()) return visible;
-  const PointListAdaptor adaptor{viewpoints};
-  const PointKdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(8));
+  // Few viewpoints, many queries: small leaves.
+  const PointKdTree tree(viewpoints, 8);
   const std::size_t nearest_count = std::min(kNearestFirst, viewpoints.size());
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, surface.samples.size(), 256),
       [&](const tbb::blocked_range<std::size_t>& range) {
-        std::array<std::size_t, kNearestFirst> nearest;
+        std::array<std::uint32_t, kNearestFirst> nearest;
         std::array<double, kNearestFirst> squared;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
           const Eigen::Vector3d& point = surface.samples[i].point;
           const Eigen::Vector3d& normal = surface.normals[i];
           const auto sees = [&](std::size_t v) { return Sees(caster, viewpoints[v], point, normal, settings); };
-          const std::size_t found = tree.knnSearch(point.data(), nearest_count, nearest.data(), squared.data());
+          const std::size_t found = tree.KNearest(point, nearest_count, nearest.data(), squared.data());
           bool seen = std::any_of(nearest.begin(), nearest.begin() + found, sees);
           for (std::size_t v = 0; v < viewpoints.size() && !seen; ++v) {
             // The nearest ones were tried already.

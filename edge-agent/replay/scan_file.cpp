@@ -7,9 +7,9 @@
 
 #include "replay/pcd.hpp"
 #include "replay/xyz_text.hpp"
-#include "vantage/common/ply.hpp"
+#include "vantage/wire/ply.hpp"
 
-#include "vantage/common/file_names.hpp"
+#include "vantage/geometry/file_names.hpp"
 
 namespace vantage::replay {
 

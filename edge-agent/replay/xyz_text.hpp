@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 
 namespace vantage::replay {
 

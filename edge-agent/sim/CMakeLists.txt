@@ -8,7 +8,7 @@ add_library(vantage_sim STATIC
   sweep.cpp huge_pages.cpp mesh_file.cpp obj_reader.cpp ply_mesh.cpp stl_reader.cpp mesh_world.cpp
   motion.cpp sim_imu.cpp sim_lidar.cpp calibration_target.cpp ray_caster.cpp sim_scanner.cpp sim_thermal_camera.cpp sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(vantage_sim PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire embree TBB::tbb nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)
 
 vantage_unit_test(sim_world_test vantage_sim)

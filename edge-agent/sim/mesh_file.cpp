@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "vantage/common/file_names.hpp"
+#include "vantage/geometry/file_names.hpp"
 
 namespace vantage::sim {
 

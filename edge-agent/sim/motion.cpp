@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 

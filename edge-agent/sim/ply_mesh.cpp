@@ -2,7 +2,7 @@
 #include <stdexcept>
 
 #include "sim/mesh_file.hpp"
-#include "vantage/common/ply.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage::sim {
 

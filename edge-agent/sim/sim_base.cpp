@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -18,9 +18,9 @@
 #include "sim/sim_imu.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/logging.hpp"
+#include "vantage/geometry/logging.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 
 namespace {
 

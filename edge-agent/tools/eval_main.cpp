@@ -19,12 +19,13 @@
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/ply.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/wire/ply.hpp"
 
 int main(int argc, char** argv) {
   const vantage::Flags flags(argc, argv, "vantage-sim-scan: time one simulated TLS scan",

@@ -1,7 +1,5 @@
-find_package(ZLIB REQUIRED)
-add_library(vantage_common STATIC src/pose.cpp src/codec.cpp src/flags.cpp src/logging.cpp src/grpc_server.cpp src/point_cloud_ops.cpp src/ply.cpp src/file_names.cpp)
-target_include_directories(vantage_common PUBLIC include)
-target_link_libraries(vantage_common PUBLIC vantage_proto Eigen3::Eigen spdlog::spdlog PRIVATE zstd::libzstd_shared ZLIB::ZLIB)
-vantage_warnings(vantage_common)
-
-vantage_unit_test(common_ply_test vantage_common)
+# Three layers, each linking only the one below it: geometry (Eigen and numeric libraries: what the algorithm libraries
+# may see), wire (geometry <-> the generated protobuf types), rpc (gRPC plumbing every service and client shares).
+add_subdirectory(geometry)
+add_subdirectory(wire)
+add_subdirectory(rpc)

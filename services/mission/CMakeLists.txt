@@ -21,7 +21,7 @@ add_library(vantage_mission_service STATIC
   robot_gateway.cpp
   fleet_service.cpp
   orchestrator.cpp)
-target_link_libraries(vantage_mission_service PUBLIC vantage_mission_store vantage_common Threads::Threads)
+target_link_libraries(vantage_mission_service PUBLIC vantage_mission_store vantage_wire vantage_rpc Threads::Threads)
 vantage_warnings(vantage_mission_service)
 
 # The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
@@ -53,12 +53,12 @@ target_link_libraries(vantage_mission_testing PUBLIC vantage_mission_store GTest
 vantage_warnings(vantage_mission_testing)
 
 vantage_unit_test(mission_state_machine_test vantage_mission_store)
-vantage_unit_test(mission_store_test vantage_mission_testing vantage_common)
+vantage_unit_test(mission_store_test vantage_mission_testing vantage_wire)
 vantage_unit_test(mission_gateway_test vantage_mission_service vantage_mission_testing)
 vantage_unit_test(mission_orchestration_test vantage_mission_service)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
-vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_mission_testing vantage_sim)
+vantage_unit_test(mission_orchestrator_test vantage_mission_service vantage_mission_testing vantage_sim vantage_test_support)
 target_compile_definitions(mission_orchestrator_test PRIVATE
   VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)

@@ -1,7 +1,8 @@
 #include "mission/combined_cloud.hpp"
 
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "mission/store/store.hpp"
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 
 namespace vantage::mission {
 

@@ -4,7 +4,7 @@
 
 #include "mission/combined_cloud.hpp"
 #include "mission/state_machine.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {

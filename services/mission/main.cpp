@@ -9,9 +9,9 @@
 #include "mission/orchestrator.hpp"
 #include "mission/robot_gateway.hpp"
 #include "mission/store/store.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/logging.hpp"
+#include "vantage/geometry/logging.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 
 int main(int argc, char** argv) {
   using namespace vantage;

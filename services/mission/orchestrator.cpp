@@ -9,7 +9,8 @@
 #include "mission/store/proto_json.hpp"
 #include "mission/task_pose.hpp"
 #include "mission/unreached_goals.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "mission/state_machine.hpp"
 #include "mission/task_pose.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -1,54 +1,14 @@
 #pragma once
 
-#include <atomic>
-#include <chrono>
-#include <functional>
-#include <mutex>
-#include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
 
+// The retry policy (RetrySettings, CallWithRetry, ...) is the one every Vantage client shares.
+#include "vantage/rpc/retry.hpp"
+
 namespace vantage::mission {
-
-struct RetrySettings {
-  int max_attempts = 8;
-  std::chrono::milliseconds initial_backoff{200};
-  std::chrono::milliseconds max_backoff{5000};
-};
-
-// A called service stayed unreachable through every retry; the work is left as it is and tried again later.
-struct ServiceUnavailable : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Lets a worker that shuts down cut its outgoing calls short: calls in flight are cancelled, backoffs end, and no
-// new call starts.
-class CallCanceller {
- public:
-  bool Stopped() const { return stopped_.load(); }
-  void CancelAll();
-  void Reset() { stopped_.store(false); }
-  // False (and nothing tracked) when already stopped.
-  bool Track(grpc::ClientContext* context);
-  void Untrack(grpc::ClientContext* context);
-
- private:
-  std::atomic<bool> stopped_{false};
-  std::mutex mutex_;
-  std::set<grpc::ClientContext*> in_flight_;
-};
-
-// UNAVAILABLE and friends mean "try again": the service is restarting, overloaded, or the call timed out.
-bool IsRetryable(grpc::StatusCode code);
-
-// Runs `call` with a fresh context and deadline per attempt; retries retryable failures with exponential backoff.
-// Throws ServiceUnavailable when the attempts run out or `canceller` stops the worker; returns any other status
-// (OK included).
-grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds deadline, const RetrySettings& retry,
-                           CallCanceller& canceller, const std::function<grpc::Status(grpc::ClientContext&)>& call);
 
 // The scan ids among `candidates` that a FAILED_PRECONDITION answer names as missing: those in `missing_field` (the
 // response the service serialized into the status details) and those named whole in the status message.

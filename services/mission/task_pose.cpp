@@ -1,6 +1,7 @@
 #include "mission/task_pose.hpp"
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 

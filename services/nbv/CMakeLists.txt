@@ -13,28 +13,23 @@ add_library(vantage_nbv STATIC
   lib/src/phases.cpp
   lib/src/plan_next_view.cpp)
 target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(vantage_nbv PUBLIC vantage_common ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen PRIVATE zstd::libzstd_shared)
+target_link_libraries(vantage_nbv PUBLIC vantage_geometry ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen PRIVATE zstd::libzstd_shared)
 vantage_warnings(vantage_nbv)
 
 add_executable(vantage-nbv server/main.cpp)
-target_link_libraries(vantage-nbv PRIVATE vantage_nbv vantage_common vantage_proto)
+target_link_libraries(vantage-nbv PRIVATE vantage_nbv vantage_rpc)
 vantage_warnings(vantage-nbv)
 
-vantage_unit_test(nbv_gain_test vantage_nbv)
+vantage_unit_test(nbv_gain_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_path_test vantage_nbv)
-vantage_unit_test(nbv_plan_test vantage_nbv)
+vantage_unit_test(nbv_plan_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_down_projection_test vantage_nbv)
-vantage_unit_test(nbv_map_snapshot_test vantage_nbv)
-target_include_directories(nbv_map_snapshot_test PRIVATE testing)
-target_include_directories(nbv_gain_test PRIVATE testing)
-target_include_directories(nbv_plan_test PRIVATE testing)
+vantage_unit_test(nbv_map_snapshot_test vantage_nbv vantage_test_support)
 
 # The service binding, driven over loopback.
-vantage_unit_test(nbv_server_test vantage_common vantage_proto)
-target_include_directories(nbv_server_test PRIVATE testing)
+vantage_unit_test(nbv_server_test vantage_rpc vantage_test_support)
 target_compile_definitions(nbv_server_test PRIVATE VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(nbv_server_test vantage-nbv)
 
 # Short simulated missions against the ground-truth world (reachability and collision-free paths).
-vantage_unit_test(nbv_sim_mission_test vantage_nbv vantage_sim)
-target_include_directories(nbv_sim_mission_test PRIVATE testing)
+vantage_unit_test(nbv_sim_mission_test vantage_nbv vantage_sim vantage_test_support)

@@ -8,19 +8,12 @@ target_include_directories(vantage_registration_ndt PUBLIC lib/include)
 target_include_directories(vantage_registration_ndt SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(vantage_registration_ndt PRIVATE ${PCL_DEFINITIONS})
 # The PCL libraries NDT needs, not ${PCL_LIBRARIES}: that list drags VTK into the service binary.
-target_link_libraries(vantage_registration_ndt PUBLIC Eigen3::Eigen PRIVATE vantage_common spdlog::spdlog pcl_registration
+target_link_libraries(vantage_registration_ndt PUBLIC Eigen3::Eigen PRIVATE vantage_geometry spdlog::spdlog pcl_registration
                                                                             pcl_filters pcl_search pcl_kdtree pcl_common)
 vantage_warnings(vantage_registration_ndt)
 target_compile_options(vantage_registration_ndt PRIVATE -Wno-maybe-uninitialized -Wno-array-bounds)
 
-# IMU integration alone (Eigen only): the robot integrates its IMU between scans with the same code the service uses.
-add_library(vantage_imu_integration STATIC lib/src/imu_integration.cpp)
-target_include_directories(vantage_imu_integration PUBLIC lib/include)
-target_link_libraries(vantage_imu_integration PUBLIC Eigen3::Eigen)
-vantage_warnings(vantage_imu_integration)
-
 add_library(vantage_registration STATIC
-  lib/src/kdtree.cpp
   lib/src/normals.cpp
   lib/src/preprocess.cpp
   lib/src/normalize_pose.cpp
@@ -30,30 +23,28 @@ add_library(vantage_registration STATIC
   lib/src/register_scan.cpp
   lib/src/pose_graph.cpp
   lib/src/refine_poses.cpp
-  lib/src/memory.cpp
-  lib/src/voxel_key.cpp)
+  lib/src/memory.cpp)
 target_include_directories(vantage_registration PUBLIC lib/include)
 # Abseil (installed with gRPC) for its flat hash set: the voxel sets of map cropping and preprocessing.
 find_package(absl REQUIRED)
-target_link_libraries(vantage_registration PUBLIC vantage_common Eigen3::Eigen nanoflann::nanoflann TBB::tbb
-                                                  spdlog::spdlog absl::flat_hash_set vantage_registration_ndt
-                                                  vantage_imu_integration)
+target_link_libraries(vantage_registration PUBLIC vantage_geometry Eigen3::Eigen nanoflann::nanoflann TBB::tbb
+                                                  spdlog::spdlog absl::flat_hash_set vantage_registration_ndt)
 vantage_warnings(vantage_registration)
 
 add_executable(vantage-registration server/main.cpp)
-target_link_libraries(vantage-registration PRIVATE vantage_registration vantage_common vantage_proto)
+target_link_libraries(vantage-registration PRIVATE vantage_registration vantage_rpc)
 vantage_warnings(vantage-registration)
 
 vantage_unit_test(registration_test vantage_registration vantage_replay)
 vantage_unit_test(registration_pose_graph_test vantage_registration)
 # Simulated missions: ray-cast scans of the sim worlds with known poses.
-vantage_unit_test(registration_sim_test vantage_registration vantage_sim)
-vantage_unit_test(registration_imu_test vantage_registration vantage_sim)
+vantage_unit_test(registration_sim_test vantage_registration vantage_sim vantage_test_support)
+vantage_unit_test(registration_imu_test vantage_registration vantage_sim vantage_test_support)
 # The lidar-degraded `narrow` room: ICP from drifted odometry against NDT from an IMU-integrated guess.
-vantage_unit_test(registration_narrow_test vantage_registration vantage_sim vantage_agent)
+vantage_unit_test(registration_narrow_test vantage_registration vantage_sim vantage_agent vantage_test_support)
 
 # The service binding, driven over loopback with simulated scans.
-vantage_unit_test(registration_server_test vantage_common vantage_proto vantage_registration vantage_sim)
+vantage_unit_test(registration_server_test vantage_rpc vantage_registration vantage_sim vantage_test_support)
 target_compile_definitions(registration_server_test
                            PRIVATE VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>")
 add_dependencies(registration_server_test vantage-registration)

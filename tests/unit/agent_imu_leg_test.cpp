@@ -9,7 +9,7 @@
 #include "sim/building.hpp"
 #include "sim/sim_base.hpp"
 #include "sim/sim_imu.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::agent {
 namespace {

@@ -12,8 +12,9 @@
 #include "sim/sim_base.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::agent {
 namespace {

@@ -12,9 +12,10 @@
 #include "agent/step_times.hpp"
 #include "replay/pose_prior.hpp"
 #include "replay/replay_drivers.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/ply.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::agent {
 namespace {

@@ -7,7 +7,7 @@
 #include "agent/spool.hpp"
 #include "agent/state_file.hpp"
 #include "agent/uuid.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::agent {
 namespace {

@@ -1,4 +1,4 @@
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 #include <cmath>
 #include <limits>

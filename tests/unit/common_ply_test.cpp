@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vantage/common/ply.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "eval/errors.hpp"
 #include "eval/report.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::eval {
 namespace {

@@ -8,8 +8,9 @@
 #include "mission/fleet_service.hpp"
 #include "mission/robot_gateway.hpp"
 #include "mission/testing/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

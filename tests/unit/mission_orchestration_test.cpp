@@ -15,8 +15,9 @@
 #include "mission/service_calls.hpp"
 #include "mission/task_pose.hpp"
 #include "mission/unreached_goals.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

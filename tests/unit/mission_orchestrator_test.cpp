@@ -8,13 +8,14 @@
 
 #include "mission/orchestrator.hpp"
 #include "mission/testing/store_fixture.hpp"
-#include "service_process.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/service_process.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/grpc_server.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

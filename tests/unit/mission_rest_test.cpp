@@ -14,7 +14,7 @@
 
 #include "mission/http/http_stack.hpp"
 #include "mission/testing/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission::http {
 namespace {

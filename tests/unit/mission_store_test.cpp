@@ -6,7 +6,7 @@
 #include "mission/store/migrations.hpp"
 #include "mission/store/store.hpp"
 #include "mission/testing/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {

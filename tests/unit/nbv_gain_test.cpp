@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "two_room_world.hpp"
+#include "support/two_room_world.hpp"
 #include "vantage/nbv/gain.hpp"
 #include "vantage/nbv/occupancy_map.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "two_room_world.hpp"
+#include "support/two_room_world.hpp"
 #include "vantage/nbv/phases.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "two_room_world.hpp"
+#include "support/two_room_world.hpp"
 #include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
 #include "vantage/nbv/stopping.hpp"

@@ -10,13 +10,14 @@
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
-#include "service_process.hpp"
-#include "two_room_world.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/service_process.hpp"
+#include "support/two_room_world.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_mission.hpp"
+#include "support/sim_mission.hpp"
 
 namespace vantage::nbv {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "registration_sim_sequence.hpp"
-#include "vantage/common/pose.hpp"
-#include "vantage/registration/imu_integration.hpp"
+#include "support/registration_sim_sequence.hpp"
+#include "vantage/geometry/imu_integration.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::registration {
 namespace {

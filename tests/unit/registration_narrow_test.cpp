@@ -11,12 +11,12 @@
 #include <gtest/gtest.h>
 
 #include "agent/imu_leg.hpp"
-#include "registration_sim_sequence.hpp"
 #include "sim/motion.hpp"
 #include "sim/sim_imu.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/registration_sim_sequence.hpp"
+#include "vantage/geometry/imu_integration.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
-#include "vantage/registration/imu_integration.hpp"
 #include "vantage/registration/register_scan.hpp"
 
 namespace vantage::registration {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/pose_graph.hpp"
 
 namespace vantage::registration {

@@ -8,12 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include "registration_sim_sequence.hpp"
-#include "service_process.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/registration_sim_sequence.hpp"
+#include "support/service_process.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "registration_sim_sequence.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/registration_sim_sequence.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"

@@ -7,15 +7,15 @@
 #include <gtest/gtest.h>
 
 #include "replay/pose_prior.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/normalize_pose.hpp"
 #include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
 #include "vantage/registration/register_scan.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage::registration {
 namespace {

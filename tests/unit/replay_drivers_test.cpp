@@ -6,8 +6,8 @@
 
 #include "replay/pose_prior.hpp"
 #include "replay/replay_drivers.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage::replay {
 namespace {

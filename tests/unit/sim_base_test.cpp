@@ -5,7 +5,7 @@
 
 #include "sim/building.hpp"
 #include "sim/sim_base.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

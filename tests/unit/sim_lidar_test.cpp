@@ -9,7 +9,7 @@
 #include "sim/sim_base.hpp"
 #include "sim/sim_lidar.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -5,7 +5,7 @@
 #include "sim/ray_caster.hpp"
 #include "sim/sim_scanner.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <list>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -17,16 +15,19 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "vantage/common/codec.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/logging.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/logging.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/nbv/phases.hpp"
 #include "vantage/nbv/plan_next_view.hpp"
 #include "vantage/nbv/strategy.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
+#include "vantage/rpc/per_mission_cache.hpp"
+#include "vantage/rpc/status.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage {
 namespace {
@@ -57,43 +58,6 @@ v1::MapStats StatsOf(const MissionMap& mission) {
   stats.set_scans(static_cast<std::uint32_t>(mission.scan_ids.size()));
   return stats;
 }
-
-// Least-recently-used set of mission maps; an evicted mission is rebuilt from the scans its caller re-sends.
-class MissionMaps {
- public:
-  MissionMaps(std::size_t max_missions, nbv::OccupancyMapSettings settings)
-      : max_missions_(max_missions), settings_(settings) {}
-
-  // The mission's map, if the cache holds one (without creating it).
-  std::shared_ptr<MissionMap> Find(const std::string& mission_id) {
-    const std::lock_guard lock(mutex_);
-    const auto found = maps_.find(mission_id);
-    return found == maps_.end() ? nullptr : found->second;
-  }
-
-  std::shared_ptr<MissionMap> Get(const std::string& mission_id) {
-    const std::lock_guard lock(mutex_);
-    recency_.remove(mission_id);
-    recency_.push_front(mission_id);
-    auto found = maps_.find(mission_id);
-    if (found != maps_.end()) return found->second;
-    while (maps_.size() >= max_missions_ && recency_.size() > 1) {
-      spdlog::info("event=cache_evicted mission={}", recency_.back());
-      maps_.erase(recency_.back());
-      recency_.pop_back();
-    }
-    auto map = std::make_shared<MissionMap>(settings_);
-    maps_[mission_id] = map;
-    return map;
-  }
-
- private:
-  std::mutex mutex_;
-  std::size_t max_missions_;
-  nbv::OccupancyMapSettings settings_;
-  std::map<std::string, std::shared_ptr<MissionMap>> maps_;
-  std::list<std::string> recency_;
-};
 
 // Overrides the phase's defaults with every non-zero field of the request's settings.
 void ApplyGiven(const v1::PlannerSettings& given, nbv::PhaseSettings& phase, nbv::NbvSettings& common) {
@@ -197,10 +161,30 @@ void FillDetails(const nbv::PhasedPlan& phased, v1::Phase phase, v1::PlanRespons
 class PlannerService final : public v1::Planner::Service {
  public:
   PlannerService(nbv::OccupancyMapSettings map_settings, ServiceLimits limits)
-      : limits_(limits), maps_(limits.max_missions, map_settings) {}
+      : limits_(limits),
+        maps_(limits.max_missions, [map_settings] { return std::make_shared<MissionMap>(map_settings); }) {}
 
   grpc::Status InsertScan(grpc::ServerContext*, const v1::InsertScanRequest* request,
                           v1::InsertScanResponse* response) override {
+    return Handle([&] { return Insert(request, response); });
+  }
+
+  grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
+    return Handle([&] { return Plan(request, response); });
+  }
+
+  grpc::Status GetMapSnapshot(grpc::ServerContext*, const v1::GetMapSnapshotRequest* request,
+                              v1::MapSnapshot* response) override {
+    return Handle([&] { return Snapshot(request, response); });
+  }
+
+  grpc::Status LoadMapSnapshot(grpc::ServerContext*, const v1::LoadMapSnapshotRequest* request,
+                               v1::LoadMapSnapshotResponse* response) override {
+    return Handle([&] { return Load(request, response); });
+  }
+
+ private:
+  grpc::Status Insert(const v1::InsertScanRequest* request, v1::InsertScanResponse* response) {
     if (request->mission_id().empty() || request->scan_id().empty()) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
     }
@@ -214,12 +198,7 @@ class PlannerService final : public v1::Planner::Service {
         return grpc::Status::OK;
       }
     }
-    PointCloud scanner_points;
-    try {
-      scanner_points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
-    } catch (const CodecError& error) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
-    }
+    const PointCloud scanner_points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
     const Eigen::Isometry3d pose = ToIsometry(request->pose());
     if (!pose.matrix().allFinite()) return {grpc::StatusCode::INVALID_ARGUMENT, "the scanner pose is not finite"};
     const PointCloud mission_points = Transformed(scanner_points, pose);
@@ -237,7 +216,7 @@ class PlannerService final : public v1::Planner::Service {
     return grpc::Status::OK;
   }
 
-  grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
+  grpc::Status Plan(const v1::PlanRequest* request, v1::PlanResponse* response) {
     if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
     const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(request->strategy());
     if (!strategy) {
@@ -259,13 +238,7 @@ class PlannerService final : public v1::Planner::Service {
     for (const std::string& id : request->map_scan_ids()) {
       if (!mission->scan_ids.count(id)) missing.push_back(id);
     }
-    if (!missing.empty()) {
-      for (const std::string& id : missing) response->add_missing_scan_ids(id);
-      // A non-OK status carries no response body, so the ids are in the message and, as a serialized
-      // PlanResponse, in the status details.
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              fmt::format("the occupancy map lacks scans: {}", fmt::join(missing, ",")), response->SerializeAsString()};
-    }
+    if (!missing.empty()) return MissingScansStatus("the occupancy map", missing, *response);
     if (mission->scan_ids.empty()) return {grpc::StatusCode::FAILED_PRECONDITION, "the occupancy map holds no scans"};
 
     // The phase decides the resolution; switching phases rebuilds the octree from the stored scans.
@@ -290,8 +263,7 @@ class PlannerService final : public v1::Planner::Service {
     return grpc::Status::OK;
   }
 
-  grpc::Status GetMapSnapshot(grpc::ServerContext*, const v1::GetMapSnapshotRequest* request,
-                              v1::MapSnapshot* response) override {
+  grpc::Status Snapshot(const v1::GetMapSnapshotRequest* request, v1::MapSnapshot* response) {
     if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
     const std::shared_ptr<MissionMap> mission = maps_.Find(request->mission_id());
     if (!mission) return {grpc::StatusCode::NOT_FOUND, "no map for mission " + request->mission_id()};
@@ -306,8 +278,7 @@ class PlannerService final : public v1::Planner::Service {
     return grpc::Status::OK;
   }
 
-  grpc::Status LoadMapSnapshot(grpc::ServerContext*, const v1::LoadMapSnapshotRequest* request,
-                               v1::LoadMapSnapshotResponse* response) override {
+  grpc::Status Load(const v1::LoadMapSnapshotRequest* request, v1::LoadMapSnapshotResponse* response) {
     const v1::MapSnapshot& snapshot = request->snapshot();
     if (snapshot.mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
     const std::set<std::string> ids(snapshot.scan_ids().begin(), snapshot.scan_ids().end());
@@ -323,7 +294,8 @@ class PlannerService final : public v1::Planner::Service {
       try {
         loaded.emplace(nbv::OccupancyMap::Deserialize(snapshot.data(), limits_.max_snapshot_bytes));
       } catch (const std::exception& error) {
-        return {grpc::StatusCode::INVALID_ARGUMENT, std::string("the snapshot cannot be read: ") + error.what()};
+        // Whatever the reader throws, a snapshot it cannot read is the caller's to fix.
+        throw std::invalid_argument(std::string("the snapshot cannot be read: ") + error.what());
       }
       if (loaded->scan_count() != ids.size()) {
         return {grpc::StatusCode::INVALID_ARGUMENT,
@@ -341,9 +313,8 @@ class PlannerService final : public v1::Planner::Service {
     return grpc::Status::OK;
   }
 
- private:
   ServiceLimits limits_;
-  MissionMaps maps_;
+  PerMissionCache<MissionMap> maps_;
 };
 
 }  // namespace
@@ -368,11 +339,5 @@ int main(int argc, char** argv) {
   vantage::PlannerService service(vantage::nbv::OccupancyMapSettings{}, limits);
   vantage::GrpcServerSettings server_settings;
   server_settings.listen_address = flags.Get("listen");
-  try {
-    vantage::RunGrpcServer(server_settings, {&service});
-  } catch (const std::exception& error) {
-    spdlog::error("event=fatal error=\"{}\"", error.what());
-    return 1;
-  }
-  return 0;
+  return vantage::ServeUntilStopped(server_settings, {&service});
 }

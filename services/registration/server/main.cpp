@@ -3,24 +3,28 @@
 
 #include <chrono>
 #include <deque>
-#include <list>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "vantage/common/codec.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/logging.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/angles.hpp"
+#include "vantage/geometry/logging.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/memory.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
+#include "vantage/rpc/per_mission_cache.hpp"
+#include "vantage/rpc/status.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage {
 namespace {
@@ -40,8 +44,9 @@ struct PendingScan {
   Eigen::Isometry3d pose;
 };
 
-struct MissionCache {
-  explicit MissionCache(const registration::CombinedMapSettings& settings) : map(settings) {}
+// What the service keeps of a mission between calls; rebuilt by the caller's PutScan calls after an eviction.
+struct MissionState {
+  explicit MissionState(const registration::CombinedMapSettings& settings) : map(settings) {}
   std::mutex mutex;  // one registration or update of a mission at a time; missions run in parallel
   registration::CombinedMap map;
   std::map<std::string, PendingScan> pending;
@@ -53,66 +58,68 @@ struct MissionCache {
     std::erase_if(pairs,
                   [&](const auto& entry) { return entry.first.first == scan_id || entry.first.second == scan_id; });
   }
-};
 
-// Least-recently-used set of mission caches; an evicted mission is rebuilt by its caller's PutScan calls.
-class MissionCaches {
- public:
-  MissionCaches(std::size_t max_missions, registration::CombinedMapSettings map_settings)
-      : max_missions_(max_missions), map_settings_(map_settings) {}
-
-  std::shared_ptr<MissionCache> Get(const std::string& mission_id) {
-    const std::lock_guard lock(mutex_);
-    auto found = caches_.find(mission_id);
-    if (found != caches_.end()) {
-      recency_.remove(mission_id);
-      recency_.push_front(mission_id);
-      return found->second;
+  // Keeps the registration for PutScan, bounding how many stay uncommitted.
+  void Remember(const std::string& scan_id, PendingScan scan, std::size_t max_pending) {
+    // Forget order entries of scans already committed, then bound what stays.
+    std::erase_if(pending_order, [&](const std::string& id) { return !pending.count(id); });
+    if (!pending.count(scan_id)) pending_order.push_back(scan_id);
+    pending[scan_id] = std::move(scan);
+    while (pending_order.size() > max_pending) {
+      pending.erase(pending_order.front());
+      pending_order.pop_front();
     }
-    while (caches_.size() >= max_missions_ && !recency_.empty()) {
-      spdlog::info("event=cache_evicted mission={}", recency_.back());
-      caches_.erase(recency_.back());
-      recency_.pop_back();
-    }
-    auto cache = std::make_shared<MissionCache>(map_settings_);
-    caches_[mission_id] = cache;
-    recency_.push_front(mission_id);
-    return cache;
   }
 
- private:
-  std::mutex mutex_;
-  std::size_t max_missions_;
-  registration::CombinedMapSettings map_settings_;
-  std::map<std::string, std::shared_ptr<MissionCache>> caches_;
-  std::list<std::string> recency_;
+  std::vector<std::string> Missing(const std::vector<std::string>& ids) const {
+    std::vector<std::string> missing;
+    for (const std::string& id : ids) {
+      if (!map.Has(id)) missing.push_back(id);
+    }
+    return missing;
+  }
 };
+
+std::shared_ptr<MissionState> NewMissionState() {
+  return std::make_shared<MissionState>(registration::CombinedMapSettings{});
+}
+
+constexpr char kLacksScans[] = "the combined map";
 
 // Synchronous service: each call is seconds of CPU work, which would stall the callback API's shared executor.
 class RegistrationService final : public v1::Registration::Service {
  public:
   RegistrationService(registration::RegistrationSettings settings, ServiceLimits limits)
-      : settings_(std::move(settings)),
-        limits_(limits),
-        caches_(limits.max_missions, registration::CombinedMapSettings{}) {}
+      : settings_(std::move(settings)), limits_(limits), missions_(limits.max_missions, NewMissionState) {}
 
   grpc::Status PutScan(grpc::ServerContext*, const v1::PutScanRequest* request,
                        v1::PutScanResponse* response) override {
+    return Handle([&] { return Put(request, response); });
+  }
+
+  grpc::Status RegisterScan(grpc::ServerContext*, const v1::RegisterScanRequest* request,
+                            v1::RegisterScanResponse* response) override {
+    return Handle([&] { return Register(request, response); });
+  }
+
+  grpc::Status RefineMission(grpc::ServerContext*, const v1::RefineMissionRequest* request,
+                             v1::RefineMissionResponse* response) override {
+    return Handle([&] { return Refine(request, response); });
+  }
+
+ private:
+  grpc::Status Put(const v1::PutScanRequest* request, v1::PutScanResponse* response) {
     if (request->mission_id().empty() || request->scan_id().empty()) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
     }
     PointCloud preprocessed;
     const bool sent_points = request->chunks_size() > 0;
     if (sent_points) {
-      try {
-        preprocessed = registration::Preprocess(UnpackChunks(request->chunks(), limits_.max_points_per_scan),
-                                                settings_.preprocess);
-      } catch (const CodecError& error) {
-        return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
-      }
+      preprocessed =
+          registration::Preprocess(UnpackChunks(request->chunks(), limits_.max_points_per_scan), settings_.preprocess);
     }
     Eigen::Isometry3d pose = ToIsometry(request->pose());
-    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const std::shared_ptr<MissionState> cache = missions_.Get(request->mission_id());
     const std::lock_guard lock(cache->mutex);
     if (!sent_points) {
       const auto found = cache->pending.find(request->scan_id());
@@ -133,31 +140,18 @@ class RegistrationService final : public v1::Registration::Service {
     return grpc::Status::OK;
   }
 
-  grpc::Status RegisterScan(grpc::ServerContext*, const v1::RegisterScanRequest* request,
-                            v1::RegisterScanResponse* response) override {
+  grpc::Status Register(const v1::RegisterScanRequest* request, v1::RegisterScanResponse* response) {
     if (request->mission_id().empty() || request->scan_id().empty()) {
       return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id and scan_id are required"};
     }
     if (request->chunks_size() == 0) return {grpc::StatusCode::INVALID_ARGUMENT, "the scan has no chunks"};
-    PointCloud points;
-    try {
-      points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
-    } catch (const CodecError& error) {
-      return {grpc::StatusCode::INVALID_ARGUMENT, error.what()};
-    }
-    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const PointCloud points = UnpackChunks(request->chunks(), limits_.max_points_per_scan);
+    const std::shared_ptr<MissionState> cache = missions_.Get(request->mission_id());
     const std::lock_guard lock(cache->mutex);
     const std::vector<std::string> map_scan_ids(request->map_scan_ids().begin(), request->map_scan_ids().end());
     if (!request->first_scan()) {
-      const std::vector<std::string> missing = Missing(cache->map, map_scan_ids);
-      if (!missing.empty()) {
-        for (const std::string& id : missing) response->add_missing_scan_ids(id);
-        // A non-OK status carries no response body, so the ids are in the message and, as a serialized
-        // RegisterScanResponse, in the status details.
-        return {grpc::StatusCode::FAILED_PRECONDITION,
-                fmt::format("the combined map lacks scans: {}", fmt::join(missing, ",")),
-                response->SerializeAsString()};
-      }
+      const std::vector<std::string> missing = cache->Missing(map_scan_ids);
+      if (!missing.empty()) return MissingScansStatus(kLacksScans, missing, *response);
     }
     registration::RegistrationSettings settings = settings_;
     if (request->method() == "ndt") {
@@ -203,25 +197,21 @@ class RegistrationService final : public v1::Registration::Service {
         request->method().empty() ? "icp" : request->method(), q.passed, q.fitness, q.inlier_rmse_m, q.overlap,
         q.iterations, q.time_s, q.min_hessian_eigenvalue, points.size(), cache->map.size(),
         result.pose.translation().x(), result.pose.translation().y(), result.pose.translation().z(),
-        YawOf(result.pose) * 180.0 / M_PI, q.reason);
+        Degrees(YawOf(result.pose)), q.reason);
 
-    Remember(*cache, request->scan_id(), PendingScan{std::move(result.preprocessed), result.pose});
+    cache->Remember(request->scan_id(), PendingScan{std::move(result.preprocessed), result.pose},
+                    limits_.max_pending_scans);
     return grpc::Status::OK;
   }
 
-  grpc::Status RefineMission(grpc::ServerContext*, const v1::RefineMissionRequest* request,
-                             v1::RefineMissionResponse* response) override {
+  grpc::Status Refine(const v1::RefineMissionRequest* request, v1::RefineMissionResponse* response) {
     if (request->mission_id().empty()) return {grpc::StatusCode::INVALID_ARGUMENT, "mission_id is required"};
     const auto start = std::chrono::steady_clock::now();
-    const std::shared_ptr<MissionCache> cache = caches_.Get(request->mission_id());
+    const std::shared_ptr<MissionState> cache = missions_.Get(request->mission_id());
     const std::lock_guard lock(cache->mutex);
     const std::vector<std::string> ids(request->map_scan_ids().begin(), request->map_scan_ids().end());
-    const std::vector<std::string> missing = Missing(cache->map, ids);
-    if (!missing.empty()) {
-      for (const std::string& id : missing) response->add_missing_scan_ids(id);
-      return {grpc::StatusCode::FAILED_PRECONDITION,
-              fmt::format("the combined map lacks scans: {}", fmt::join(missing, ",")), response->SerializeAsString()};
-    }
+    const std::vector<std::string> missing = cache->Missing(ids);
+    if (!missing.empty()) return MissingScansStatus(kLacksScans, missing, *response);
     const registration::RefinedPoses refined = registration::RefinePoses(cache->map, cache->pairs, refinement_, ids);
     double largest_change_m = 0.0;
     for (std::size_t i = 0; i < refined.scan_ids.size(); ++i) {
@@ -246,30 +236,10 @@ class RegistrationService final : public v1::Registration::Service {
     return grpc::Status::OK;
   }
 
- private:
-  static std::vector<std::string> Missing(const registration::CombinedMap& map, const std::vector<std::string>& ids) {
-    std::vector<std::string> missing;
-    for (const std::string& id : ids) {
-      if (!map.Has(id)) missing.push_back(id);
-    }
-    return missing;
-  }
-
-  void Remember(MissionCache& cache, const std::string& scan_id, PendingScan pending) {
-    // Forget order entries of scans already committed, then bound what stays.
-    std::erase_if(cache.pending_order, [&](const std::string& id) { return !cache.pending.count(id); });
-    if (!cache.pending.count(scan_id)) cache.pending_order.push_back(scan_id);
-    cache.pending[scan_id] = std::move(pending);
-    while (cache.pending_order.size() > limits_.max_pending_scans) {
-      cache.pending.erase(cache.pending_order.front());
-      cache.pending_order.pop_front();
-    }
-  }
-
   registration::RegistrationSettings settings_;
   registration::RefinementSettings refinement_;
   ServiceLimits limits_;
-  MissionCaches caches_;
+  PerMissionCache<MissionState> missions_;
 };
 
 }  // namespace
@@ -301,11 +271,5 @@ int main(int argc, char** argv) {
   vantage::RegistrationService service(settings, limits);
   vantage::GrpcServerSettings server_settings;
   server_settings.listen_address = flags.Get("listen");
-  try {
-    vantage::RunGrpcServer(server_settings, {&service});
-  } catch (const std::exception& error) {
-    spdlog::error("event=fatal error=\"{}\"", error.what());
-    return 1;
-  }
-  return 0;
+  return vantage::ServeUntilStopped(server_settings, {&service});
 }

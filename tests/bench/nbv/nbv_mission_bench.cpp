@@ -16,11 +16,11 @@
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
 #include "sim/surface_sampling.hpp"
-#include "sim_mission.hpp"
-#include "vantage/common/flags.hpp"
+#include "support/sim_mission.hpp"
 #include "vantage/nbv/candidate_scoring.hpp"
 #include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/strategy.hpp"
+#include "vantage/rpc/flags.hpp"
 
 namespace vantage {
 namespace {

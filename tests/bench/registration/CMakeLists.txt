@@ -11,6 +11,6 @@ vantage_warnings(vantage_pcl_baselines)
 target_compile_options(vantage_pcl_baselines PRIVATE -Wno-maybe-uninitialized -Wno-array-bounds)
 
 add_executable(registration_bench registration_bench.cpp)
-target_link_libraries(registration_bench PRIVATE vantage_pcl_baselines vantage_registration vantage_replay vantage_sim vantage_common
-                                                 TBB::tbb)
+target_link_libraries(registration_bench PRIVATE vantage_pcl_baselines vantage_registration vantage_replay vantage_sim
+                                                 vantage_wire vantage_rpc vantage_test_support TBB::tbb)
 vantage_warnings(registration_bench)

@@ -17,13 +17,13 @@
 #include "drivers/scan_presets.hpp"
 #include "pcl_baselines.hpp"
 #include "replay/pose_prior.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/memory.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage::bench {
 namespace {

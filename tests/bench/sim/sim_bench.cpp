@@ -14,7 +14,7 @@
 #include "sim/sim_scanner.hpp"
 #include "sim/sim_thermal_camera.hpp"
 #include "sim/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 
 namespace vantage::nbv {
 

@@ -7,9 +7,9 @@
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Cholesky>
 
-#include "vantage/registration/voxel_key.hpp"
+#include "vantage/geometry/voxel_key.hpp"
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::registration {
 namespace {

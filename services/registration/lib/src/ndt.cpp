@@ -9,8 +9,8 @@
 #include <pcl/registration/ndt.h>
 #include <spdlog/spdlog.h>
 
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 
 namespace vantage::registration {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 
 namespace vantage::registration {
 namespace {

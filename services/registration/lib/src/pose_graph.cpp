@@ -5,7 +5,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/icp.hpp"
 
 namespace vantage::registration {

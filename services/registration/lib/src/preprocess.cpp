@@ -6,9 +6,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/registration/kdtree.hpp"
-#include "vantage/registration/voxel_key.hpp"
+#include "vantage/geometry/kdtree.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {

@@ -7,7 +7,7 @@
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Eigenvalues>
 
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::registration {
 namespace {

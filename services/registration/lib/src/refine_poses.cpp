@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "vantage/geometry/voxel_key.hpp"
 #include "vantage/registration/quality_gate.hpp"
-#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 

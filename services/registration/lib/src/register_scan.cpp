@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "vantage/common/pose.hpp"
-#include "vantage/registration/voxel_key.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/geometry/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {

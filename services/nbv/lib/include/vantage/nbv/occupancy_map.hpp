@@ -9,7 +9,7 @@
 #include <octomap/OcTree.h>
 #include <Eigen/Core>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 #include "vantage/nbv/voxel_grid.hpp"
 
 namespace vantage::nbv {

@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 #include "vantage/registration/normals.hpp"
 
 namespace vantage::registration {

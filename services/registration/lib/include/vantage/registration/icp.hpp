@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "vantage/registration/kdtree.hpp"
+#include "vantage/geometry/kdtree.hpp"
 #include "vantage/registration/normals.hpp"
 
 namespace vantage::registration {

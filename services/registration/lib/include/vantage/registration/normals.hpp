@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "vantage/registration/kdtree.hpp"
+#include "vantage/geometry/kdtree.hpp"
 
 namespace vantage::registration {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 
 namespace vantage::registration {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/ndt.hpp"
