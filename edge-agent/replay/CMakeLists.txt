@@ -7,4 +7,4 @@ target_link_libraries(vantage_replay PUBLIC vantage_geometry Eigen3::Eigen PRIVA
 vantage_warnings(vantage_replay)
 
 vantage_unit_test(replay_formats_test vantage_replay)
-vantage_unit_test(replay_drivers_test vantage_replay)
+vantage_unit_test(replay_drivers_test vantage_replay vantage_wire)

@@ -35,7 +35,7 @@ add_executable(vantage-registration server/main.cpp)
 target_link_libraries(vantage-registration PRIVATE vantage_registration vantage_rpc)
 vantage_warnings(vantage-registration)
 
-vantage_unit_test(registration_test vantage_registration vantage_replay)
+vantage_unit_test(registration_test vantage_registration vantage_replay vantage_wire)
 vantage_unit_test(registration_pose_graph_test vantage_registration)
 # Simulated missions: ray-cast scans of the sim worlds with known poses.
 vantage_unit_test(registration_sim_test vantage_registration vantage_sim vantage_test_support)

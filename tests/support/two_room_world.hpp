@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "vantage/geometry/angles.hpp"
 #include "vantage/geometry/point_cloud.hpp"
 
 namespace vantage::nbv::testing {
@@ -81,12 +81,11 @@ struct TwoRoomWorld {
   PointCloud Scan(const Eigen::Vector3d& origin, double step_deg = 0.5, double fov_min_deg = -60.0,
                   double fov_max_deg = 90.0, double min_range_m = 0.6, double max_range_m = 30.0) const {
     PointCloud cloud;
-    const double to_rad = std::numbers::pi / 180.0;
     for (double elevation = fov_min_deg; elevation <= fov_max_deg + 1e-9; elevation += step_deg) {
       for (double azimuth = 0.0; azimuth < 360.0; azimuth += step_deg) {
-        const Eigen::Vector3d direction(std::cos(elevation * to_rad) * std::cos(azimuth * to_rad),
-                                        std::cos(elevation * to_rad) * std::sin(azimuth * to_rad),
-                                        std::sin(elevation * to_rad));
+        const Eigen::Vector3d direction(std::cos(Radians(elevation)) * std::cos(Radians(azimuth)),
+                                        std::cos(Radians(elevation)) * std::sin(Radians(azimuth)),
+                                        std::sin(Radians(elevation)));
         const std::optional<double> range = Cast(origin, direction);
         if (range && *range >= min_range_m && *range <= max_range_m)
           cloud.points.push_back(origin + *range * direction);

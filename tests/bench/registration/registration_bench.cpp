@@ -13,10 +13,10 @@
 
 #include <tbb/info.h>
 
-#include "../../unit/registration_sim_sequence.hpp"
 #include "drivers/scan_presets.hpp"
 #include "pcl_baselines.hpp"
 #include "replay/pose_prior.hpp"
+#include "support/registration_sim_sequence.hpp"
 #include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/registration/memory.hpp"
