@@ -1,6 +1,6 @@
 # Module unit tests are registered by each module's CMakeLists; shared ones and the integration tests live here.
 add_subdirectory(support/database)
-vantage_unit_test(codec_test vantage_common)
+vantage_unit_test(codec_test vantage_wire)
 
 # The whole stack on loopback with a real PostgreSQL (see the script's header for what it asserts).
 add_test(NAME integration_mission
@@ -14,4 +14,5 @@ add_test(NAME web_dashboard COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboa
 set_tests_properties(web_dashboard PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 400
                      LABELS "browser;integration")
 
+add_subdirectory(support)
 add_subdirectory(bench)

@@ -4,8 +4,8 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 
 namespace vantage::drivers {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "sim/worlds/world.hpp"
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 
 namespace vantage::eval {
 

@@ -6,9 +6,9 @@ add_library(vantage_replay STATIC pcd.cpp xyz_text.cpp scan_file.cpp pose_prior.
                                   replay_drivers.cpp)
 target_include_directories(vantage_replay PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_include_directories(vantage_replay SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(vantage_replay PUBLIC vantage_common Eigen3::Eigen PRIVATE pcl_io pcl_common)
+target_link_libraries(vantage_replay PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire pcl_io pcl_common)
 vantage_warnings(vantage_replay)
 
 vantage_unit_test(replay_formats_test vantage_replay pcl_io pcl_common)
 target_include_directories(replay_formats_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-vantage_unit_test(replay_drivers_test vantage_replay)
+vantage_unit_test(replay_drivers_test vantage_replay vantage_wire)

@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 
 namespace vantage::replay {
 

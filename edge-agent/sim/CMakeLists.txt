@@ -13,8 +13,8 @@ add_library(vantage_sim STATIC
   sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
   base/motion.cpp base/sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_sim PUBLIC vantage_common Eigen3::Eigen PRIVATE embree TBB::tbb assimp::assimp
-                                                             nlohmann_json::nlohmann_json)
+target_link_libraries(vantage_sim PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire embree TBB::tbb assimp::assimp
+                                                               nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)
 
 vantage_unit_test(sim_world_test vantage_sim)

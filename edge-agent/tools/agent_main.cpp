@@ -18,9 +18,9 @@
 #include "sim/sensors/sim_imu.hpp"
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/flags.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/logging.hpp"
+#include "vantage/geometry/logging.hpp"
+#include "vantage/rpc/flags.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@ add_library(vantage_mission_lib STATIC
   lib/combined_cloud.cpp
   lib/change_notifier.cpp)
 target_include_directories(vantage_mission_lib PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(vantage_mission_lib PUBLIC vantage_proto vantage_common Threads::Threads)
+target_link_libraries(vantage_mission_lib PUBLIC vantage_proto vantage_wire Threads::Threads)
 vantage_warnings(vantage_mission_lib)
 
 add_library(vantage_mission_store STATIC
@@ -32,12 +32,12 @@ target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_
 vantage_warnings(vantage_mission_store)
 
 add_library(vantage_mission_grpc STATIC
-  service_calls.cpp
   grpc/robot_gateway.cpp
   grpc/fleet_service.cpp
   grpc/orchestrator.cpp
   grpc/service_maps.cpp)
-target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_common spdlog::spdlog)
+target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc spdlog::spdlog
+                                                  Threads::Threads)
 vantage_warnings(vantage_mission_grpc)
 
 # The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
@@ -71,17 +71,16 @@ vantage_unit_test(mission_task_pose_test vantage_mission_lib)
 vantage_unit_test(mission_rescan_route_test vantage_mission_lib)
 vantage_unit_test(mission_unreached_goals_test vantage_mission_lib)
 vantage_unit_test(mission_settings_test vantage_mission_lib)
-vantage_unit_test(mission_service_calls_test vantage_mission_grpc)
 # The REST gateway's routing, auth, errors and formats alone.
 vantage_unit_test(mission_http_test vantage_mission_http)
 
 # Over a real PostgreSQL (the test binaries start a throwaway cluster, tests/support/database).
-vantage_unit_test(mission_store_test vantage_test_database vantage_common)
+vantage_unit_test(mission_store_test vantage_test_database vantage_wire)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
 
 # The orchestrator against the real registration and planner binaries, with simulated scans.
-vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim)
+vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support)
 target_compile_definitions(mission_orchestrator_test PRIVATE
   VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
 add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)

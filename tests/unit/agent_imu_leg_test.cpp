@@ -9,7 +9,7 @@
 #include "sim/base/sim_base.hpp"
 #include "sim/sensors/sim_imu.hpp"
 #include "sim/worlds/building.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::agent {
 namespace {

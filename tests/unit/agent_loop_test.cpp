@@ -12,8 +12,9 @@
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::agent {
 namespace {

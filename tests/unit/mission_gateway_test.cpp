@@ -8,8 +8,9 @@
 #include "mission/grpc/fleet_service.hpp"
 #include "mission/grpc/robot_gateway.hpp"
 #include "support/database/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -7,15 +7,16 @@
 #include <optional>
 
 #include "mission/grpc/orchestrator.hpp"
-#include "service_process.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/worlds/world.hpp"
 #include "support/database/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
-#include "vantage/common/grpc_server.hpp"
-#include "vantage/common/pose.hpp"
+#include "support/service_process.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/enum_words.hpp"
+#include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "mission/lib/rescan_route.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -16,7 +16,7 @@
 
 #include "mission/http/http_stack.hpp"
 #include "support/database/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission::http {
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "mission/lib/mission_settings.hpp"
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -8,7 +8,7 @@
 #include "mission/store/migrations.hpp"
 #include "mission/store/store.hpp"
 #include "support/database/store_fixture.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "mission/lib/task_pose.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 #include "vantage/nbv/nbv_settings.hpp"
 #include "vantage/nbv/phases.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "two_room_world.hpp"
+#include "support/two_room_world.hpp"
 #include "vantage/nbv/strategy.hpp"
 
 namespace vantage::nbv {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "registration_test_world.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/registration/icp.hpp"
 
 namespace vantage::registration {

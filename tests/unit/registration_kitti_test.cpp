@@ -8,9 +8,9 @@
 
 #include "registration_test_world.hpp"
 #include "replay/pose_prior.hpp"
-#include "vantage/common/ply.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/wire/ply.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/quality_gate.hpp"
 

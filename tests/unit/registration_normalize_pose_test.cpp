@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "registration_test_world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/normalize_pose.hpp"
 #include "vantage/registration/register_scan.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vantage/common/point_cloud.hpp"
+#include "vantage/geometry/point_cloud.hpp"
 #include "vantage/registration/preprocess.hpp"
 
 namespace vantage::registration {

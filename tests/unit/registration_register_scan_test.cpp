@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "registration_test_world.hpp"
-#include "vantage/common/pose.hpp"
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 #include "vantage/registration/register_scan.hpp"
 
 namespace vantage::registration {

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/pose.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/preprocess.hpp"
 

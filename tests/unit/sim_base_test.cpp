@@ -5,7 +5,7 @@
 
 #include "sim/base/sim_base.hpp"
 #include "sim/worlds/building.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

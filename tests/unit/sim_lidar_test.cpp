@@ -9,7 +9,7 @@
 #include "sim/sensors/sim_lidar.hpp"
 #include "sim/worlds/building.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

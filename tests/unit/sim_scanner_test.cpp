@@ -8,7 +8,7 @@
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

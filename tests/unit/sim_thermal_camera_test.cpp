@@ -11,7 +11,7 @@
 #include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/calibration_target.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::sim {
 namespace {

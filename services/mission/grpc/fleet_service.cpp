@@ -4,7 +4,7 @@
 
 #include "mission/lib/combined_cloud.hpp"
 #include "mission/lib/state_machine.hpp"
-#include "vantage/common/codec.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -10,7 +10,7 @@
 #include "mission/lib/state_machine.hpp"
 #include "mission/lib/task_pose.hpp"
 #include "mission/lib/unreached_goals.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace vantage::mission {
 namespace {

@@ -9,7 +9,7 @@
 #include "mission/lib/change_notifier.hpp"
 #include "mission/lib/mission_settings.hpp"
 #include "mission/lib/mission_step.hpp"
-#include "mission/service_calls.hpp"
+#include "vantage/rpc/retry.hpp"
 #include "mission/store/store.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 #include "vantage/v1/registration.grpc.pb.h"

@@ -5,8 +5,9 @@
 #include <vector>
 
 #include "mission/lib/mission_records.hpp"
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/point_cloud_ops.hpp"
+#include "mission/store/store.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/point_cloud_ops.hpp"
 
 namespace vantage::mission {
 

@@ -8,7 +8,7 @@
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 
-#include "vantage/common/settings_check.hpp"
+#include "vantage/geometry/settings_check.hpp"
 #include "vantage/v1/enum_words.hpp"
 
 namespace vantage::mission {

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 #include "vantage/v1/mission.pb.h"
 #include "vantage/v1/scan.pb.h"
 

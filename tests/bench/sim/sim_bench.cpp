@@ -14,7 +14,7 @@
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/world.hpp"
-#include "vantage/common/pose.hpp"
+#include "vantage/geometry/pose.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "vantage/common/settings_check.hpp"
+#include "vantage/geometry/settings_check.hpp"
 
 namespace vantage::nbv {
 

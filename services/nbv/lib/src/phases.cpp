@@ -1,6 +1,6 @@
 #include "vantage/nbv/phases.hpp"
 
-#include "vantage/common/settings_check.hpp"
+#include "vantage/geometry/settings_check.hpp"
 
 namespace vantage::nbv {
 

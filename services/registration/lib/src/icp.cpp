@@ -9,10 +9,10 @@
 #include <tbb/parallel_reduce.h>
 #include <Eigen/Cholesky>
 
-#include "vantage/registration/voxel_key.hpp"
+#include "vantage/geometry/voxel_key.hpp"
 
-#include "vantage/common/pose.hpp"
-#include "vantage/common/settings_check.hpp"
+#include "vantage/geometry/pose.hpp"
+#include "vantage/geometry/settings_check.hpp"
 
 namespace vantage::registration {
 namespace {

@@ -5,11 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vantage/geometry/pose.hpp"
+#include "vantage/geometry/settings_check.hpp"
+#include "vantage/geometry/voxel_key.hpp"
 #include <fmt/format.h>
-
-#include "vantage/common/pose.hpp"
-#include "vantage/common/settings_check.hpp"
-#include "vantage/registration/voxel_key.hpp"
 
 namespace vantage::registration {
 namespace {

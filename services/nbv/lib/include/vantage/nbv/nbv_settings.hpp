@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 
 namespace vantage::nbv {
 

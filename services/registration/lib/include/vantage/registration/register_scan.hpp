@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include "vantage/common/point_cloud.hpp"
-#include "vantage/common/scanner_defaults.hpp"
+#include "vantage/geometry/point_cloud.hpp"
+#include "vantage/geometry/scanner_defaults.hpp"
 #include "vantage/registration/combined_map.hpp"
 #include "vantage/registration/icp.hpp"
 #include "vantage/registration/ndt.hpp"
