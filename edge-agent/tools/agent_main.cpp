@@ -194,7 +194,9 @@ int main(int argc, char** argv) {
       argc, argv, "vantage-agent: a robot (simulated or replaying real scans) running the scan-upload-move loop",
       {{"gateway", "127.0.0.1:50060", "address of the vantage.v1.RobotGateway service", "VANTAGE_GATEWAY"},
        {"driver", "sim", "sim: simulated TLS and base in --world; replay: recorded scans from --replay-dir", ""},
-       {"world", "two_rooms", "sim: a built-in world (two_rooms, lab, basement, narrow, hall) or a .obj/.ply/.stl file",
+       {"world", "two_rooms",
+        "sim: a built-in world (two_rooms, lab, basement, narrow, hall) or a mesh file (.obj, .ply, .stl, .ifc, "
+        ".gltf...)",
         "VANTAGE_WORLD"},
        {"seed", "1", "sim: seed of the world and of the simulated sensors", "VANTAGE_SEED"},
        {"preset", "", "sim: scanner resolution preset 1/32, 1/16, 1/8 or 1/4; empty: the steps each task asks for", ""},

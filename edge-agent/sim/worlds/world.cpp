@@ -38,8 +38,9 @@ World MakeWorld(const std::string& name, std::uint64_t seed) {
     world.seed = seed;
     return world;
   }
-  throw std::invalid_argument("unknown world '" + name +
-                              "' (known: two_rooms, lab, basement, narrow, hall, or a .obj, .ply or .stl file)");
+  throw std::invalid_argument(
+      "unknown world '" + name +
+      "' (known: two_rooms, lab, basement, narrow, hall, or a mesh file: .obj, .ply, .stl, .ifc, .gltf...)");
 }
 
 }  // namespace vantage::sim
