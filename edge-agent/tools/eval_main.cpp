@@ -26,8 +26,6 @@
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
-#include "vantage/wire/codec.hpp"
-#include "vantage/wire/ply.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/ply.hpp"

@@ -9,8 +9,8 @@
 #include "mission/lib/change_notifier.hpp"
 #include "mission/lib/mission_settings.hpp"
 #include "mission/lib/mission_step.hpp"
-#include "vantage/rpc/retry.hpp"
 #include "mission/store/store.hpp"
+#include "vantage/rpc/retry.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 #include "vantage/v1/registration.grpc.pb.h"
 

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "mission/lib/mission_records.hpp"
-#include "mission/store/store.hpp"
 #include "vantage/geometry/point_cloud.hpp"
 #include "vantage/geometry/point_cloud_ops.hpp"
 

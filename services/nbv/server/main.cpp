@@ -27,7 +27,6 @@
 #include "vantage/rpc/per_mission_cache.hpp"
 #include "vantage/rpc/status.hpp"
 #include "vantage/v1/enum_words.hpp"
-#include "vantage/wire/codec.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"

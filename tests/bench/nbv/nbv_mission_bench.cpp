@@ -18,7 +18,6 @@
 #include "eval/visibility.hpp"
 #include "sim/mesh_io/surface_sampling.hpp"
 #include "support/sim_mission.hpp"
-#include "vantage/rpc/flags.hpp"
 #include "vantage/nbv/candidate_scoring.hpp"
 #include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/strategy.hpp"

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fmt/format.h>
 #include "vantage/geometry/pose.hpp"
 #include "vantage/geometry/settings_check.hpp"
 #include "vantage/geometry/voxel_key.hpp"
-#include <fmt/format.h>
 
 namespace vantage::registration {
 namespace {
