@@ -4,6 +4,7 @@
 
 #include "mission/lib/task_pose.hpp"
 #include "vantage/geometry/pose.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {

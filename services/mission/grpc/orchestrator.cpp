@@ -11,6 +11,7 @@
 #include "mission/lib/task_pose.hpp"
 #include "mission/lib/unreached_goals.hpp"
 #include "vantage/geometry/pose.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::mission {
 namespace {
