@@ -18,11 +18,16 @@ foreach(proto ${VANTAGE_PROTOS})
       ${proto}
     DEPENDS ${proto}
     COMMENT "protoc ${name}.proto")
-  list(APPEND VANTAGE_PROTO_SRCS ${base}.pb.cc ${base}.grpc.pb.cc)
+  list(APPEND VANTAGE_PROTO_SRCS ${base}.pb.cc)
+  list(APPEND VANTAGE_GRPC_SRCS ${base}.grpc.pb.cc)
 endforeach()
 
+# Two libraries from the one generation: the messages (protobuf only: what services/common/wire and the mission's lib/
+# may see) and the service stubs (gRPC: what services/common/rpc, the servers and the clients add).
 add_library(vantage_proto STATIC ${VANTAGE_PROTO_SRCS})
 target_include_directories(vantage_proto PUBLIC ${VANTAGE_PROTO_OUT})
-target_link_libraries(vantage_proto PUBLIC protobuf::libprotobuf gRPC::grpc++ gRPC::grpc++_reflection)
+target_link_libraries(vantage_proto PUBLIC protobuf::libprotobuf)
+add_library(vantage_grpc STATIC ${VANTAGE_GRPC_SRCS})
+target_link_libraries(vantage_grpc PUBLIC vantage_proto gRPC::grpc++ gRPC::grpc++_reflection)
 # Hand-written helpers over the generated code (enum values as the words people type).
 target_include_directories(vantage_proto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,7 +1,7 @@
 # The robot-side loop: register, scan, upload (spooled), drive, repeat.
 add_library(vantage_agent STATIC agent.cpp imu_leg.cpp spool.cpp state_file.cpp uuid.cpp)
 target_include_directories(vantage_agent PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_agent PUBLIC vantage_geometry vantage_rpc vantage_proto gRPC::grpc++ spdlog::spdlog)
+target_link_libraries(vantage_agent PUBLIC vantage_geometry vantage_rpc spdlog::spdlog)
 vantage_warnings(vantage_agent)
 
 add_executable(vantage-agent ${PROJECT_SOURCE_DIR}/edge-agent/tools/agent_main.cpp)
