@@ -37,16 +37,10 @@ pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 
 # Warnings for Vantage's own code only (generated protobuf code is compiled without them).
 function(vantage_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wconversion)
   if(VANTAGE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-endfunction()
-
-# -Wconversion (an error too with VANTAGE_WERROR) for the targets that are clean of it: the edge agent's today. The
-# services' count is in the note of issue 9; they take it once their warnings are fixed.
-function(vantage_conversion_warnings target)
-  target_compile_options(${target} PRIVATE -Wconversion)
 endfunction()
 
 enable_testing()

@@ -1,5 +1,6 @@
 #include "replay/pcd.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -51,6 +52,24 @@ double Decode(const std::uint8_t* bytes, std::uint8_t datatype) {
   }
 }
 
+// PCL reads a value it cannot parse in an ascii PCD as 0 without a word (atof), so every value is checked here to be
+// a number, NaN included (as the format writes a missing point).
+void CheckAsciiValues(std::istream& in, const std::string& path, std::size_t line_number) {
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream values(line);
+    std::string value;
+    while (values >> value) {
+      double number = 0.0;
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+      if (error != std::errc() || end != value.data() + value.size()) {
+        throw std::runtime_error(path + ": line " + std::to_string(line_number) + ": '" + value + "' is not a number");
+      }
+    }
+  }
+}
+
 // PCL 1.13's reader crashes on a header without FIELDS (any text file, say) and skips unknown keywords silently, so
 // the header's keywords are checked here first; PCL then parses the header and the data.
 void CheckHeader(const std::string& path) {
@@ -69,6 +88,9 @@ void CheckHeader(const std::string& path) {
     if (keyword == "FIELDS" || keyword == "COLUMNS") has_fields = true;
     if (keyword == "DATA") {
       if (!has_fields) throw std::runtime_error(where + "DATA before any FIELDS");
+      std::string kind;
+      words >> kind;
+      if (kind == "ascii") CheckAsciiValues(in, path, line_number);
       return;
     }
   }

@@ -367,7 +367,8 @@ TEST_F(MissionGatewayTest, AFullSizeScanIsStoredDurably) {
   std::size_t bytes = 0;
   for (const v1::PackedCloud& chunk : chunks) bytes += chunk.data().size();
   std::printf("2.5 M points: %zu chunks, %.1f MB on the wire (%.0f %% of float32 xyz), stored in %.2f s\n",
-              chunks.size(), bytes / 1e6, 100.0 * bytes / (points * 12.0), seconds);
+              chunks.size(), static_cast<double>(bytes) / 1e6,
+              100.0 * static_cast<double>(bytes) / (static_cast<double>(points) * 12.0), seconds);
   EXPECT_EQ(Count("SELECT point_count FROM scans WHERE scan_id = 'scan-full' AND complete"), points);
   server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1));
 }

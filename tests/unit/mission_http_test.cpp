@@ -92,7 +92,7 @@ TEST(JsonError, EveryStatusCodeHasItsCanonicalName) {
       {grpc::StatusCode::DATA_LOSS, "DATA_LOSS"},
       {grpc::StatusCode::UNAUTHENTICATED, "UNAUTHENTICATED"}};
   for (const auto& [code, name] : names) EXPECT_EQ(StatusCodeName(code), name);
-  EXPECT_EQ(StatusCodeName(static_cast<grpc::StatusCode>(99)), "UNKNOWN") << "a code no version defines";
+  EXPECT_EQ(StatusCodeName(static_cast<grpc::StatusCode>(20)), "UNKNOWN") << "a code no version defines";
 }
 
 TEST(BearerAuth, AcceptsOnlyTheConfiguredTokenAndKeepsItsDigest) {
@@ -133,8 +133,8 @@ TEST(EncodeMap, HeadPointsAndEvenDecimation) {
   snapshot.scans = 3;
   snapshot.voxel_m = 0.05;
   for (int i = 0; i < 10; ++i) {
-    snapshot.xyz.insert(snapshot.xyz.end(), {static_cast<float>(i), 2.0f * i, -1.0f});
-    snapshot.intensity.push_back(0.1f * i);
+    snapshot.xyz.insert(snapshot.xyz.end(), {static_cast<float>(i), 2.0f * static_cast<float>(i), -1.0f});
+    snapshot.intensity.push_back(0.1f * static_cast<float>(i));
   }
   const std::string whole = EncodeMap(snapshot, 100);
   ASSERT_EQ(whole.size(), 32u + 10 * 16);
@@ -161,7 +161,7 @@ TEST(EncodeMap, HeadPointsAndEvenDecimation) {
   ASSERT_EQ(half.size(), 32u + 5 * 16);
   EXPECT_EQ(u32(half, 4), 5u);
   EXPECT_EQ(u32(half, 12), 10u);
-  for (int k = 0; k < 5; ++k) EXPECT_EQ(f32(half, 32 + 12 * k), 2.0f * k) << "every second point";
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(f32(half, 32 + 12 * k), 2.0f * static_cast<float>(k)) << "every second point";
 
   snapshot.intensity.clear();
   const std::string plain = EncodeMap(snapshot, 3);

@@ -105,6 +105,10 @@ TEST(Pcd, BrokenFilesNameTheFile) {
   path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   error = ErrorOf([&] { ReadPcd(path.string()); });
   EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
+  path = TempFile("ascii.pcd",
+                  "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 x 6\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("line 9: 'x' is not a number"), std::string::npos)
+      << "PCL alone would read it as 0";
   path = TempFile("text.pcd", "hello\n");
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("header line 1: unknown keyword 'hello'"), std::string::npos);
   // PCL would crash on these two.

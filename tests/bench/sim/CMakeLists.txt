@@ -2,4 +2,4 @@
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE vantage_sim vantage_geometry)
 vantage_warnings(sim_bench)
-vantage_conversion_warnings(sim_bench)  # clean of -Wconversion, like the simulator it measures
+
