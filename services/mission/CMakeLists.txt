@@ -72,7 +72,13 @@ vantage_unit_test(mission_rescan_route_test vantage_mission_lib)
 vantage_unit_test(mission_unreached_goals_test vantage_mission_lib)
 vantage_unit_test(mission_settings_test vantage_mission_lib)
 # The REST gateway's routing, auth, errors and formats alone.
-vantage_unit_test(mission_http_test vantage_mission_http)
+vantage_unit_test(mission_http_router_test vantage_mission_http vantage_test_support)
+vantage_unit_test(mission_http_json_error_test vantage_mission_http)
+vantage_unit_test(mission_http_bearer_auth_test vantage_mission_http)
+vantage_unit_test(mission_http_request_target_test vantage_mission_http)
+vantage_unit_test(mission_http_map_view_test vantage_mission_http)
+vantage_unit_test(mission_http_gateway_test vantage_mission_http vantage_test_support)
+vantage_unit_test(mission_http_static_files_test vantage_mission_http)
 
 # Over a real PostgreSQL (the test binaries start a throwaway cluster, tests/support/database).
 vantage_unit_test(mission_store_test vantage_test_database vantage_wire)
