@@ -44,6 +44,9 @@ struct AgentSettings {
   bool realtime = false;
   // Simulated step durations, one CSV row per scan taken (agent/step_times.hpp); empty: not written.
   std::filesystem::path step_times_path;
+
+  // Empty when every field is within its range; else the first one that is not, with its range and unit.
+  std::optional<std::string> Validate() const;
 };
 
 // The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans, spools, uploads.

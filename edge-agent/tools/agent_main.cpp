@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -69,6 +70,11 @@ vantage::agent::AgentSettings SettingsFrom(const vantage::Flags& flags, const va
   return settings;
 }
 
+// The settings as the flags gave them, refused with the field's range before anything runs.
+void CheckSettings(const vantage::agent::AgentSettings& settings) {
+  if (const std::optional<std::string> error = settings.Validate()) throw UsageError(*error);
+}
+
 void PrintScanSettings(const vantage::agent::AgentSettings& settings) {
   if (settings.preset) {
     std::printf("scanner preset %s: %.6f deg steps, %.0f s per scan\n", vantage::drivers::PresetName(*settings.preset),
@@ -113,6 +119,7 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
       caster, [&base] { return base.TruePose(); }, seed ^ 0x5ca11e5ull);
 
   const vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
+  CheckSettings(settings);
   std::printf("world %s seed %llu (%zu triangles), start (%.2f, %.2f, %.2f rad), gateway %s\n", world.name.c_str(),
               static_cast<unsigned long long>(seed), world.mesh.triangles.size(), start.x, start.y, start.yaw_rad,
               flags.Get("gateway").c_str());
@@ -177,6 +184,7 @@ int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage
 
   vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
   settings.scanner_height_m = replay.scanner_height_m;
+  CheckSettings(settings);
   std::printf("replay of %zu scans from %s (mast %.2f m), starting at scan %zu, gateway %s\n",
               session->entries().size(), replay.folder.c_str(), replay.scanner_height_m, session->position() + 1,
               flags.Get("gateway").c_str());
