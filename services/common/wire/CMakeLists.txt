@@ -1,8 +1,10 @@
-# Wire formats: the point cloud codec, proto <-> geometry conversions, PLY files.
+# Wire formats: the point cloud codec, proto <-> geometry conversions, PLY files, the plane model's JSON and OBJ.
 find_package(ZLIB REQUIRED)
-add_library(vantage_wire STATIC src/codec.cpp src/pose_conversion.cpp src/ply.cpp)
+add_library(vantage_wire STATIC src/codec.cpp src/pose_conversion.cpp src/ply.cpp src/planes_files.cpp)
 target_include_directories(vantage_wire PUBLIC include)
-target_link_libraries(vantage_wire PUBLIC vantage_geometry vantage_proto PRIVATE zstd::libzstd_shared ZLIB::ZLIB)
+target_link_libraries(vantage_wire PUBLIC vantage_geometry vantage_proto PRIVATE zstd::libzstd_shared ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_wire)
 
 vantage_unit_test(common_ply_test vantage_wire)
+vantage_unit_test(common_planes_files_test vantage_wire nlohmann_json::nlohmann_json)
