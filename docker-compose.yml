@@ -1,4 +1,4 @@
-# The whole stack in containers: PostgreSQL, the three cloud services and one simulated robot.
+# The whole stack in containers: PostgreSQL, the four cloud services and one simulated robot.
 # docker compose up --build
 services:
   postgres:
@@ -17,10 +17,13 @@ services:
   nbv:
     build: {context: ., dockerfile: deploy/Dockerfile}
     command: ["vantage-nbv", "--listen", "0.0.0.0:50062"]
+  thermal-model:
+    build: {context: ., dockerfile: deploy/Dockerfile}
+    command: ["vantage-thermal-model", "--listen", "0.0.0.0:50063"]
   mission:
     build: {context: ., dockerfile: deploy/Dockerfile}
     command: ["vantage-mission", "--listen", "0.0.0.0:50060", "--registration", "registration:50061",
-              "--planner", "nbv:50062"]
+              "--planner", "nbv:50062", "--thermal-model", "thermal-model:50063"]
     environment:
       VANTAGE_DATABASE_URL: postgresql://vantage:vantage@postgres:5432/vantage
     depends_on:

@@ -31,7 +31,14 @@ stack_wait_listening() {
 
 stack_start_mission() {
   stack_service mission --listen "127.0.0.1:$MISSION_PORT" --database-url "$DATABASE_URL" \
-    --registration "127.0.0.1:$REGISTRATION_PORT" --planner "127.0.0.1:$NBV_PORT"
+    --registration "127.0.0.1:$REGISTRATION_PORT" --planner "127.0.0.1:$NBV_PORT" \
+    --thermal-model "127.0.0.1:$THERMAL_MODEL_PORT"
+}
+
+# The building model's service on its port (again, after stack_kill thermal-model: the mission service re-sends it
+# the scans it lacks).
+stack_start_thermal_model() {
+  stack_service thermal-model --listen "127.0.0.1:$THERMAL_MODEL_PORT"
 }
 
 stack_start() {
@@ -40,12 +47,15 @@ stack_start() {
   DATABASE_URL=$(scripts/pg-start.sh "$PG_DIR") || return 1
   REGISTRATION_PORT=$(stack_free_port)
   NBV_PORT=$(stack_free_port)
+  THERMAL_MODEL_PORT=$(stack_free_port)
   MISSION_PORT=$(stack_free_port)
-  export DATABASE_URL REGISTRATION_PORT NBV_PORT MISSION_PORT PG_DIR
+  export DATABASE_URL REGISTRATION_PORT NBV_PORT THERMAL_MODEL_PORT MISSION_PORT PG_DIR
   stack_service registration --listen "127.0.0.1:$REGISTRATION_PORT"
   stack_service nbv --listen "127.0.0.1:$NBV_PORT"
+  stack_start_thermal_model
   stack_start_mission
-  stack_wait_listening registration && stack_wait_listening nbv && stack_wait_listening mission
+  stack_wait_listening registration && stack_wait_listening nbv && stack_wait_listening thermal-model &&
+    stack_wait_listening mission
 }
 
 # stack_kill NAME: kills a service at once (SIGKILL), as a crash would.
@@ -58,11 +68,11 @@ stack_kill() {
 
 stack_stop() {
   local name pid
-  for name in agent mission nbv registration; do
+  for name in agent mission thermal-model nbv registration; do
     pid=$(cat "$RUN_DIR/pids/$name" 2>/dev/null) || continue
     kill -TERM "$pid" 2>/dev/null || true
   done
-  for name in agent mission nbv registration; do
+  for name in agent mission thermal-model nbv registration; do
     pid=$(cat "$RUN_DIR/pids/$name" 2>/dev/null) || continue
     for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -9 "$pid" 2>/dev/null || true

@@ -8,6 +8,12 @@ add_test(NAME integration_mission
 set_tests_properties(integration_mission PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1500
                      LABELS integration)
 
+# The thermal-model service killed mid-mission: its final planes equal an uninterrupted mission's (see the script).
+add_test(NAME integration_thermal_model_restart
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/integration/thermal_model_restart_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(integration_thermal_model_restart PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     TIMEOUT 1600 LABELS integration)
+
 # The dashboard in a real browser (Debian's chromium via playwright-core) against the whole stack, while a mission
 # runs (see tests/web/dashboard.test.mjs for what it asserts).
 add_test(NAME web_dashboard COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin)

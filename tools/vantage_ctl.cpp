@@ -13,6 +13,7 @@
 #include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/planes_files.hpp"
 #include "vantage/wire/ply.hpp"
 
 namespace vantage {
@@ -172,6 +173,14 @@ int Query(v1::Fleet::Stub& fleet, const std::string& command, const Flags& flags
     v1::ListScansResponse response;
     return PrintJson("ListScans", fleet.ListScans(&context, mission, &response), response);
   }
+  if (command == "planes") {
+    // planes.json, as the REST API answers it and vantage-eval writes it.
+    v1::PlaneModel response;
+    const grpc::Status status = fleet.GetPlanes(&context, mission, &response);
+    if (!status.ok()) return Fail("GetPlanes", status);
+    std::cout << PlanesJson(response);
+    return 0;
+  }
   v1::ListPlansResponse response;
   return PrintJson("ListPlans", fleet.ListPlans(&context, mission, &response), response);
 }
@@ -221,7 +230,7 @@ int main(int argc, char** argv) {
       argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
       "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
       "Commands: robots | create-mission | watch | abort (progress lines);\n"
-      "          robot | missions | mission | scans | plans (one JSON line each) | export (a PLY file)",
+      "          robot | missions | mission | scans | plans | planes (one JSON line each) | export (a PLY file)",
       {
           FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
           FlagSpec{"robot-id", "", "create-mission/robot/missions: the robot's id", ""},
@@ -238,7 +247,7 @@ int main(int argc, char** argv) {
                    "create-mission: how scans are aligned: icp (from odometry) or ndt (from the robot's IMU; for "
                    "bare, symmetric rooms)",
                    ""},
-          FlagSpec{"mission", "", "watch/abort/mission/scans/plans: the mission id", ""},
+          FlagSpec{"mission", "", "watch/abort/mission/scans/plans/planes: the mission id", ""},
           FlagSpec{"out", "", "export: the PLY file to write", ""},
           FlagSpec{"voxel-m", "0.01", "export: voxel size of the exported cloud (0: every point)", ""},
           FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
@@ -249,7 +258,8 @@ int main(int argc, char** argv) {
   if (command == "watch") return vantage::Watch(*fleet, flags);
   if (command == "abort") return vantage::Abort(*fleet, flags);
   if (command == "export") return vantage::Export(*fleet, flags);
-  if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans") {
+  if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans" ||
+      command == "planes") {
     return vantage::Query(*fleet, command, flags);
   }
   std::cerr << "vantage-ctl: unknown command '" << command << "'; see --help\n";

@@ -52,6 +52,31 @@ spec:
 ---
 apiVersion: apps/v1
 kind: Deployment
+metadata: {name: vantage-thermal-model}
+spec:
+  replicas: 2
+  selector: {matchLabels: {app: vantage-thermal-model}}
+  template:
+    metadata: {labels: {app: vantage-thermal-model}}
+    spec:
+      containers:
+        - name: thermal-model
+          image: vantage:latest
+          args: ["vantage-thermal-model", "--listen", "0.0.0.0:50063"]
+          ports: [{containerPort: 50063}]
+          readinessProbe: {grpc: {port: 50063}}
+          livenessProbe: {grpc: {port: 50063}}
+          resources: {requests: {cpu: "1", memory: 2Gi}}
+---
+apiVersion: v1
+kind: Service
+metadata: {name: vantage-thermal-model}
+spec:
+  selector: {app: vantage-thermal-model}
+  ports: [{port: 50063, targetPort: 50063}]
+---
+apiVersion: apps/v1
+kind: Deployment
 metadata: {name: vantage-mission}
 spec:
   replicas: 2
@@ -63,7 +88,7 @@ spec:
         - name: mission
           image: vantage:latest
           args: ["vantage-mission", "--listen", "0.0.0.0:50060", "--registration", "vantage-registration:50061",
-                 "--planner", "vantage-nbv:50062"]
+                 "--planner", "vantage-nbv:50062", "--thermal-model", "vantage-thermal-model:50063"]
           env:
             - name: VANTAGE_DATABASE_URL
               valueFrom: {secretKeyRef: {name: vantage-db, key: url}}

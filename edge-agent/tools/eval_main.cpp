@@ -1,7 +1,8 @@
 // vantage-eval: measures a finished (or running) mission against the simulator's ground truth — coverage of the
 // world's surface by the registered cloud (against all surface, against the visible surface, and BIMBot's top-down
-// raster figure), registration error per scan, per-step timings. With --cloud it measures a PLY file in the world
-// frame instead, without a mission.
+// raster figure), registration error per scan, per-step timings — and writes the mission's results: the combined
+// cloud and the plane model (planes.json, planes.obj, mission frame). With --cloud it measures a PLY file in the
+// world frame instead, without a mission.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +29,7 @@
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/planes_files.hpp"
 #include "vantage/wire/ply.hpp"
 #include "vantage/wire/pose_conversion.hpp"
 
@@ -104,9 +106,9 @@ std::vector<std::string> Failures(const vantage::Flags& flags, const EvalReport&
   return failures;
 }
 
-// Reads the mission's scans, plans and combined cloud (mission frame) from the fleet service; 0 or Fail's code.
+// Reads the mission's scans, plans, combined cloud and planes (mission frame) from the fleet service; 0 or Fail's code.
 int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<vantage::eval::ScanPoses>& poses,
-                 vantage::PointCloud& cloud_mission) {
+                 vantage::PointCloud& cloud_mission, vantage::v1::PlaneModel& planes) {
   const double timeout_s = flags.GetDouble("timeout-s");
   auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
 
@@ -162,6 +164,10 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
   }
   if (auto status = reader->Finish(); !status.ok()) return Fail("ExportCloud failed: " + status.error_message());
   report.cloud_points = cloud_mission.size();
+
+  if (auto status = fleet->GetPlanes(ContextWithDeadline(timeout_s).get(), mission_request, &planes); !status.ok()) {
+    return Fail("GetPlanes failed: " + status.error_message());
+  }
   return 0;
 }
 
@@ -173,7 +179,7 @@ int main(int argc, char** argv) {
       {"mission", "", "mission id", ""},
       {"world", "two_rooms", "simulated world the mission ran in", ""},
       {"seed", "1", "seed of the world", ""},
-      {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv)", ""},
+      {"out", "eval-out", "output directory (summary.json, combined.ply, scans.csv, planes.json, planes.obj)", ""},
       {"voxel-m", "0.01", "voxel size the combined cloud is exported at", ""},
       {"sample-spacing-m", "0.05", "spacing of the ground-truth surface samples", ""},
       {"coverage-distance-m", "0.02", "a surface sample is covered within this distance of a registered point", ""},
@@ -198,6 +204,7 @@ int main(int argc, char** argv) {
   report.coverage_distance_m = flags.GetDouble("coverage-distance-m");
   std::vector<vantage::eval::ScanPoses> poses;
   vantage::PointCloud cloud;  // mission frame, or world frame with --cloud
+  vantage::v1::PlaneModel planes;
   if (!flags.Get("cloud").empty()) {
     try {
       cloud = vantage::ReadPly(flags.Get("cloud"));
@@ -208,7 +215,7 @@ int main(int argc, char** argv) {
     report.cloud_points = cloud.size();
   } else {
     if (report.mission_id.empty()) return Fail("--mission (or --cloud) is required");
-    if (const int code = FetchMission(flags, report, poses, cloud); code != 0) return code;
+    if (const int code = FetchMission(flags, report, poses, cloud, planes); code != 0) return code;
   }
   report.errors = vantage::eval::ComputeRegistrationErrors(poses);
   if (!flags.Get("step-times").empty()) {
@@ -261,6 +268,8 @@ int main(int argc, char** argv) {
   WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
   if (flags.Get("cloud").empty()) {
     vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");
+    WriteFile(out_dir / "planes.json", vantage::PlanesJson(planes));
+    WriteFile(out_dir / "planes.obj", vantage::PlanesObj(planes));
   }
   std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
 

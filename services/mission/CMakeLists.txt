@@ -26,6 +26,7 @@ add_library(vantage_mission_store STATIC
   store/scans.cpp
   store/registrations.cpp
   store/plans.cpp
+  store/planes.cpp
   store/events.cpp)
 target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::PQXX)
@@ -35,7 +36,8 @@ add_library(vantage_mission_grpc STATIC
   grpc/robot_gateway.cpp
   grpc/fleet_service.cpp
   grpc/orchestrator.cpp
-  grpc/service_maps.cpp)
+  grpc/service_maps.cpp
+  grpc/thermal_model_sync.cpp)
 target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc spdlog::spdlog
                                                   Threads::Threads)
 vantage_warnings(vantage_mission_grpc)
@@ -85,8 +87,9 @@ vantage_unit_test(mission_store_test vantage_test_database vantage_wire)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
 
-# The orchestrator against the real registration and planner binaries, with simulated scans.
+# The orchestrator against the real registration, planner and thermal-model binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support)
 target_compile_definitions(mission_orchestrator_test PRIVATE
-  VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
-add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv)
+  VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
+  VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
+add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv vantage-thermal-model)

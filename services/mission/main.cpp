@@ -1,6 +1,6 @@
 // vantage-mission: the robot gateway and fleet gRPC APIs over PostgreSQL, and the orchestrator that drives each
-// mission's scan → register → plan → move loop through the registration and planner services; with an operator
-// token configured, also the REST API, the mission event stream and the dashboard over HTTP.
+// mission's scan → register → plan → move loop through the registration, planner and thermal-model services; with an
+// operator token configured, also the REST API, the mission event stream and the dashboard over HTTP.
 #include <spdlog/spdlog.h>
 
 #include "mission/grpc/fleet_service.hpp"
@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
           {"database-url", "", "PostgreSQL connection URL", "VANTAGE_DATABASE_URL"},
           {"registration", "127.0.0.1:50061", "address of the registration service", "VANTAGE_REGISTRATION"},
           {"planner", "127.0.0.1:50062", "address of the planner (nbv) service", "VANTAGE_PLANNER"},
+          {"thermal-model", "127.0.0.1:50063", "address of the thermal-model service (the building's planes)",
+           "VANTAGE_THERMAL_MODEL"},
           {"max-points-per-chunk", "1048576", "upload limit: points in one chunk", ""},
           {"max-chunks-per-scan", "4096", "upload limit: chunks in one scan", ""},
           {"max-points-per-scan", "33554432", "upload limit: points in one scan", ""},
@@ -69,9 +71,10 @@ int main(int argc, char** argv) {
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("planner-deadline-s") * 1000));
     orchestrator_settings.mep_phase = flags.GetBool("mep-phase");
     orchestrator_settings.refine_poses = flags.GetBool("refine-poses");
-    mission::Orchestrator orchestrator(store, notifier,
-                                       v1::Registration::NewStub(MakeChannel(flags.Get("registration"))),
-                                       v1::Planner::NewStub(MakeChannel(flags.Get("planner"))), orchestrator_settings);
+    mission::Orchestrator orchestrator(
+        store, notifier, v1::Registration::NewStub(MakeChannel(flags.Get("registration"))),
+        v1::Planner::NewStub(MakeChannel(flags.Get("planner"))),
+        v1::ThermalModel::NewStub(MakeChannel(flags.Get("thermal-model"))), orchestrator_settings);
     orchestrator.Start();
 
     // The plain token is hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed).

@@ -40,7 +40,8 @@ stack_start || fail "the stack did not start"
 echo "== health and reflection, asked by grpc-js"
 # `make test` runs npm ci first; run alone (ctest), the test fetches its client the same way.
 [ -d tests/node/node_modules ] || (cd tests/node && npm ci --no-audit --no-fund --loglevel=error)
-VANTAGE_SERVERS="mission=127.0.0.1:$MISSION_PORT,registration=127.0.0.1:$REGISTRATION_PORT,nbv=127.0.0.1:$NBV_PORT" \
+VANTAGE_SERVERS="mission=127.0.0.1:$MISSION_PORT,registration=127.0.0.1:$REGISTRATION_PORT,nbv=127.0.0.1:$NBV_PORT,\
+thermal-model=127.0.0.1:$THERMAL_MODEL_PORT" \
   node --test tests/node/ || fail "health/reflection check"
 
 echo "== mission on world '$world', seed $seed"
@@ -92,7 +93,7 @@ echo "== accuracy and coverage against ground truth"
 "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --world "$world" \
   --seed "$seed" --out "$RUN_DIR/result" --require-coverage 0.85 --max-error-m 0.02 --max-error-deg 0.2 \
   || fail "ground-truth thresholds not met"
-for file in summary.json combined.ply scans.csv; do
+for file in summary.json combined.ply scans.csv planes.json planes.obj; do
   [ -s "$RUN_DIR/result/$file" ] || fail "vantage-eval wrote no $file"
 done
 echo "PASS: integration mission test"

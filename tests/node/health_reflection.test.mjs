@@ -10,6 +10,7 @@ const expectedServices = {
   mission: ['vantage.v1.RobotGateway', 'vantage.v1.Fleet'],
   registration: ['vantage.v1.Registration'],
   nbv: ['vantage.v1.Planner'],
+  'thermal-model': ['vantage.v1.ThermalModel'],
 };
 
 // grpc.health.v1 messages are tiny; encoding them by hand keeps this client free of generated code.

@@ -1,4 +1,5 @@
-// The orchestrator driving the REAL registration and planner services (their binaries, on loopback) over a real
+// The orchestrator driving the REAL registration, planner and thermal-model services (their binaries, on loopback) over
+// a real
 // PostgreSQL, with scans ray-cast in the simulated two-room world and an odometry that drifts. The robot's side is
 // played by the test: it follows the stored plans in the world frame and uploads through the store.
 #include <gtest/gtest.h>
@@ -27,6 +28,7 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     StoreFixture::SetUp();
     registration_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_REGISTRATION_BINARY);
     planner_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_NBV_BINARY);
+    thermal_model_ = std::make_unique<vantage::testing::ServiceProcess>(VANTAGE_THERMAL_MODEL_BINARY);
     const v1::Robot robot = store_->RegisterRobot("sim-1");
     v1::MissionSettings settings;
     settings.set_horizontal_step_deg(0.5);
@@ -34,14 +36,15 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     mission_ = store_->CreateMission(robot.robot_id(), "two rooms", WithDefaults(settings));
   }
 
-  std::unique_ptr<Orchestrator> NewOrchestrator() {
+  std::unique_ptr<Orchestrator> NewOrchestrator(int max_attempts = 20) {
     OrchestratorSettings settings;
-    settings.retry.max_attempts = 20;
+    settings.retry.max_attempts = max_attempts;
     settings.retry.initial_backoff = std::chrono::milliseconds(100);
     settings.map_snapshot_every_scans = 1;
     return std::make_unique<Orchestrator>(*store_, notifier_,
                                           v1::Registration::NewStub(MakeChannel(registration_->address())),
-                                          v1::Planner::NewStub(MakeChannel(planner_->address())), settings);
+                                          v1::Planner::NewStub(MakeChannel(planner_->address())),
+                                          v1::ThermalModel::NewStub(MakeChannel(thermal_model_->address())), settings);
   }
 
   // Scans at a true world pose and stores the scan as the robot would upload it, with the drifted odometry pose.
@@ -75,6 +78,13 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     return header;
   }
 
+  static bool HasFloorFacingUp(const v1::PlaneModel& model) {
+    for (const v1::Plane& plane : model.planes()) {
+      if (plane.label() == v1::PLANE_LABEL_FLOOR && plane.normal().z() > 0.999) return true;
+    }
+    return false;
+  }
+
   void RunUntilIdle(Orchestrator& orchestrator) {
     for (int pass = 0; pass < 20 && orchestrator.RunOnce(); ++pass) {
     }
@@ -83,6 +93,7 @@ class MissionOrchestratorTest : public testing::StoreFixture {
   ChangeNotifier notifier_;
   std::unique_ptr<vantage::testing::ServiceProcess> registration_;
   std::unique_ptr<vantage::testing::ServiceProcess> planner_;
+  std::unique_ptr<vantage::testing::ServiceProcess> thermal_model_;
   v1::Mission mission_;
   sim::World world_ = sim::MakeTwoRooms(1);
   sim::RayCaster caster_{world_.mesh};
@@ -106,6 +117,12 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
   ASSERT_TRUE(plan.has_value());
   ASSERT_FALSE(plan->plan.stop()) << plan->plan.stop_reason();
   EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), v1::MISSION_STATE_MOVING);
+  // The plan step stored the thermal model's planes of scan 1, in the mission frame (levelled: the floor faces +Z).
+  std::optional<v1::PlaneModel> planes = store_->LatestPlaneModel(mission_.mission_id());
+  ASSERT_TRUE(planes.has_value());
+  ASSERT_EQ(planes->scan_ids_size(), 1);
+  EXPECT_EQ(planes->scan_ids(0), scans[0].header().scan_id());
+  EXPECT_TRUE(HasFloorFacingUp(*planes));
 
   // The mission frame is the first scan's normalized frame: world ← mission from the first scan's truth.
   const Eigen::Isometry3d world_from_mission = first_world * ToIsometry(scans[0].estimated_pose()).inverse();
@@ -118,12 +135,14 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
   EXPECT_TRUE(sim::IsFreeInterior(world_, second_world.translation().x(), second_world.translation().y()))
       << "the planner's next view is inside the building";
 
-  // Both services crash and come back with empty caches; the new orchestrator (as after its own restart) must
-  // re-send scan 1 to both before scan 2 can be registered and planned.
+  // The three services crash and come back with empty caches; the new orchestrator (as after its own restart) must
+  // re-send scan 1 to each before scan 2 can be registered, modelled and planned.
   registration_->Kill();
   planner_->Kill();
+  thermal_model_->Kill();
   registration_->Start();
   planner_->Start();
+  thermal_model_->Start();
   store_->TransitionMission(mission_.mission_id(), v1::MISSION_STATE_SCANNING, "robot scans");
   ScanAndStore(2, second_world, leg_drift * odom_from_world);
   {
@@ -161,6 +180,13 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
                             event.json().find("\"from_snapshot_scans\": 1") != std::string::npos);
     }
     EXPECT_TRUE(resumed) << "a planner.resumed event from the one-scan snapshot";
+    // The restarted thermal-model service was re-sent scan 1 before scan 2: the stored planes are built from both.
+    planes = store_->LatestPlaneModel(mission_.mission_id());
+    ASSERT_TRUE(planes.has_value());
+    ASSERT_EQ(planes->scan_ids_size(), 2);
+    EXPECT_EQ(planes->scan_ids(0), scans[0].header().scan_id());
+    EXPECT_EQ(planes->scan_ids(1), scans[1].header().scan_id());
+    EXPECT_TRUE(HasFloorFacingUp(*planes));
     EXPECT_LT(TranslationDistance(ToIsometry(scans[0].estimated_pose()), first_world_in_mission), 1e-6);
     EXPECT_TRUE(after.state() == v1::MISSION_STATE_MOVING || after.state() == v1::MISSION_STATE_COMPLETED);
   } else {
@@ -172,6 +198,34 @@ TEST_F(MissionOrchestratorTest, ScansAreRegisteredAndPlannedAndServiceRestartsAr
     EXPECT_EQ(after.state(), v1::MISSION_STATE_MOVING);
     EXPECT_EQ(after.scans_registered(), 1u);
   }
+}
+
+// The plan step starts by bringing the thermal model up to date, so while the thermal-model service is down the step
+// is postponed (no plan, the mission stays in planning) and taken once it is back, with the planes of every scan.
+TEST_F(MissionOrchestratorTest, AThermalModelOutagePostponesThePlanStep) {
+  const Eigen::Isometry3d first_world =
+      PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
+  ScanAndStore(1, first_world, Eigen::Isometry3d::Identity());
+  thermal_model_->Kill();
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator(2);
+    RunUntilIdle(*orchestrator);
+  }
+  ASSERT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 1u);
+  EXPECT_FALSE(store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL).has_value());
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), v1::MISSION_STATE_PLANNING);
+  EXPECT_FALSE(store_->LatestPlaneModel(mission_.mission_id()).has_value());
+
+  thermal_model_->Start();
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+  }
+  EXPECT_TRUE(store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL).has_value());
+  const std::optional<v1::PlaneModel> planes = store_->LatestPlaneModel(mission_.mission_id());
+  ASSERT_TRUE(planes.has_value());
+  EXPECT_EQ(planes->scan_ids_size(), 1);
+  EXPECT_TRUE(HasFloorFacingUp(*planes));
 }
 
 // A mission set to NDT registers each scan from the motion the robot's IMU measured (stored with the scan), so an

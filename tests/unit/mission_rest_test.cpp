@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -221,6 +222,56 @@ TEST_F(MissionRestTest, MapIsTheCombinedCloudAtTheScansPoses) {
   EXPECT_EQ(Exchange(port_, "GET", MissionPath("/map?max_points=0"), kToken).status, 400);
   EXPECT_EQ(Exchange(port_, "GET", MissionPath("/map?voxel_m=abc"), kToken).status, 400);
   EXPECT_EQ(Exchange(port_, "GET", MissionPath("/map?voxel_m=0.001"), kToken).status, 400);
+}
+
+// The planes as planes.json: an empty list before the thermal model answered, then the stored model; the same model
+// through the fleet gRPC call.
+TEST_F(MissionRestTest, PlanesAreTheStoredModelAsPlanesJson) {
+  const Reply empty = Exchange(port_, "GET", MissionPath("/planes"), kToken);
+  ASSERT_EQ(empty.status, 200) << empty.body;
+  const nlohmann::json before = nlohmann::json::parse(empty.body);
+  EXPECT_EQ(before.at("frame"), "mission");
+  EXPECT_TRUE(before.at("planes").is_array() && before.at("planes").empty());
+  EXPECT_EQ(Exchange(port_, "GET", "/v1/missions/00000000-0000-0000-0000-000000000000/planes", kToken).status, 404);
+  EXPECT_EQ(Exchange(port_, "GET", "/v1/missions/not-a-uuid/planes", kToken).status, 404);
+  EXPECT_EQ(Exchange(port_, "GET", MissionPath("/planes")).status, 401);
+
+  v1::PlaneModel model;
+  model.set_mission_id(mission_.mission_id());
+  model.set_frame("mission");
+  model.add_scan_ids("scan-1");
+  v1::Plane* floor = model.add_planes();
+  floor->set_id(3);
+  floor->set_label(v1::PLANE_LABEL_FLOOR);
+  floor->mutable_normal()->set_z(1.0);
+  floor->set_area_m2(12.5);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {5, 0}, {5, 2.5}}) {
+    v1::Vector3* vertex = floor->add_vertices();
+    vertex->set_x(x);
+    vertex->set_y(y);
+  }
+  store_->SavePlaneModel(model);
+  model.mutable_planes(0)->set_area_m2(13.0);
+  store_->SavePlaneModel(model);  // the latest replaces the one before
+
+  const Reply stored = Exchange(port_, "GET", MissionPath("/planes"), kToken);
+  ASSERT_EQ(stored.status, 200) << stored.body;
+  const nlohmann::json after = nlohmann::json::parse(stored.body);
+  ASSERT_EQ(after.at("planes").size(), 1u);
+  EXPECT_EQ(after.at("planes")[0].at("id"), 3);
+  EXPECT_EQ(after.at("planes")[0].at("label"), "floor");
+  EXPECT_DOUBLE_EQ(after.at("planes")[0].at("area_m2").get<double>(), 13.0);
+  EXPECT_EQ(after.at("planes")[0].at("vertices").size(), 3u);
+  EXPECT_EQ(after.at("planes")[0].at("normal").get<std::vector<double>>(), (std::vector<double>{0, 0, 1}));
+
+  grpc::ServerContext context;
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_.mission_id());
+  v1::PlaneModel fetched;
+  ASSERT_TRUE(fleet_->GetPlanes(&context, &request, &fetched).ok());
+  ASSERT_EQ(fetched.planes_size(), 1);
+  EXPECT_DOUBLE_EQ(fetched.planes(0).area_m2(), 13.0);
+  EXPECT_EQ(fetched.scan_ids_size(), 1);
 }
 
 TEST_F(MissionRestTest, LatestPlanWithPathAndCandidates) {

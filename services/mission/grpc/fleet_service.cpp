@@ -88,6 +88,17 @@ grpc::Status FleetService::ListPlans(grpc::ServerContext*, const v1::GetMissionR
   return grpc::Status::OK;
 }
 
+grpc::Status FleetService::GetPlanes(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                     v1::PlaneModel* response) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  std::optional<v1::PlaneModel> stored = store_.LatestPlaneModel(request->mission_id());
+  if (stored) *response = std::move(*stored);
+  // Before the first scan was modelled: an empty model, in the frame every model is in.
+  response->set_mission_id(request->mission_id());
+  response->set_frame("mission");
+  return grpc::Status::OK;
+}
+
 grpc::Status FleetService::WatchMission(grpc::ServerContext* context, const v1::WatchMissionRequest* request,
                                         grpc::ServerWriter<v1::MissionEvent>* writer) {
   if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());

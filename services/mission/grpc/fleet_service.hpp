@@ -16,7 +16,7 @@ struct FleetSettings {
   std::uint32_t export_points_per_chunk = 262144;
 };
 
-// The operators' API: robots, missions, scans, plans, the live event stream and the combined cloud.
+// The operators' API: robots, missions, scans, plans, the live event stream, the combined cloud and the planes.
 class FleetService final : public v1::Fleet::Service {
  public:
   FleetService(Store& store, ChangeNotifier& notifier, FleetSettings settings = {});
@@ -40,6 +40,8 @@ class FleetService final : public v1::Fleet::Service {
                             grpc::ServerWriter<v1::MissionEvent>* writer) override;
   grpc::Status ExportCloud(grpc::ServerContext* context, const v1::ExportCloudRequest* request,
                            grpc::ServerWriter<v1::PackedCloud>* writer) override;
+  grpc::Status GetPlanes(grpc::ServerContext* context, const v1::GetMissionRequest* request,
+                         v1::PlaneModel* response) override;
 
  private:
   Store& store_;

@@ -40,11 +40,14 @@ grpc::Status CallResyncing(const std::string& what, std::chrono::milliseconds de
 
 Orchestrator::Orchestrator(Store& store, ChangeNotifier& notifier,
                            std::unique_ptr<v1::Registration::StubInterface> registration,
-                           std::unique_ptr<v1::Planner::StubInterface> planner, OrchestratorSettings settings)
+                           std::unique_ptr<v1::Planner::StubInterface> planner,
+                           std::unique_ptr<v1::ThermalModel::StubInterface> thermal_model,
+                           OrchestratorSettings settings)
     : store_(store),
       notifier_(notifier),
       registration_(std::move(registration)),
       planner_(std::move(planner)),
+      thermal_model_(std::move(thermal_model)),
       settings_(std::move(settings)) {}
 
 Orchestrator::~Orchestrator() { Stop(); }
@@ -234,6 +237,9 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
                            "planning after scan " + std::to_string(last.header.sequence()));
   notifier_.Notify();
   const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
+  // The planes first: the step is retried until its plan is saved, so a thermal-model outage postpones it (and the
+  // robot waits) as a planner outage does, and the planes stored when the mission completes hold every scan.
+  SyncThermalModel(mission_id, registered);
   const double max_range_m =
       last.header.scanner().max_range_m() > 0 ? last.header.scanner().max_range_m() : settings_.defaults.max_range_m;
   v1::Plan plan;

@@ -13,13 +13,15 @@
 #include "vantage/rpc/retry.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
 #include "vantage/v1/registration.grpc.pb.h"
+#include "vantage/v1/thermal_model.grpc.pb.h"
 
 namespace vantage::mission {
 
 struct OrchestratorSettings {
   std::chrono::milliseconds registration_deadline{120000};
   std::chrono::milliseconds planner_deadline{120000};
-  std::chrono::milliseconds map_update_deadline{60000};  // PutScan, InsertScan
+  std::chrono::milliseconds map_update_deadline{60000};     // PutScan, InsertScan
+  std::chrono::milliseconds thermal_model_deadline{60000};  // each call to the thermal-model service
   RetrySettings retry;
   std::chrono::milliseconds idle_poll{500};  // how often an idle worker looks at the database (other replicas)
   int max_resync_rounds = 3;                 // FAILED_PRECONDITION → re-send missing scans → retry, this often
@@ -40,12 +42,14 @@ struct OrchestratorSettings {
 };
 
 // Drives each mission's loop from what the database says, one step at a time: register the oldest stored scan,
-// plan after the last registered one, or send the robot to rescan. Every step is idempotent and committed before
+// plan after the last registered one (first bringing the thermal-model service's planes up to date and storing them),
+// or send the robot to rescan. Every step is idempotent and committed before
 // the next, so a restart (of this process or of a called service) resumes where the mission was.
 class Orchestrator {
  public:
   Orchestrator(Store& store, ChangeNotifier& notifier, std::unique_ptr<v1::Registration::StubInterface> registration,
-               std::unique_ptr<v1::Planner::StubInterface> planner, OrchestratorSettings settings = {});
+               std::unique_ptr<v1::Planner::StubInterface> planner,
+               std::unique_ptr<v1::ThermalModel::StubInterface> thermal_model, OrchestratorSettings settings = {});
   ~Orchestrator();
 
   void Start();
@@ -79,6 +83,10 @@ class Orchestrator {
   std::size_t ResendToRegistration(const std::string& mission_id, const std::vector<std::string>& missing,
                                    const std::vector<RegisteredScan>& registered);
   void SaveMapSnapshot(const std::string& mission_id);
+  // Brings the thermal-model service's map to the registered scans' current poses, sends it the scans it lacks, and
+  // stores the planes it then answers (thermal_model_sync.cpp).
+  void SyncThermalModel(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
+  void AddToThermalModel(const std::string& mission_id, const RegisteredScan& scan);
   // Loads the mission's stored map snapshot into the planner when every scan in it is registered; false otherwise.
   bool ResumePlannerFromSnapshot(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
 
@@ -86,6 +94,7 @@ class Orchestrator {
   ChangeNotifier& notifier_;
   std::unique_ptr<v1::Registration::StubInterface> registration_;
   std::unique_ptr<v1::Planner::StubInterface> planner_;
+  std::unique_ptr<v1::ThermalModel::StubInterface> thermal_model_;
   OrchestratorSettings settings_;
   CallCanceller calls_;
   std::thread worker_;

@@ -10,6 +10,7 @@
 #include "mission/http/json_error.hpp"
 #include "mission/lib/mission_settings.hpp"
 #include "mission/store/proto_json.hpp"
+#include "vantage/wire/planes_files.hpp"
 
 namespace vantage::mission::http {
 namespace {
@@ -102,6 +103,19 @@ HttpResponse Map(Store& store, MapView& map, const HttpRequest& request, const s
   return response;
 }
 
+// The planes answer in planes.json's own schema (the file `make demo` writes), not protobuf's JSON mapping.
+HttpResponse Planes(FleetService& fleet, const std::string& mission_id) {
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_id);
+  grpc::ServerContext context;
+  v1::PlaneModel model;
+  const grpc::Status result = fleet.GetPlanes(&context, &request, &model);
+  if (!result.ok()) return ErrorResponse(result);
+  HttpResponse response;
+  response.body = PlanesJson(model);
+  return response;
+}
+
 HttpResponse CreateMission(FleetService& fleet, const HttpRequest& request) {
   v1::CreateMissionRequest create;
   google::protobuf::util::JsonParseOptions options;
@@ -166,6 +180,8 @@ void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier,
   });
   router.Add("GET", "/v1/missions/{id}/plans",
              [&store](const HttpRequest&, const PathParams& params) { return Plans(store, params.at("id")); });
+  router.Add("GET", "/v1/missions/{id}/planes",
+             [&fleet](const HttpRequest&, const PathParams& params) { return Planes(fleet, params.at("id")); });
   router.Add("GET", "/v1/missions/{id}/map", [&store, &map](const HttpRequest& request, const PathParams& params) {
     return Map(store, map, request, params.at("id"));
   });

@@ -16,6 +16,7 @@ namespace vantage::mission::http {
 //   POST /v1/missions/{id}/abort    GET /v1/missions/{id}/scans
 //   GET  /v1/missions/{id}/plans    the latest plan (path, top candidates) and every plan's figures
 //   GET  /v1/missions/{id}/map?max_points=N&voxel_m=V   the decimated combined map (EncodeMap's format)
+//   GET  /v1/missions/{id}/planes  the structural planes as planes.json (services/common/wire/planes_files.hpp)
 //   GET  /v1/missions/{id}/events[?after=N]            Server-Sent Events
 void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier, FleetService& fleet, MapView& map,
                    EventStreamSettings event_settings = {});

@@ -101,6 +101,18 @@ CREATE TABLE map_snapshots (
 );
 )sql";
 
+// The thermal-model service's planes, the latest model per mission (the service keeps its map in memory only; after a
+// restart it is re-sent the scans and rebuilds it). `planes` and `scans` are the model's counts, for psql.
+const char* kPlaneModels = R"sql(
+CREATE TABLE plane_models (
+  mission_id uuid PRIMARY KEY REFERENCES missions(mission_id),
+  planes     integer NOT NULL,
+  scans      integer NOT NULL,
+  model      jsonb NOT NULL,
+  saved_at   timestamptz NOT NULL DEFAULT now()
+);
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& Migrations() {
@@ -113,6 +125,7 @@ const std::vector<Migration>& Migrations() {
       {4, "the latest occupancy map snapshot per mission, so a restarted planner resumes from it", kMapSnapshots},
       {5, "scans carry the motion the robot's IMU measured since its previous scan",
        "ALTER TABLE scans ADD COLUMN imu_motion jsonb, ADD COLUMN imu_motion_from_scan_id text;"},
+      {6, "the latest plane model (the thermal-model service's structural planes) per mission", kPlaneModels},
   };
   return migrations;
 }

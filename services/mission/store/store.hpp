@@ -15,6 +15,7 @@
 #include "vantage/v1/mission.pb.h"
 #include "vantage/v1/planner.pb.h"
 #include "vantage/v1/scan.pb.h"
+#include "vantage/v1/thermal_model.pb.h"
 
 namespace vantage::mission {
 
@@ -41,7 +42,8 @@ class ConnectionPool;
 
 // All SQL of the project. Plain structs and proto messages in and out; each method is one transaction. Errors leave
 // as the types in store_errors.hpp (and TransitionError), never as the database library's. The methods are defined
-// one aggregate a file: robots.cpp, missions.cpp, scans.cpp, registrations.cpp, plans.cpp, events.cpp.
+// one aggregate a file: robots.cpp, missions.cpp, scans.cpp, registrations.cpp, plans.cpp, planes.cpp,
+// events.cpp.
 class Store : public ChunkSource {
  public:
   explicit Store(ConnectionPool& pool);
@@ -99,6 +101,12 @@ class Store : public ChunkSource {
   // from it and is sent only the scans after it. Saving replaces the mission's previous snapshot.
   void SaveMapSnapshot(const v1::MapSnapshot& snapshot);
   std::optional<v1::MapSnapshot> LatestMapSnapshot(const std::string& mission_id);
+
+  // The thermal-model service's planes (ThermalModel.GetPlanes) as of some scans, the latest per mission: what
+  // GET /v1/missions/{id}/planes and Fleet.GetPlanes answer. Saving replaces the previous model and records a
+  // `planes.updated` event.
+  void SavePlaneModel(const v1::PlaneModel& model);
+  std::optional<v1::PlaneModel> LatestPlaneModel(const std::string& mission_id);
 
   // Null when another worker (of this or another replica) holds the mission.
   std::unique_ptr<MissionLease> TryLeaseMission(const std::string& mission_id);
