@@ -86,11 +86,15 @@ done
 last=$(sql "select coalesce(max(s.sequence), 0) from registrations r join scans s using (scan_id)
             where s.mission_id = '$interrupted' and r.passed")
 if [ "$(registered_count "$interrupted")" -gt "$registered_at_kill" ]; then
-  sleep 3
-  [ "$(sql "select count(*) from plans where mission_id = '$interrupted' and after_scan = $last")" = 0 ] \
-    || fail "scan $last was planned after while the thermal-model service was down"
+  # The calls are retried with backoff (about 16 s in all) before the step is put off.
+  for _ in $(seq 1 300); do
+    grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" && break
+    sleep 0.2
+  done
   grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" \
     || fail "the mission service did not postpone the plan step"
+  [ "$(sql "select count(*) from plans where mission_id = '$interrupted' and after_scan = $last")" = 0 ] \
+    || fail "scan $last was planned after while the thermal-model service was down"
   echo "scan $last registered while the service was down; its plan step is postponed"
 else
   echo "no scan was registered within 2 minutes of the kill (the mission may be ending)"
