@@ -7,7 +7,22 @@ vantage_warnings(vantage_thermal_model)
 
 # --- segmentation and the incremental map: voxel filter, outlier removal, normals, region growing, RANSAC,
 # --- projection, merging, labels, PlaneMap
-target_sources(vantage_thermal_model PRIVATE)
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/voxel_map.cpp
+  lib/src/voxel_filter.cpp
+  lib/src/statistical_outlier_removal.cpp
+  lib/src/normal_estimation.cpp
+  lib/src/region_growing.cpp
+  lib/src/ransac_plane.cpp
+  lib/src/plane_support.cpp
+  lib/src/plane_merging.cpp
+  lib/src/plane_outline.cpp
+  lib/src/plane_labels.cpp
+  lib/src/plane_map_settings.cpp
+  lib/src/plane_map_update.cpp
+  lib/src/plane_map.cpp)
+find_package(absl REQUIRED)
+target_link_libraries(vantage_thermal_model PUBLIC absl::flat_hash_map absl::flat_hash_set)
 
 # --- polygons: concave hull, Douglas–Peucker, area, containment, triangulation
 target_sources(vantage_thermal_model PRIVATE)

@@ -14,6 +14,9 @@
 
 namespace vantage::thermal_model {
 
+// The map's scans, voxels, regions and planes (plane_map_state.hpp, private to the library).
+struct PlaneMapState;
+
 // What one update did and cost.
 struct PlaneUpdateStats {
   double time_s = 0.0;
@@ -47,8 +50,7 @@ class PlaneMap {
   const PlaneMapSettings& settings() const;
 
  private:
-  struct State;
-  std::unique_ptr<State> state_;
+  std::unique_ptr<PlaneMapState> state_;
 };
 
 }  // namespace vantage::thermal_model

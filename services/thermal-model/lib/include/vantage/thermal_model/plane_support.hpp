@@ -1,0 +1,18 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "vantage/thermal_model/ransac_plane.hpp"
+#include "vantage/thermal_model/voxel_map.hpp"
+
+namespace vantage::thermal_model {
+
+// The voxels a fitted plane covers: its RANSAC inliers and, up to `rings` voxels beyond them, every kept voxel whose
+// centroid lies within distance_m of the plane and that was seen from the plane's side. Region growing stops where
+// the normals bend (the last normal radius before a corner, an edge or an opening's reveal); this gives the plane its
+// full extent back, so polygons reach the corners. Keys ascending.
+std::vector<std::uint64_t> PlaneSupport(const VoxelMap& map, const std::vector<std::uint64_t>& inliers,
+                                        const PlaneFit& fit, double distance_m, int rings);
+
+}  // namespace vantage::thermal_model

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <absl/container/flat_hash_set.h>
+
+#include "vantage/thermal_model/voxel_map.hpp"
+
+namespace vantage::thermal_model {
+
+struct RegionGrowingSettings {
+  double smoothness_angle_deg = 5.0;
+  double max_curvature = 0.05;
+  int min_region_voxels = 40;
+};
+
+// A voxel that can grow a region: kept, with a normal flatter than max_curvature.
+bool IsSeedVoxel(const Voxel& voxel, double max_curvature);
+
+// Normal-based region growing (wall-climbing paper III.B) on the voxel grid's 26-neighbourhood: from each seed voxel
+// in order of curvature (ties by key), a region takes every seed voxel reachable through neighbours whose oriented
+// normals differ by less than the smoothness angle. A voxel flatter than max_curvature grows the region; one above it
+// stops it (it is left to the plane's support, see plane_support.hpp). The regions are then the connected components
+// of that relation, whatever the order, which is what lets the map re-grow only the regions near a new scan.
+// `starts` are voxels to grow from (others are reached through them); `taken` marks voxels already in a region (it is
+// updated). Regions smaller than min_region_voxels are dropped; each region's keys ascending.
+std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::vector<std::uint64_t> starts,
+                                                    const RegionGrowingSettings& settings,
+                                                    absl::flat_hash_set<std::uint64_t>& taken);
+
+}  // namespace vantage::thermal_model

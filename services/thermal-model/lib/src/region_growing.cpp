@@ -1,0 +1,67 @@
+#include "vantage/thermal_model/region_growing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "vantage/geometry/angles.hpp"
+
+namespace vantage::thermal_model {
+
+bool IsSeedVoxel(const Voxel& voxel, double max_curvature) {
+  return voxel.attributes.kept && voxel.attributes.has_normal && voxel.attributes.curvature < max_curvature;
+}
+
+std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::vector<std::uint64_t> starts,
+                                                    const RegionGrowingSettings& settings,
+                                                    absl::flat_hash_set<std::uint64_t>& taken) {
+  const double min_cos = std::cos(Radians(settings.smoothness_angle_deg));
+  std::vector<std::tuple<double, std::uint64_t>> seeds;
+  seeds.reserve(starts.size());
+  for (const std::uint64_t key : starts) {
+    const Voxel* voxel = map.Find(key);
+    if (voxel != nullptr && IsSeedVoxel(*voxel, settings.max_curvature)) {
+      seeds.emplace_back(voxel->attributes.curvature, key);
+    }
+  }
+  std::sort(seeds.begin(), seeds.end());
+
+  std::vector<std::vector<std::uint64_t>> regions;
+  std::vector<std::uint64_t> frontier;
+  for (const auto& [curvature, seed] : seeds) {
+    if (taken.contains(seed)) continue;
+    std::vector<std::uint64_t> region{seed};
+    taken.insert(seed);
+    frontier.assign(1, seed);
+    while (!frontier.empty()) {
+      const std::uint64_t key = frontier.back();
+      frontier.pop_back();
+      const Voxel& current = *map.Find(key);
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -1; dz <= 1; ++dz) {
+            if (dx == 0 && dy == 0 && dz == 0) continue;
+            const std::uint64_t next_key = NeighbourKey(key, dx, dy, dz);
+            if (taken.contains(next_key)) continue;
+            const Voxel* next = map.Find(next_key);
+            if (next == nullptr || !IsSeedVoxel(*next, settings.max_curvature)) continue;
+            if (next->attributes.normal.dot(current.attributes.normal) < min_cos) continue;
+            taken.insert(next_key);
+            region.push_back(next_key);
+            frontier.push_back(next_key);
+          }
+        }
+      }
+    }
+    std::sort(region.begin(), region.end());
+    regions.push_back(std::move(region));
+  }
+  // Drop the small ones (their voxels stay marked, so a later start inside them does not grow them again).
+  std::vector<std::vector<std::uint64_t>> kept;
+  for (auto& region : regions) {
+    if (static_cast<int>(region.size()) >= settings.min_region_voxels) kept.push_back(std::move(region));
+  }
+  return kept;
+}
+
+}  // namespace vantage::thermal_model
