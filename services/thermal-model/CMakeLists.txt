@@ -10,12 +10,16 @@ vantage_warnings(vantage_thermal_model)
 target_sources(vantage_thermal_model PRIVATE)
 
 # --- polygons: concave hull, Douglas–Peucker, area, containment, triangulation
-target_sources(vantage_thermal_model PRIVATE)
+target_sources(vantage_thermal_model PRIVATE lib/src/plane_projection.cpp lib/src/concave_hull.cpp
+  lib/src/douglas_peucker.cpp lib/src/polygon_measures.cpp lib/src/polygon_triangulation.cpp)
 
 # --- unit tests of the segmentation and the map
 
 
 # --- unit tests of the polygons
+foreach(step projection measures triangulation hull simplify)
+  vantage_unit_test(thermal_polygon_${step}_test vantage_thermal_model)
+endforeach()
 
 
 # --- the gRPC server (vantage-thermal-model) and its tests

@@ -16,7 +16,9 @@ struct ConcaveHullSettings {
 
 // The concave outline of points projected onto a plane (wall-climbing paper III.B): each connected patch becomes one
 // polygon, its outer ring traced along the patch's boundary and every enclosed opening wider than closing_gap_m a
-// hole; largest patch first. Rings are not yet simplified (see douglas_peucker.hpp).
+// hole; largest patch first. Rings are axis-aligned in the plane's (u, v) with their edges at the outermost points of
+// the boundary cells (sub-cell; at the cell's side where the closing filled it) and are not yet simplified (see
+// douglas_peucker.hpp).
 std::vector<Polygon2> ConcaveHull(const std::vector<Eigen::Vector2d>& points, const ConcaveHullSettings& settings);
 
 }  // namespace vantage::thermal_model
