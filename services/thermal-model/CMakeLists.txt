@@ -29,6 +29,9 @@ target_sources(vantage_thermal_model PRIVATE lib/src/plane_projection.cpp lib/sr
   lib/src/douglas_peucker.cpp lib/src/polygon_measures.cpp lib/src/polygon_triangulation.cpp)
 
 # --- unit tests of the segmentation and the map
+foreach(module room)
+  vantage_unit_test(thermal_planes_${module}_test vantage_thermal_model)
+endforeach()
 
 
 # --- unit tests of the polygons

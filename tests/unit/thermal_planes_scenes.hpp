@@ -8,13 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "vantage/geometry/angles.hpp"
 #include "vantage/geometry/point_cloud.hpp"
@@ -187,8 +188,8 @@ inline void AddBoxRoom(Scene& scene, const Eigen::Vector3d& min, const Eigen::Ve
 
 // The paper's indexes (IV.B) of one estimated plane against a ground-truth plane.
 struct PlaneIndexes {
-  double dc_m = 0.0;   // distance between the centres
-  double dv_m = 0.0;   // largest distance of an estimated vertex from the ground-truth plane
+  double dc_m = 0.0;  // distance between the centres
+  double dv_m = 0.0;  // largest distance of an estimated vertex from the ground-truth plane
   double angle_deg = 0.0;
 };
 
@@ -233,8 +234,8 @@ inline std::vector<const Plane*> ExpectPlanesFound(const Scene& scene, const std
     const Plane* match = Match(planes, truth.normal, part.centre);
     matches.push_back(match);
     if (part.area_m2 < 1.0) continue;
-    SCOPED_TRACE(truth.name + " at " + std::to_string(part.centre.x()) + ", " + std::to_string(part.centre.y()) +
-                 ", " + std::to_string(part.centre.z()));
+    SCOPED_TRACE(truth.name + " at " + std::to_string(part.centre.x()) + ", " + std::to_string(part.centre.y()) + ", " +
+                 std::to_string(part.centre.z()));
     EXPECT_NE(match, nullptr);
     if (match == nullptr) continue;
     const PlaneIndexes indexes = Indexes(*match, truth.normal, part.centre);
@@ -245,6 +246,25 @@ inline std::vector<const Plane*> ExpectPlanesFound(const Scene& scene, const std
     EXPECT_NEAR(match->area_m2, part.area_m2, 0.05 * part.area_m2 + 0.1);
   }
   return matches;
+}
+
+}  // namespace vantage::thermal_model::test
+
+namespace vantage::thermal_model::test {
+
+// The planes as one line each, for failure messages.
+inline std::string Describe(const std::vector<Plane>& planes) {
+  std::string text;
+  char line[256];
+  for (const Plane& p : planes) {
+    std::snprintf(line, sizeof line,
+                  "#%u %s n=(%.3f %.3f %.3f) d=%.3f c=(%.2f %.2f %.2f) area=%.2f holes=%zu v=%zu pts=%llu\n", p.id,
+                  std::string(LabelName(p.label)).c_str(), p.normal.x(), p.normal.y(), p.normal.z(), p.offset_m,
+                  p.centroid.x(), p.centroid.y(), p.centroid.z(), p.area_m2, p.holes.size(), p.vertices.size(),
+                  static_cast<unsigned long long>(p.points));
+    text += line;
+  }
+  return text;
 }
 
 }  // namespace vantage::thermal_model::test

@@ -95,7 +95,8 @@ void LabelPlanes(std::vector<Plane>& planes) {
       const double off = std::abs(plane.centroid.z() - *levels.floor_z_m);
       if (off <= kLevelToleranceM) {
         plane.label = PlaneLabel::kFloor;
-        plane.confidence = std::min(Sure(tilt_margin_horizontal, 0.5), Sure(kLevelToleranceM - off, kLevelToleranceM / 2));
+        plane.confidence =
+            std::min(Sure(tilt_margin_horizontal, 0.5), Sure(kLevelToleranceM - off, kLevelToleranceM / 2));
         continue;
       }
     }
@@ -103,7 +104,8 @@ void LabelPlanes(std::vector<Plane>& planes) {
       const double off = std::abs(plane.centroid.z() - *levels.ceiling_z_m);
       if (off <= kLevelToleranceM) {
         plane.label = PlaneLabel::kCeiling;
-        plane.confidence = std::min(Sure(tilt_margin_horizontal, 0.5), Sure(kLevelToleranceM - off, kLevelToleranceM / 2));
+        plane.confidence =
+            std::min(Sure(tilt_margin_horizontal, 0.5), Sure(kLevelToleranceM - off, kLevelToleranceM / 2));
         continue;
       }
     }

@@ -58,8 +58,8 @@ std::optional<PlaneRegion> FitRegion(const VoxelMap& map, std::vector<std::uint6
   PlaneRegion region;
   region.id = voxels.front();
   region.voxels = std::move(voxels);
-  const std::optional<PlaneFit> fit = RansacPlane(map, region.voxels, settings.ransac_distance_m,
-                                                  settings.ransac_iterations, region.inliers);
+  const std::optional<PlaneFit> fit =
+      RansacPlane(map, region.voxels, settings.ransac_distance_m, settings.ransac_iterations, region.inliers);
   if (!fit || static_cast<int>(region.inliers.size()) < settings.min_region_voxels) return std::nullopt;
   region.fit = *fit;
   region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings);
@@ -174,13 +174,12 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
   }
   for (const std::uint64_t id : removed_regions) state.regions.erase(id);
   KeySet taken;
-  std::vector<std::vector<std::uint64_t>> grown = GrowRegions(
-      map, std::move(starts), {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels},
-      taken);
+  std::vector<std::vector<std::uint64_t>> grown =
+      GrowRegions(map, std::move(starts),
+                  {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels}, taken);
   std::vector<std::optional<PlaneRegion>> fitted(grown.size());
-  tbb::parallel_for(std::size_t{0}, grown.size(), [&](std::size_t i) {
-    fitted[i] = FitRegion(map, std::move(grown[i]), settings, support_rings);
-  });
+  tbb::parallel_for(std::size_t{0}, grown.size(),
+                    [&](std::size_t i) { fitted[i] = FitRegion(map, std::move(grown[i]), settings, support_rings); });
   std::vector<std::uint64_t> new_regions;
   for (auto& region : fitted) {
     if (!region) continue;
@@ -254,7 +253,8 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
 
   // 6. Labels: the building's levels are the whole map's, so every plane is labelled again (it is cheap).
   state.planes.clear();
-  for (const PlaneGroup& group : state.groups) state.planes.insert(state.planes.end(), group.planes.begin(), group.planes.end());
+  for (const PlaneGroup& group : state.groups)
+    state.planes.insert(state.planes.end(), group.planes.begin(), group.planes.end());
   LabelPlanes(state.planes);
   std::sort(state.planes.begin(), state.planes.end(), [](const Plane& a, const Plane& b) { return a.id < b.id; });
 

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <absl/container/flat_hash_set.h>
+#include <Eigen/Geometry>
 
 #include "vantage/geometry/angles.hpp"
 

@@ -72,7 +72,8 @@ std::vector<Plane> OutlinePlanes(const VoxelMap& map, const std::vector<const Pl
     double total_area = 0.0;
     for (const Plane& plane : planes) total_area += plane.area_m2;
     for (Plane& plane : planes) {
-      plane.points = static_cast<std::uint64_t>(std::llround(static_cast<double>(fit->points) * plane.area_m2 / total_area));
+      plane.points =
+          static_cast<std::uint64_t>(std::llround(static_cast<double>(fit->points) * plane.area_m2 / total_area));
     }
   }
   return planes;

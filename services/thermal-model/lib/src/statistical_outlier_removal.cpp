@@ -64,7 +64,8 @@ void RemoveStatisticalOutliers(VoxelMap& map, const std::vector<std::uint64_t>& 
     }
     const double mean = sum / weight;
     const double spread = std::sqrt(std::max(0.0, sum_squares / weight - mean * mean));
-    verdict[i] = voxel->attributes.mean_neighbour_distance_m <= mean + settings.stddev * std::max(spread, spread_floor_m);
+    verdict[i] =
+        voxel->attributes.mean_neighbour_distance_m <= mean + settings.stddev * std::max(spread, spread_floor_m);
   });
   for (std::size_t i = 0; i < keys.size(); ++i) {
     Voxel* voxel = map.Find(keys[i]);

@@ -11,10 +11,10 @@ namespace vantage::thermal_model {
 
 // One grown region with its plane: what merging and the polygons work on.
 struct PlaneRegion {
-  std::uint64_t id = 0;                 // its first voxel key: the same region always has the same id
-  std::vector<std::uint64_t> voxels;    // the grown region (ascending)
-  std::vector<std::uint64_t> inliers;   // RANSAC's inliers among them (ascending)
-  std::vector<std::uint64_t> support;   // inliers and the plane's support beyond them (plane_support.hpp)
+  std::uint64_t id = 0;                // its first voxel key: the same region always has the same id
+  std::vector<std::uint64_t> voxels;   // the grown region (ascending)
+  std::vector<std::uint64_t> inliers;  // RANSAC's inliers among them (ascending)
+  std::vector<std::uint64_t> support;  // inliers and the plane's support beyond them (plane_support.hpp)
   std::vector<Eigen::Vector3d> support_centroids;
   PlaneFit fit;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

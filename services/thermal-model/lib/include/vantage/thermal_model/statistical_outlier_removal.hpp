@@ -8,8 +8,8 @@
 namespace vantage::thermal_model {
 
 struct OutlierSettings {
-  int neighbours = 8;    // k
-  double stddev = 2.0;   // σ multiplier
+  int neighbours = 8;   // k
+  double stddev = 2.0;  // σ multiplier
   double search_rings = 2.0;
 };
 

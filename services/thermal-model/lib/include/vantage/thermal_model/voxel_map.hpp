@@ -27,9 +27,9 @@ struct VoxelAttributes {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d view = Eigen::Vector3d::Zero();  // unit mean direction to the scanners that saw it
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  double curvature = 1.0;               // λ₀ / (λ₀ + λ₁ + λ₂) of the neighbourhood
+  double curvature = 1.0;  // λ₀ / (λ₀ + λ₁ + λ₂) of the neighbourhood
   double mean_neighbour_distance_m = 0.0;
-  bool kept = false;                    // survived the statistical outlier removal
+  bool kept = false;  // survived the statistical outlier removal
   bool has_normal = false;
 };
 
