@@ -29,7 +29,7 @@ target_sources(vantage_thermal_model PRIVATE lib/src/plane_projection.cpp lib/sr
   lib/src/douglas_peucker.cpp lib/src/polygon_measures.cpp lib/src/polygon_triangulation.cpp)
 
 # --- unit tests of the segmentation and the map
-foreach(module room)
+foreach(module room walls noise incremental settings)
   vantage_unit_test(thermal_planes_${module}_test vantage_thermal_model)
 endforeach()
 

@@ -32,7 +32,9 @@ PlaneUpdateStats PlaneMap::AddScan(const std::string& scan_id, const Eigen::Isom
     state_->order.push_back(scan_id);
   }
   MapScan& scan = state_->scans[scan_id];
-  scan.points = VoxelFilter(scanner_points.points, state_->settings.voxel_size_m);
+  // Half the map's voxel: each map voxel of a surface then holds several of the scan's points, so its covariance
+  // (and the normals and plane fits built from it) sees the surface, not one averaged point.
+  scan.points = VoxelFilter(scanner_points.points, state_->settings.voxel_size_m / 2.0);
   scan.pose = pose;
   AccumulateScan(state_->voxels, scan.points, scan.pose, +1, changed);
   return UpdateSegmentation(*state_, std::move(changed));

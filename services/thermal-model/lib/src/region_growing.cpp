@@ -16,6 +16,7 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::ve
                                                     const RegionGrowingSettings& settings,
                                                     absl::flat_hash_set<std::uint64_t>& taken) {
   const double min_cos = std::cos(Radians(settings.smoothness_angle_deg));
+  const double max_step_m = 0.4 * map.voxel_m();
   std::vector<std::tuple<double, std::uint64_t>> seeds;
   seeds.reserve(starts.size());
   for (const std::uint64_t key : starts) {
@@ -46,6 +47,12 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::ve
             const Voxel* next = map.Find(next_key);
             if (next == nullptr || !IsSeedVoxel(*next, settings.max_curvature)) continue;
             if (next->attributes.normal.dot(current.attributes.normal) < min_cos) continue;
+            // Parallel but offset (a 10 cm step in a wall, two faces of a thin slab): not the same surface.
+            const Eigen::Vector3d step = next->attributes.centroid - current.attributes.centroid;
+            if (std::abs(current.attributes.normal.dot(step)) > max_step_m ||
+                std::abs(next->attributes.normal.dot(step)) > max_step_m) {
+              continue;
+            }
             taken.insert(next_key);
             region.push_back(next_key);
             frontier.push_back(next_key);

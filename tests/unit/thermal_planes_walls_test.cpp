@@ -1,0 +1,91 @@
+// Walls close together stay apart: two parallel wall faces 10 cm apart seen from one room, and the two faces of a
+// 10 cm partition wall seen from the rooms on either side; the outer walls, floor and ceiling the two rooms share are
+// one plane each.
+
+#include <gtest/gtest.h>
+
+#include "thermal_planes_scenes.hpp"
+#include "vantage/thermal_model/plane_map.hpp"
+
+namespace vantage::thermal_model {
+namespace {
+
+using test::ScannerPose;
+using test::Scene;
+
+std::vector<Plane> Build(const Scene& scene, const std::vector<Eigen::Isometry3d>& poses) {
+  PlaneMap map;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    test::ScannerSettings scanner;
+    scanner.seed = i + 7;
+    map.AddScan("scan" + std::to_string(i), poses[i], test::ScanScene(scene, poses[i], scanner));
+  }
+  return map.Planes();
+}
+
+TEST(ThermalPlanesWalls, TwoParallelWallFaces10CmApartStayTwoPlanes) {
+  // A 6 × 4 × 3 m room whose x = 6 wall steps 10 cm back for y > 2 (a recess), joined by a 10 cm return.
+  Scene scene;
+  test::AddBoxRoom(scene, {0, 0, 0}, {6, 4, 3});
+  const int east = 1;
+  scene.rectangles.erase(std::remove_if(scene.rectangles.begin(), scene.rectangles.end(),
+                                        [&](const test::Rectangle& r) { return r.plane == east; }),
+                         scene.rectangles.end());
+  scene.AddAxisRectangle(east, 0, 6.0, {0.0, 0.0}, {2.0, 3.0});
+  const int recess = scene.AddPlane(PlaneLabel::kWall, {-1, 0, 0}, "recess");
+  scene.AddAxisRectangle(recess, 0, 6.1, {2.0, 0.0}, {4.0, 3.0});
+  const int step = scene.AddPlane(PlaneLabel::kOther, {0, 1, 0}, "return");
+  scene.AddAxisRectangle(step, 1, 2.0, {0.0, 6.0}, {3.0, 6.1});
+  // The floor and ceiling reach into the recess.
+  const int floor_strip = 4;
+  scene.AddAxisRectangle(floor_strip, 2, 0.0, {6.0, 2.0}, {6.1, 4.0});
+  scene.AddAxisRectangle(floor_strip + 1, 2, 3.0, {6.0, 2.0}, {6.1, 4.0});
+  const std::vector<Eigen::Isometry3d> poses = {ScannerPose(3.0, 2.0, 1.4, 0.0)};
+  const std::vector<Plane> planes = Build(scene, poses);
+  SCOPED_TRACE(test::Describe(planes));
+  const std::vector<const Plane*> matches = test::ExpectPlanesFound(scene, planes, poses, 0.05, 0.02, 0.3);
+  ASSERT_NE(matches[east], nullptr);
+  ASSERT_NE(matches[static_cast<std::size_t>(recess)], nullptr);
+  EXPECT_NE(matches[east], matches[static_cast<std::size_t>(recess)]);
+  EXPECT_NEAR(matches[static_cast<std::size_t>(recess)]->offset_m - matches[east]->offset_m, -0.1, 0.005);
+  // Four walls, the recess, floor, ceiling, and perhaps the 10 cm return (0.3 m²).
+  EXPECT_GE(planes.size(), 7U) << test::Describe(planes);
+  EXPECT_LE(planes.size(), 8U) << test::Describe(planes);
+}
+
+TEST(ThermalPlanesWalls, APartitionWallsTwoFacesSeenFromTwoRoomsAreTwoPlanes) {
+  // Rooms x 0..3 and 3.1..6.1 (y 0..4, z 0..3) behind a 10 cm partition; each scanned from its centre.
+  Scene scene;
+  const int floor = scene.AddPlane(PlaneLabel::kFloor, {0, 0, 1}, "floor");
+  const int ceiling = scene.AddPlane(PlaneLabel::kCeiling, {0, 0, -1}, "ceiling");
+  const int south = scene.AddPlane(PlaneLabel::kWall, {0, 1, 0}, "south");
+  const int north = scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north");
+  const int west = scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "west");
+  const int east = scene.AddPlane(PlaneLabel::kWall, {-1, 0, 0}, "east");
+  const int face_a = scene.AddPlane(PlaneLabel::kWall, {-1, 0, 0}, "partition, room A side");
+  const int face_b = scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "partition, room B side");
+  for (const auto& [x0, x1] : {std::pair{0.0, 3.0}, std::pair{3.1, 6.1}}) {
+    scene.AddAxisRectangle(floor, 2, 0.0, {x0, 0.0}, {x1, 4.0});
+    scene.AddAxisRectangle(ceiling, 2, 3.0, {x0, 0.0}, {x1, 4.0});
+    scene.AddAxisRectangle(south, 1, 0.0, {0.0, x0}, {3.0, x1});
+    scene.AddAxisRectangle(north, 1, 4.0, {0.0, x0}, {3.0, x1});
+  }
+  scene.AddAxisRectangle(west, 0, 0.0, {0.0, 0.0}, {4.0, 3.0});
+  scene.AddAxisRectangle(east, 0, 6.1, {0.0, 0.0}, {4.0, 3.0});
+  scene.AddAxisRectangle(face_a, 0, 3.0, {0.0, 0.0}, {4.0, 3.0});
+  scene.AddAxisRectangle(face_b, 0, 3.1, {0.0, 0.0}, {4.0, 3.0});
+  const std::vector<Eigen::Isometry3d> poses = {ScannerPose(1.5, 2.0, 1.4, 10.0), ScannerPose(4.6, 2.0, 1.4, -30.0)};
+  const std::vector<Plane> planes = Build(scene, poses);
+  SCOPED_TRACE(test::Describe(planes));
+  const std::vector<const Plane*> matches = test::ExpectPlanesFound(scene, planes, poses, 0.05, 0.02, 0.3);
+  ASSERT_NE(matches[static_cast<std::size_t>(face_a)], nullptr);
+  ASSERT_NE(matches[static_cast<std::size_t>(face_b)], nullptr);
+  EXPECT_NE(matches[static_cast<std::size_t>(face_a)], matches[static_cast<std::size_t>(face_b)]);
+  EXPECT_NEAR(matches[static_cast<std::size_t>(face_a)]->offset_m, -3.0, 0.005);
+  EXPECT_NEAR(matches[static_cast<std::size_t>(face_b)]->offset_m, 3.1, 0.005);
+  // The shared floor, ceiling, south and north walls are one plane each across the partition: 8 planes.
+  EXPECT_EQ(planes.size(), 8U) << test::Describe(planes);
+}
+
+}  // namespace
+}  // namespace vantage::thermal_model
