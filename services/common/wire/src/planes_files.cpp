@@ -5,23 +5,25 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json.hpp>  // ordered_json: the keys in the order planes.json documents them
 
 namespace vantage {
 namespace {
 
-nlohmann::json Vector(const v1::Vector3& vector) { return nlohmann::json::array({vector.x(), vector.y(), vector.z()}); }
+nlohmann::ordered_json Vector(const v1::Vector3& vector) {
+  return nlohmann::ordered_json::array({vector.x(), vector.y(), vector.z()});
+}
 
-nlohmann::json Ring(const google::protobuf::RepeatedPtrField<v1::Vector3>& vertices) {
-  nlohmann::json ring = nlohmann::json::array();
+nlohmann::ordered_json Ring(const google::protobuf::RepeatedPtrField<v1::Vector3>& vertices) {
+  nlohmann::ordered_json ring = nlohmann::ordered_json::array();
   for (const v1::Vector3& vertex : vertices) ring.push_back(Vector(vertex));
   return ring;
 }
 
-nlohmann::json PlaneJson(const v1::Plane& plane) {
-  nlohmann::json holes = nlohmann::json::array();
+nlohmann::ordered_json PlaneJson(const v1::Plane& plane) {
+  nlohmann::ordered_json holes = nlohmann::ordered_json::array();
   for (const v1::Ring& hole : plane.holes()) holes.push_back(Ring(hole.vertices()));
-  nlohmann::json triangles = nlohmann::json::array();
+  nlohmann::ordered_json triangles = nlohmann::ordered_json::array();
   for (int i = 0; i + 2 < plane.triangles_size(); i += 3) {
     triangles.push_back({plane.triangles(i), plane.triangles(i + 1), plane.triangles(i + 2)});
   }
@@ -65,14 +67,14 @@ std::string PlaneLabelWord(v1::PlaneLabel label) {
 }
 
 std::string PlanesJson(const v1::PlaneModel& model) {
-  nlohmann::json planes = nlohmann::json::array();
+  nlohmann::ordered_json planes = nlohmann::ordered_json::array();
   for (const v1::Plane& plane : model.planes()) planes.push_back(PlaneJson(plane));
-  nlohmann::json scan_ids = nlohmann::json::array();
+  nlohmann::ordered_json scan_ids = nlohmann::ordered_json::array();
   for (const std::string& id : model.scan_ids()) scan_ids.push_back(id);
-  const nlohmann::json document = {{"frame", model.frame().empty() ? "mission" : model.frame()},
-                                   {"planes", std::move(planes)},
-                                   {"scan_ids", std::move(scan_ids)},
-                                   {"updated_at", model.updated_at()}};
+  const nlohmann::ordered_json document = {{"frame", model.frame().empty() ? "mission" : model.frame()},
+                                           {"planes", std::move(planes)},
+                                           {"scan_ids", std::move(scan_ids)},
+                                           {"updated_at", model.updated_at()}};
   return document.dump() + "\n";
 }
 
