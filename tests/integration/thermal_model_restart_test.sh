@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The thermal-model service killed mid-mission: two missions of the same simulated world and seed on one stack on
 # loopback (a real PostgreSQL), the first left alone, the second with vantage-thermal-model killed (SIGKILL) once its
-# planes hold two scans and started again after the next scan is registered without it.
+# planes hold two scans and started again once a plan step has been postponed for want of it.
 # Asserts: while the service is down the plan step waits (no plan after the scan registered meanwhile); both missions
 # complete; the restarted service is re-sent the scans it lost; the second mission's final planes are built from
 # every registered scan and equal the first's: the same count and labels, normals within 0.1 deg, offsets and
@@ -76,29 +76,21 @@ for _ in $(seq 1 2400); do
 done
 [ "$(modelled_count "$interrupted")" -ge 2 ] || fail "no planes of two scans after 10 minutes"
 stack_kill thermal-model
-registered_at_kill=$(registered_count "$interrupted")
-echo "killed vantage-thermal-model with $registered_at_kill scans registered, $(modelled_count "$interrupted") modelled"
-# The robot's next scan is registered without the service; its plan must wait for it.
+echo "killed vantage-thermal-model with $(registered_count "$interrupted") scans registered, \
+$(modelled_count "$interrupted") modelled"
+# The robot's next scan is registered without the service; its plan step waits for it (the calls are retried with
+# backoff, about 16 s in all, before the step is put off and tried again).
 for _ in $(seq 1 600); do
-  [ "$(registered_count "$interrupted")" -gt "$registered_at_kill" ] && break
+  grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" && break
   sleep 0.2
 done
+grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" \
+  || fail "the mission service did not postpone a plan step while the thermal-model service was down"
 last=$(sql "select coalesce(max(s.sequence), 0) from registrations r join scans s using (scan_id)
             where s.mission_id = '$interrupted' and r.passed")
-if [ "$(registered_count "$interrupted")" -gt "$registered_at_kill" ]; then
-  # The calls are retried with backoff (about 16 s in all) before the step is put off.
-  for _ in $(seq 1 300); do
-    grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" && break
-    sleep 0.2
-  done
-  grep -q "event=step_postponed mission=$interrupted" "$RUN_DIR/logs/mission.log" \
-    || fail "the mission service did not postpone the plan step"
-  [ "$(sql "select count(*) from plans where mission_id = '$interrupted' and after_scan = $last")" = 0 ] \
-    || fail "scan $last was planned after while the thermal-model service was down"
-  echo "scan $last registered while the service was down; its plan step is postponed"
-else
-  echo "no scan was registered within 2 minutes of the kill (the mission may be ending)"
-fi
+[ "$(sql "select count(*) from plans where mission_id = '$interrupted' and after_scan = $last")" = 0 ] \
+  || fail "scan $last was planned after while the thermal-model service was down"
+echo "scan $last is registered and its plan step postponed while the service is down"
 stack_start_thermal_model
 stack_wait_listening thermal-model 2 || fail "vantage-thermal-model did not restart"
 watch_mission "$interrupted"
