@@ -3,6 +3,10 @@ add_library(vantage_eval STATIC
   coverage.cpp raster_coverage.cpp sampled_surface.cpp viewpoints.cpp visibility.cpp errors.cpp report.cpp)
 target_include_directories(vantage_eval PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE vantage_geometry TBB::tbb nlohmann_json::nlohmann_json)
+# The plane map's ground truth (planar regions of the mesh, their visible part) and the paper's indexes; the
+# building model's Plane and polygon measures come from the thermal-model library.
+target_sources(vantage_eval PRIVATE plane_ground_truth.cpp plane_indexes.cpp)
+target_link_libraries(vantage_eval PUBLIC vantage_thermal_model)
 vantage_warnings(vantage_eval)
 
 add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp)
@@ -17,3 +21,5 @@ vantage_unit_test(eval_coverage_test vantage_eval)
 vantage_unit_test(eval_errors_test vantage_eval)
 vantage_unit_test(eval_visibility_test vantage_eval)
 vantage_unit_test(eval_report_test vantage_eval nlohmann_json::nlohmann_json)
+vantage_unit_test(eval_planes_ground_truth_test vantage_eval)
+vantage_unit_test(eval_planes_indexes_test vantage_eval)

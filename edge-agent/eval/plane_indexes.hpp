@@ -21,7 +21,7 @@ struct PlaneScoreSettings {
   // An estimated plane is true to a ground-truth plane when that plane's visible samples lying on it (as above) cover
   // at least this share of the estimated plane's area (so fragments of a split plane are not false).
   double true_min_share = 0.1;
-  double boundary_step_m = 0.02;  // outlines are sampled this densely along their edges for the Hausdorff distance
+  double boundary_step_m = 0.005;  // outlines are sampled this densely along their edges for the Hausdorff distance
 };
 
 // One ground-truth plane's indexes. A ground-truth plane split among several estimated planes is matched to the one
@@ -33,7 +33,7 @@ struct PlaneIndexes {
   double visible_area_m2 = 0.0;
   bool found = false;
   int matched = -1;             // index into the estimated planes, −1 when none matched
-  std::size_t pieces = 0;       // estimated planes holding some of it (more than 1: split)
+  std::size_t pieces = 0;       // estimated planes holding at least 5 % of it (more than 1: split)
   double matched_share = 0.0;   // of the visible area, on the matched estimated plane
   double coverage_share = 0.0;  // of the visible area, on any matching estimated plane
   bool label_correct = false;   // the matched plane's label is the ground truth's

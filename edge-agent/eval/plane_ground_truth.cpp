@@ -1,0 +1,286 @@
+#include "eval/plane_ground_truth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Geometry>
+
+#include "eval/coverage.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
+#include "vantage/thermal_model/concave_hull.hpp"
+#include "vantage/thermal_model/plane_projection.hpp"
+
+// Ground-truth planes: the mesh's triangles grouped by class into coplanar clusters, each cluster split into its
+// connected regions, each region sampled and kept where the scans came within visible_distance_m of it.
+namespace vantage::eval {
+
+namespace {
+
+struct TriangleFacts {
+  std::uint32_t index = 0;
+  Eigen::Vector3d normal;
+  Eigen::Vector3d centroid;
+  double area_m2 = 0.0;
+};
+
+thermal_model::PlaneLabel LabelOf(sim::SurfaceClass surface_class) {
+  switch (surface_class) {
+    case sim::SurfaceClass::kWall:
+      return thermal_model::PlaneLabel::kWall;
+    case sim::SurfaceClass::kFloor:
+      return thermal_model::PlaneLabel::kFloor;
+    case sim::SurfaceClass::kCeiling:
+      return thermal_model::PlaneLabel::kCeiling;
+    default:
+      return thermal_model::PlaneLabel::kOther;
+  }
+}
+
+// Union–find over a cluster's triangles.
+struct Components {
+  std::vector<std::size_t> parent;
+  explicit Components(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t Find(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void Join(std::size_t a, std::size_t b) { parent[Find(a)] = Find(b); }
+};
+
+double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
+  const auto point_segment = [](const Eigen::Vector2d& x, const Eigen::Vector2d& s, const Eigen::Vector2d& t) {
+    const Eigen::Vector2d st = t - s;
+    const double length2 = st.squaredNorm();
+    const double along = length2 > 0.0 ? std::clamp((x - s).dot(st) / length2, 0.0, 1.0) : 0.0;
+    return (x - (s + along * st)).norm();
+  };
+  const double d1 = Cross2(q - p, a - p), d2 = Cross2(q - p, b - p);
+  const double d3 = Cross2(b - a, p - a), d4 = Cross2(b - a, q - a);
+  if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0.0;
+  return std::min({point_segment(p, a, b), point_segment(q, a, b), point_segment(a, p, q), point_segment(b, p, q)});
+}
+
+bool InsideTriangle(const Eigen::Vector2d& x, const std::array<Eigen::Vector2d, 3>& t) {
+  const double s1 = Cross2(t[1] - t[0], x - t[0]), s2 = Cross2(t[2] - t[1], x - t[1]),
+               s3 = Cross2(t[0] - t[2], x - t[2]);
+  return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);
+}
+
+// Whether two triangles of one plane (in its 2D frame) come within `touching_m` of each other.
+bool Touch(const std::array<Eigen::Vector2d, 3>& a, const std::array<Eigen::Vector2d, 3>& b, double touching_m) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (SegmentDistance(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3]) <= touching_m) return true;
+    }
+  }
+  return InsideTriangle(a[0], b) || InsideTriangle(b[0], a);
+}
+
+// Coplanar clusters of one class's triangles, largest triangle first so each cluster's plane is its largest one's.
+std::vector<std::vector<TriangleFacts>> CoplanarClusters(const sim::TriangleMesh& mesh,
+                                                         std::vector<TriangleFacts> triangles,
+                                                         const PlaneGroundTruthSettings& settings) {
+  std::stable_sort(triangles.begin(), triangles.end(),
+                   [](const TriangleFacts& a, const TriangleFacts& b) { return a.area_m2 > b.area_m2; });
+  const double cos_limit = std::cos(settings.coplanar_angle_deg * M_PI / 180.0);
+  std::vector<std::vector<TriangleFacts>> clusters;
+  for (const TriangleFacts& triangle : triangles) {
+    std::vector<TriangleFacts>* home = nullptr;
+    for (auto& cluster : clusters) {
+      const TriangleFacts& seed = cluster.front();
+      if (seed.normal.dot(triangle.normal) < cos_limit) continue;
+      const double offset = seed.normal.dot(seed.centroid);
+      bool on_plane = true;
+      for (const std::uint32_t corner : mesh.triangles[triangle.index]) {
+        on_plane = on_plane && std::abs(seed.normal.dot(mesh.vertices[corner]) - offset) <= settings.coplanar_offset_m;
+      }
+      if (on_plane) {
+        home = &cluster;
+        break;
+      }
+    }
+    if (home != nullptr) {
+      home->push_back(triangle);
+    } else {
+      clusters.push_back({triangle});
+    }
+  }
+  return clusters;
+}
+
+// The connected regions of one coplanar cluster (a sweep over the triangles' extents in the plane).
+std::vector<std::vector<TriangleFacts>> ConnectedRegions(const sim::TriangleMesh& mesh,
+                                                         const std::vector<TriangleFacts>& cluster,
+                                                         const PlaneGroundTruthSettings& settings) {
+  const TriangleFacts& seed = cluster.front();
+  const thermal_model::PlaneFrame frame =
+      thermal_model::FrameOnPlane(seed.normal, seed.normal.dot(seed.centroid), seed.centroid);
+  std::vector<std::array<Eigen::Vector2d, 3>> flat(cluster.size());
+  std::vector<Eigen::AlignedBox2d> boxes(cluster.size());
+  for (std::size_t t = 0; t < cluster.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d relative =
+          mesh.vertices[mesh.triangles[cluster[t].index][static_cast<std::size_t>(k)]] - frame.origin;
+      flat[t][static_cast<std::size_t>(k)] = {relative.dot(frame.axis_u), relative.dot(frame.axis_v)};
+      boxes[t].extend(flat[t][static_cast<std::size_t>(k)]);
+    }
+  }
+  std::vector<std::size_t> order(cluster.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return boxes[a].min().x() < boxes[b].min().x(); });
+  Components components(cluster.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t a = order[i];
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const std::size_t b = order[j];
+      if (boxes[b].min().x() > boxes[a].max().x() + settings.touching_m) break;
+      if (boxes[b].min().y() > boxes[a].max().y() + settings.touching_m ||
+          boxes[a].min().y() > boxes[b].max().y() + settings.touching_m) {
+        continue;
+      }
+      if (components.Find(a) != components.Find(b) && Touch(flat[a], flat[b], settings.touching_m)) {
+        components.Join(a, b);
+      }
+    }
+  }
+  std::vector<std::vector<TriangleFacts>> regions;
+  std::vector<long> region_of(cluster.size(), -1);
+  for (std::size_t t = 0; t < cluster.size(); ++t) {
+    const std::size_t root = components.Find(t);
+    if (region_of[root] < 0) {
+      region_of[root] = static_cast<long>(regions.size());
+      regions.emplace_back();
+    }
+    regions[static_cast<std::size_t>(region_of[root])].push_back(cluster[t]);
+  }
+  return regions;
+}
+
+GroundTruthPlane MakeRegion(const std::vector<TriangleFacts>& region, sim::SurfaceClass surface_class) {
+  GroundTruthPlane plane;
+  plane.surface_class = surface_class;
+  plane.label = LabelOf(surface_class);
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const TriangleFacts& triangle : region) {
+    normal += triangle.area_m2 * triangle.normal;
+    centroid += triangle.area_m2 * triangle.centroid;
+    plane.area_m2 += triangle.area_m2;
+    plane.triangles.push_back(triangle.index);
+  }
+  std::sort(plane.triangles.begin(), plane.triangles.end());
+  plane.normal = normal.normalized();
+  centroid /= plane.area_m2;
+  double offset = 0.0;
+  for (const TriangleFacts& triangle : region) offset += triangle.area_m2 * plane.normal.dot(triangle.centroid);
+  plane.offset_m = offset / plane.area_m2;
+  plane.frame = thermal_model::FrameOnPlane(plane.normal, plane.offset_m, centroid);
+  return plane;
+}
+
+std::vector<GroundTruthPlane> Regions(const sim::TriangleMesh& mesh, const PlaneGroundTruthSettings& settings) {
+  std::vector<std::vector<TriangleFacts>> by_class(sim::kSurfaceClassCount);
+  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) {
+    const sim::SurfaceClass surface_class = mesh.classes[t];
+    if (!settings.include_other_classes && LabelOf(surface_class) == thermal_model::PlaneLabel::kOther) continue;
+    const auto& corners = mesh.triangles[t];
+    const Eigen::Vector3d a = mesh.vertices[corners[0]], b = mesh.vertices[corners[1]], c = mesh.vertices[corners[2]];
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    if (cross.norm() <= 1e-12) continue;
+    by_class[static_cast<std::size_t>(surface_class)].push_back(
+        {t, cross.normalized(), (a + b + c) / 3.0, cross.norm() / 2.0});
+  }
+  std::vector<GroundTruthPlane> planes;
+  for (std::size_t c = 0; c < by_class.size(); ++c) {
+    if (by_class[c].empty()) continue;
+    for (const auto& cluster : CoplanarClusters(mesh, by_class[c], settings)) {
+      for (const auto& region : ConnectedRegions(mesh, cluster, settings)) {
+        planes.push_back(MakeRegion(region, static_cast<sim::SurfaceClass>(c)));
+      }
+    }
+  }
+  // A stable order for ids: by class, then the region's lowest triangle.
+  std::stable_sort(planes.begin(), planes.end(), [](const GroundTruthPlane& a, const GroundTruthPlane& b) {
+    return a.surface_class != b.surface_class ? a.surface_class < b.surface_class
+                                              : a.triangles.front() < b.triangles.front();
+  });
+  for (std::size_t i = 0; i < planes.size(); ++i) planes[i].id = static_cast<std::uint32_t>(i);
+  return planes;
+}
+
+// Samples every region's triangles (one triangle at a time, as SampleSurfaceWithNormals does), with the region each
+// sample belongs to.
+std::vector<sim::SurfaceSample> SampleRegions(const sim::TriangleMesh& mesh,
+                                              const std::vector<GroundTruthPlane>& planes, double spacing_m,
+                                              std::vector<std::uint32_t>& region_of_sample) {
+  std::vector<sim::SurfaceSample> samples;
+  sim::TriangleMesh one;
+  one.triangles = {{0, 1, 2}};
+  one.classes = {sim::SurfaceClass::kWall};
+  for (const GroundTruthPlane& plane : planes) {
+    for (const std::uint32_t t : plane.triangles) {
+      const auto& corners = mesh.triangles[t];
+      one.vertices = {mesh.vertices[corners[0]], mesh.vertices[corners[1]], mesh.vertices[corners[2]]};
+      one.classes[0] = mesh.classes[t];
+      const auto triangle_samples = sim::SampleSurface(one, spacing_m);
+      samples.insert(samples.end(), triangle_samples.begin(), triangle_samples.end());
+      region_of_sample.insert(region_of_sample.end(), triangle_samples.size(), plane.id);
+    }
+  }
+  return samples;
+}
+
+// The visible samples' area, area centroid and outline.
+void SummariseVisible(GroundTruthPlane& plane, const PlaneGroundTruthSettings& settings) {
+  plane.visible_area_m2 = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < plane.visible_samples.size(); ++i) {
+    plane.visible_area_m2 += plane.visible_sample_area_m2[i];
+    moment += plane.visible_sample_area_m2[i] * plane.visible_samples[i];
+  }
+  if (plane.visible_area_m2 <= 0.0) return;
+  plane.visible_centroid = moment / plane.visible_area_m2;
+  // Cells of the sample spacing; gaps of up to two cells between samples close, specks of visible surface go.
+  const thermal_model::ConcaveHullSettings hull{
+      .cell_m = settings.sample_spacing_m, .closing_gap_m = 4.0 * settings.sample_spacing_m, .min_area_m2 = 0.05};
+  plane.visible_outline =
+      thermal_model::ConcaveHull(thermal_model::ProjectOntoPlane(plane.visible_samples, plane.frame), hull);
+}
+
+std::vector<GroundTruthPlane> WithVisibleSamples(const sim::TriangleMesh& mesh,
+                                                 const std::vector<Eigen::Vector3d>* scan_points_world,
+                                                 const PlaneGroundTruthSettings& settings) {
+  std::vector<GroundTruthPlane> planes = Regions(mesh, settings);
+  std::vector<std::uint32_t> region_of_sample;
+  const auto samples = SampleRegions(mesh, planes, settings.sample_spacing_m, region_of_sample);
+  const std::vector<std::uint8_t> visible =
+      scan_points_world == nullptr ? std::vector<std::uint8_t>(samples.size(), 1)
+                                   : CoveredSamples(samples, *scan_points_world, settings.visible_distance_m);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!visible[i]) continue;
+    GroundTruthPlane& plane = planes[region_of_sample[i]];
+    plane.visible_samples.push_back(samples[i].point);
+    plane.visible_sample_area_m2.push_back(samples[i].area_m2);
+  }
+  for (GroundTruthPlane& plane : planes) SummariseVisible(plane, settings);
+  return planes;
+}
+
+}  // namespace
+
+std::vector<GroundTruthPlane> PlaneRegions(const sim::TriangleMesh& mesh, const PlaneGroundTruthSettings& settings) {
+  return WithVisibleSamples(mesh, nullptr, settings);
+}
+
+std::vector<GroundTruthPlane> GroundTruthPlanes(const sim::TriangleMesh& mesh,
+                                                const std::vector<Eigen::Vector3d>& scan_points_world,
+                                                const PlaneGroundTruthSettings& settings) {
+  return WithVisibleSamples(mesh, &scan_points_world, settings);
+}
+
+}  // namespace vantage::eval

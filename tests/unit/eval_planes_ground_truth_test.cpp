@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "eval/plane_ground_truth.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
+#include "sim/worlds/world.hpp"
+#include "vantage/thermal_model/polygon_measures.hpp"
+
+namespace vantage::eval {
+namespace {
+
+using thermal_model::PlaneLabel;
+
+std::map<PlaneLabel, int> CountByLabel(const std::vector<GroundTruthPlane>& planes) {
+  std::map<PlaneLabel, int> counts;
+  for (const auto& plane : planes) ++counts[plane.label];
+  return counts;
+}
+
+// two_rooms (sim/worlds/two_rooms.cpp): each room has four walls, one of them the dividing wall's face with the door
+// (three quads around the opening, one region with a notch), so 8 walls; the two rooms' floors and the 0.2 m floor
+// strip through the door touch along T-junctions, so 1 floor; the ceilings are 2 (the dividing wall's top is not
+// exposed, the lintel's underside is a door face).
+TEST(PlaneGroundTruth, TwoRoomsRegionsFollowTheConstruction) {
+  const sim::World world = sim::MakeWorld("two_rooms", 1);
+  PlaneGroundTruthSettings settings;
+  settings.include_other_classes = false;
+  const auto planes = PlaneRegions(world.mesh, settings);
+  const auto counts = CountByLabel(planes);
+  EXPECT_EQ(counts.at(PlaneLabel::kWall), 8);
+  EXPECT_EQ(counts.at(PlaneLabel::kFloor), 1);
+  EXPECT_EQ(counts.at(PlaneLabel::kCeiling), 2);
+  EXPECT_EQ(counts.count(PlaneLabel::kOther), 0u);
+
+  int door_walls = 0;
+  for (const auto& plane : planes) {
+    EXPECT_EQ(plane.id, static_cast<std::uint32_t>(&plane - planes.data()));
+    if (plane.label == PlaneLabel::kFloor) {
+      EXPECT_NEAR(plane.normal.z(), 1.0, 1e-9);
+      EXPECT_NEAR(plane.offset_m, 0.0, 1e-9);
+    }
+    if (plane.label == PlaneLabel::kCeiling) {
+      EXPECT_NEAR(plane.normal.z(), -1.0, 1e-9);
+      EXPECT_NEAR(plane.offset_m, -3.0, 1e-9);  // −z = −3 at the ceiling
+    }
+    if (plane.label != PlaneLabel::kWall) continue;
+    EXPECT_NEAR(plane.normal.z(), 0.0, 1e-9);
+    // Every sample visible: the visible area is the region's, its outline the wall's rectangle (less the door).
+    EXPECT_NEAR(plane.visible_area_m2, plane.area_m2, 1e-6 * plane.area_m2);
+    ASSERT_EQ(plane.visible_outline.size(), 1u);
+    EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.area_m2, 0.05 * plane.area_m2);
+    const bool with_door = std::abs(plane.area_m2 - (5.0 * 3.0 - 1.0 * 2.1)) < 1e-9;
+    door_walls += with_door ? 1 : 0;
+    if (!with_door) {
+      EXPECT_TRUE(std::abs(plane.area_m2 - 21.0) < 1e-9 || std::abs(plane.area_m2 - 15.0) < 1e-9) << plane.area_m2;
+    }
+  }
+  EXPECT_EQ(door_walls, 2);
+}
+
+TEST(PlaneGroundTruth, OtherClassesBecomeOtherRegions) {
+  const sim::World world = sim::MakeWorld("two_rooms", 1);
+  const auto planes = PlaneRegions(world.mesh);
+  const auto counts = CountByLabel(planes);
+  EXPECT_EQ(counts.at(PlaneLabel::kWall), 8);
+  // The column's four sides, each box's four sides and top, the door opening's three faces.
+  EXPECT_EQ(counts.at(PlaneLabel::kOther), 4 + 3 * 5 + 3);
+}
+
+TEST(PlaneGroundTruth, OnlyWhatTheScansSawCounts) {
+  const sim::World world = sim::MakeWorld("two_rooms", 1);
+  PlaneGroundTruthSettings settings;
+  settings.include_other_classes = false;
+  // Scan points on room A's surfaces only (x < 6.9, 10 cm short of its dividing wall), and only below 1.5 m.
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& sample : sim::SampleSurface(world.mesh, 0.01)) {
+    if (sample.point.x() < 6.9 && sample.point.z() < 1.5) points.push_back(sample.point);
+  }
+  const auto planes = GroundTruthPlanes(world.mesh, points, settings);
+  ASSERT_EQ(planes.size(), 11u);
+  int seen_walls = 0;
+  for (const auto& plane : planes) {
+    Eigen::AlignedBox3d box;
+    for (const auto t : plane.triangles) {
+      for (const auto corner : world.mesh.triangles[t]) box.extend(world.mesh.vertices[corner]);
+    }
+    if (box.min().x() >= 6.95) {  // room A's dividing wall and all of room B
+      EXPECT_EQ(plane.visible_area_m2, 0.0);
+      EXPECT_TRUE(plane.visible_outline.empty());
+    } else if (plane.label == PlaneLabel::kCeiling) {
+      EXPECT_EQ(plane.visible_area_m2, 0.0);
+    } else if (plane.label == PlaneLabel::kWall) {
+      ++seen_walls;
+      // Below 1.5 m and short of x = 6.9: 5 × 1.5 m for the end wall, 6.9 × 1.5 m for the long ones.
+      const double length = std::abs(plane.normal.x()) > 0.5 ? 5.0 : std::min(box.max().x(), 6.9) - box.min().x();
+      EXPECT_NEAR(plane.visible_area_m2, length * 1.5, 0.03 * length * 1.5);
+      EXPECT_NEAR(plane.visible_centroid.z(), 0.75, 0.03);
+      ASSERT_EQ(plane.visible_outline.size(), 1u);
+      EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.visible_area_m2, 0.06 * plane.visible_area_m2);
+    }
+  }
+  EXPECT_EQ(seen_walls, 3);
+}
+
+}  // namespace
+}  // namespace vantage::eval
