@@ -17,7 +17,7 @@ target_sources(vantage_thermal_model PRIVATE lib/src/plane_projection.cpp lib/sr
 
 
 # --- unit tests of the polygons
-foreach(step projection measures triangulation hull simplify)
+foreach(step projection measures triangulation hull simplify random)
   vantage_unit_test(thermal_polygon_${step}_test vantage_thermal_model)
 endforeach()
 

@@ -131,22 +131,29 @@ constexpr int kStepI[4] = {1, 0, -1, 0};
 constexpr int kStepJ[4] = {0, 1, 0, -1};
 
 // Where a cell edge of the boundary really lies: at the cell's outermost point across it (sub-cell), or at the cell's
-// side for a cell the closing filled. Edges along u (directions 0, 2) give a v, edges along v a u.
+// side for a cell the closing filled. Edges along u (directions 0, 2) give a v, edges along v a u. The edge moves in
+// by less than half a cell, so a cell's opposite edges, and the corner of a reflex turn and the far edges of the cell
+// it cuts across, never cross: the ring stays simple.
 double EdgeCoordinate(const Raster& raster, const Edge& edge) {
+  constexpr double kMostInset = 0.45;  // of a cell
   const Eigen::Vector4d& extreme = raster.extremes[edge.cell];
   const int i = static_cast<int>(edge.cell % static_cast<std::size_t>(raster.width));
   const int j = static_cast<int>(edge.cell / static_cast<std::size_t>(raster.width));
   const Eigen::Vector2d low = raster.origin + raster.cell_m * Eigen::Vector2d(i, j);
-  const bool measured = !std::isnan(extreme[0]);
+  const Eigen::Vector2d high = low + Eigen::Vector2d::Constant(raster.cell_m);
+  const double most = kMostInset * raster.cell_m;
+  if (std::isnan(extreme[0])) {
+    return edge.direction == 0 ? low.y() : edge.direction == 1 ? high.x() : edge.direction == 2 ? high.y() : low.x();
+  }
   switch (edge.direction) {
     case 0:
-      return measured ? extreme[2] : low.y();  // bottom side
+      return std::min(extreme[2], low.y() + most);  // bottom side
     case 1:
-      return measured ? extreme[1] : low.x() + raster.cell_m;  // right side
+      return std::max(extreme[1], high.x() - most);  // right side
     case 2:
-      return measured ? extreme[3] : low.y() + raster.cell_m;  // top side
+      return std::max(extreme[3], high.y() - most);  // top side
     default:
-      return measured ? extreme[0] : low.x();  // left side
+      return std::min(extreme[0], low.x() + most);  // left side
   }
 }
 

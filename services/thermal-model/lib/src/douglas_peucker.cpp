@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numeric>
 
 #include "vantage/thermal_model/polygon_measures.hpp"
 
@@ -133,15 +134,23 @@ bool MergeCornerPair(const std::vector<Eigen::Vector2d>& ring, double tolerance_
   return false;
 }
 
-}  // namespace
+std::vector<Eigen::Vector2d> Pick(const std::vector<Eigen::Vector2d>& ring, const std::vector<std::size_t>& indices) {
+  std::vector<Eigen::Vector2d> picked;
+  picked.reserve(indices.size());
+  for (const std::size_t i : indices) picked.push_back(ring[i]);
+  return picked;
+}
 
-std::vector<Eigen::Vector2d> SimplifyRing(const std::vector<Eigen::Vector2d>& ring, double tolerance_m) {
+// The kept vertexes' indices, in ring order; every index when the ring cannot be simplified.
+std::vector<std::size_t> SimplifiedIndices(const std::vector<Eigen::Vector2d>& ring, double tolerance_m) {
   const std::size_t n = ring.size();
-  if (n <= 3) return ring;
+  std::vector<std::size_t> all(n);
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  if (n <= 3) return all;
   // Two anchors far apart: for a convex-ish ring both are corners, so no anchor is left standing on a straight edge.
   const std::size_t anchor_a = FarthestFrom(ring, ring[0]);
   const std::size_t anchor_b = FarthestFrom(ring, ring[anchor_a]);
-  if (anchor_a == anchor_b) return ring;
+  if (anchor_a == anchor_b) return all;
   const std::size_t low = std::min(anchor_a, anchor_b);
   const std::size_t high = std::max(anchor_a, anchor_b);
   std::vector<bool> keep(n, false);
@@ -177,22 +186,98 @@ std::vector<Eigen::Vector2d> SimplifyRing(const std::vector<Eigen::Vector2d>& ri
     kept.push_back(farthest_index);
     std::sort(kept.begin(), kept.end());
   }
-  std::vector<Eigen::Vector2d> simplified;
-  simplified.reserve(kept.size());
-  for (const std::size_t i : kept) simplified.push_back(ring[i]);
   // A simplification that flipped or flattened the ring is no simplification of it.
-  if (SignedArea(simplified) * SignedArea(ring) <= 0.0) return ring;
-  return simplified;
+  if (SignedArea(Pick(ring, kept)) * SignedArea(ring) <= 0.0) return all;
+  return kept;
+}
+
+// Whether segments pq and ab cross, overlap, or one ends inside the other (sharing an endpoint does not count).
+bool SegmentsMeet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                  const Eigen::Vector2d& b) {
+  if (p == a || p == b || q == a || q == b) return false;
+  const auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double d1 = cross(q - p, a - p), d2 = cross(q - p, b - p);
+  const double d3 = cross(b - a, p - a), d4 = cross(b - a, q - a);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  const auto within = [](const Eigen::Vector2d& s, const Eigen::Vector2d& t, const Eigen::Vector2d& x) {
+    return (x - s).dot(t - s) > 0.0 && (x - t).dot(s - t) > 0.0;
+  };
+  return (d1 == 0 && within(p, q, a)) || (d2 == 0 && within(p, q, b)) || (d3 == 0 && within(a, b, p)) ||
+         (d4 == 0 && within(a, b, q));
+}
+
+// Douglas–Peucker keeps each ring within the tolerance but not apart from itself and the polygon's other rings: a
+// narrow neck or a hole near the outline can come out crossed, which no triangulation survives. Each edge of a
+// crossing gets back the dropped vertex farthest from it until nothing crosses (at worst the input rings).
+void RepairCrossings(const std::vector<const std::vector<Eigen::Vector2d>*>& rings,
+                     std::vector<std::vector<std::size_t>>& kept) {
+  for (bool repaired = true; repaired;) {
+    repaired = false;
+    struct Segment {
+      std::size_t ring, k;
+      Eigen::Vector2d a, b;
+    };
+    std::vector<Segment> segments;
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      for (std::size_t k = 0; k < kept[r].size(); ++k) {
+        segments.push_back({r, k, (*rings[r])[kept[r][k]], (*rings[r])[kept[r][(k + 1) % kept[r].size()]]});
+      }
+    }
+    std::vector<std::vector<std::size_t>> crossed(rings.size());
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      for (std::size_t j = i + 1; j < segments.size(); ++j) {
+        if (SegmentsMeet(segments[i].a, segments[i].b, segments[j].a, segments[j].b)) {
+          crossed[segments[i].ring].push_back(segments[i].k);
+          crossed[segments[j].ring].push_back(segments[j].k);
+        }
+      }
+    }
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      const std::vector<Eigen::Vector2d>& ring = *rings[r];
+      std::sort(crossed[r].begin(), crossed[r].end());
+      crossed[r].erase(std::unique(crossed[r].begin(), crossed[r].end()), crossed[r].end());
+      std::vector<std::size_t> added;
+      for (const std::size_t k : crossed[r]) {
+        const std::size_t from = kept[r][k];
+        const std::size_t to = kept[r][(k + 1) % kept[r].size()];
+        double farthest = -1.0;
+        std::size_t farthest_index = from;
+        for (std::size_t i = (from + 1) % ring.size(); i != to; i = (i + 1) % ring.size()) {
+          const double distance = DistanceToSegment(ring[i], ring[from], ring[to]);
+          if (distance > farthest) {
+            farthest = distance;
+            farthest_index = i;
+          }
+        }
+        if (farthest >= 0.0) added.push_back(farthest_index);
+      }
+      if (added.empty()) continue;
+      kept[r].insert(kept[r].end(), added.begin(), added.end());
+      std::sort(kept[r].begin(), kept[r].end());  // still the ring's cyclic order, from its lowest index
+      repaired = true;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> SimplifyRing(const std::vector<Eigen::Vector2d>& ring, double tolerance_m) {
+  std::vector<std::vector<std::size_t>> kept{SimplifiedIndices(ring, tolerance_m)};
+  RepairCrossings({&ring}, kept);
+  return Pick(ring, kept[0]);
 }
 
 Polygon2 SimplifyPolygon(const Polygon2& polygon, double tolerance_m) {
-  Polygon2 simplified;
-  simplified.outline = SimplifyRing(polygon.outline, tolerance_m);
+  std::vector<const std::vector<Eigen::Vector2d>*> rings{&polygon.outline};
   for (const auto& hole : polygon.holes) {
-    if (hole.size() < 3) continue;
-    auto ring = SimplifyRing(hole, tolerance_m);
-    if (ring.size() >= 3) simplified.holes.push_back(std::move(ring));
+    if (hole.size() >= 3) rings.push_back(&hole);
   }
+  std::vector<std::vector<std::size_t>> kept;
+  for (const auto* ring : rings) kept.push_back(SimplifiedIndices(*ring, tolerance_m));
+  RepairCrossings(rings, kept);
+  Polygon2 simplified;
+  simplified.outline = Pick(polygon.outline, kept[0]);
+  for (std::size_t r = 1; r < rings.size(); ++r) simplified.holes.push_back(Pick(*rings[r], kept[r]));
   return simplified;
 }
 
