@@ -245,9 +245,10 @@ void SummariseVisible(GroundTruthPlane& plane, const PlaneGroundTruthSettings& s
   }
   if (plane.visible_area_m2 <= 0.0) return;
   plane.visible_centroid = moment / plane.visible_area_m2;
-  // Cells of the sample spacing; gaps of up to two cells between samples close, specks of visible surface go.
-  const thermal_model::ConcaveHullSettings hull{
-      .cell_m = settings.sample_spacing_m, .closing_gap_m = 4.0 * settings.sample_spacing_m, .min_area_m2 = 0.05};
+  // Cells of the sample spacing; gaps of up to four cells between samples close.
+  const thermal_model::ConcaveHullSettings hull{.cell_m = settings.sample_spacing_m,
+                                                .closing_gap_m = 4.0 * settings.sample_spacing_m,
+                                                .min_area_m2 = settings.outline_min_area_m2};
   plane.visible_outline =
       thermal_model::ConcaveHull(thermal_model::ProjectOntoPlane(plane.visible_samples, plane.frame), hull);
 }

@@ -20,6 +20,9 @@ struct PlaneGroundTruthSettings {
   // The region's surface is sampled this densely; a sample is visible when a scan point lies within visible_distance_m.
   double sample_spacing_m = 0.03;
   double visible_distance_m = 0.02;
+  // Visible patches smaller than this are left out of the visible outline (not out of the visible area): the plane
+  // map drops planes below its min_plane_area_m2, so specks seen through gaps would only inflate the boundary error.
+  double outline_min_area_m2 = 0.25;
   // Regions of the other classes (columns, beams, doors, windows, ducts, pipes, furniture) are kept too, labelled
   // kOther, so the score can tell a wall found on a column's face from one found on nothing.
   bool include_other_classes = true;

@@ -115,8 +115,9 @@ struct Overlaps {
   double labelled_m2 = 0.0;                           // on one with the ground truth's label
 };
 
+// Over the estimated planes `only` lists (all when it is null).
 Overlaps Overlap(const GroundTruthPlane& truth, const std::vector<Estimated>& estimated,
-                 const PlaneScoreSettings& settings) {
+                 const PlaneScoreSettings& settings, const std::vector<int>* only = nullptr) {
   Overlaps overlaps;
   if (truth.visible_samples.empty()) return overlaps;
   Eigen::AlignedBox3d truth_box;
@@ -131,6 +132,7 @@ Overlaps Overlap(const GroundTruthPlane& truth, const std::vector<Estimated>& es
   std::vector<std::uint8_t> covered(truth.visible_samples.size(), 0), labelled(truth.visible_samples.size(), 0);
   for (std::size_t e = 0; e < estimated.size(); ++e) {
     const Estimated& plane = estimated[e];
+    if (only != nullptr && std::find(only->begin(), only->end(), static_cast<int>(e)) == only->end()) continue;
     if (plane.polygon.outline.size() < 3 || plane.normal.dot(truth.normal) < cos_limit) continue;
     if (!plane.box.intersects(truth_box)) continue;
     double area = 0.0;
@@ -189,52 +191,80 @@ double DirectedHausdorff(const std::vector<Eigen::Vector2d>& from, const std::ve
   return std::sqrt(largest);
 }
 
-// The symmetric Hausdorff distance between the ground truth's visible outline and the estimated polygon, both in the
-// ground-truth plane's frame (the estimated vertexes projected onto it).
-double BoundaryError(const GroundTruthPlane& truth, const thermal_model::Plane& plane, double step_m) {
-  if (truth.visible_outline.empty() || plane.vertices.size() < 3) return INFINITY;
-  Polygon2 projected;
-  projected.outline = thermal_model::ProjectOntoPlane(plane.vertices, truth.frame);
-  for (const auto& hole : plane.holes) projected.holes.push_back(thermal_model::ProjectOntoPlane(hole, truth.frame));
+// The symmetric Hausdorff distance between the ground truth's visible outline and the outlines of its pieces, all in
+// the ground-truth plane's frame (the estimated vertexes projected onto it).
+double BoundaryError(const GroundTruthPlane& truth, const std::vector<const thermal_model::Plane*>& pieces,
+                     double step_m) {
+  std::vector<Polygon2> projected;
+  for (const thermal_model::Plane* plane : pieces) {
+    if (plane->vertices.size() < 3) continue;
+    Polygon2 polygon;
+    polygon.outline = thermal_model::ProjectOntoPlane(plane->vertices, truth.frame);
+    for (const auto& hole : plane->holes) polygon.holes.push_back(thermal_model::ProjectOntoPlane(hole, truth.frame));
+    projected.push_back(std::move(polygon));
+  }
+  if (truth.visible_outline.empty() || projected.empty()) return INFINITY;
   const auto truth_points = SampleOutlines(truth.visible_outline, step_m);
-  const auto estimated_points = SampleOutlines({projected}, step_m);
+  const auto estimated_points = SampleOutlines(projected, step_m);
   return std::max(DirectedHausdorff(truth_points, estimated_points), DirectedHausdorff(estimated_points, truth_points));
 }
 
-PlaneIndexes Index(const GroundTruthPlane& truth, const Overlaps& overlaps, const std::vector<Estimated>& estimated,
+// The estimated planes true to a ground-truth plane: facing its way, with at least true_min_share of their area
+// covered by its visible samples lying on them.
+std::vector<int> Pieces(const Overlaps& overlaps, const std::vector<Estimated>& estimated,
+                        const PlaneScoreSettings& settings) {
+  std::vector<int> pieces;
+  for (const auto& [e, area] : overlaps.area_by_plane) {
+    if (area >= settings.true_min_share * estimated[static_cast<std::size_t>(e)].area_m2) pieces.push_back(e);
+  }
+  return pieces;
+}
+
+PlaneIndexes Index(const GroundTruthPlane& truth, const Overlaps& overlaps, const std::vector<int>& pieces,
+                   double pieces_cover_m2, const std::vector<Estimated>& estimated,
                    const std::vector<thermal_model::Plane>& planes, const PlaneScoreSettings& settings) {
   PlaneIndexes indexes;
   indexes.ground_truth_id = truth.id;
   indexes.label = truth.label;
   indexes.visible_area_m2 = truth.visible_area_m2;
-  if (truth.visible_area_m2 <= 0.0) return indexes;
+  indexes.visible_patches = truth.visible_outline.size();
+  indexes.pieces = pieces.size();
+  if (truth.visible_area_m2 <= 0.0 || pieces.empty()) return indexes;
   double best = 0.0;
   for (const auto& [e, area] : overlaps.area_by_plane) {
-    if (area > best) {
+    if (area > best && std::find(pieces.begin(), pieces.end(), e) != pieces.end()) {
       best = area;
       indexes.matched = e;
     }
-    if (area >= 0.05 * truth.visible_area_m2) ++indexes.pieces;
   }
   indexes.matched_share = best / truth.visible_area_m2;
-  indexes.coverage_share = overlaps.covered_m2 / truth.visible_area_m2;
-  indexes.found = indexes.matched >= 0 && indexes.coverage_share >= settings.found_min_share;
-  if (indexes.matched < 0) return indexes;
-  const Estimated& match = estimated[static_cast<std::size_t>(indexes.matched)];
-  const thermal_model::Plane& plane = planes[static_cast<std::size_t>(indexes.matched)];
-  indexes.label_correct = plane.label == truth.label;
-  const Eigen::Vector3d centre = thermal_model::LiftFromPlane(thermal_model::AreaCentroid(match.polygon), match.frame);
-  indexes.centre_distance_m = (centre - truth.visible_centroid).norm();
-  const auto farthest = [&](const std::vector<Eigen::Vector3d>& ring) {
-    for (const auto& vertex : ring) {
-      indexes.vertex_distance_m =
-          std::max(indexes.vertex_distance_m, std::abs(truth.normal.dot(vertex) - truth.offset_m));
-    }
-  };
-  farthest(plane.vertices);
-  for (const auto& hole : plane.holes) farthest(hole);
-  indexes.angle_deg = std::acos(std::clamp(match.normal.dot(truth.normal), -1.0, 1.0)) * 180.0 / M_PI;
-  indexes.boundary_error_m = BoundaryError(truth, plane, settings.boundary_step_m);
+  indexes.coverage_share = pieces_cover_m2 / truth.visible_area_m2;
+  indexes.found = indexes.coverage_share >= settings.found_min_share;
+  indexes.label_correct = planes[static_cast<std::size_t>(indexes.matched)].label == truth.label;
+  // The ground-truth plane's estimate is the union of its pieces: their area-weighted centre, their farthest vertex,
+  // their largest angle, their outlines.
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  std::vector<const thermal_model::Plane*> piece_planes;
+  for (const int e : pieces) {
+    const Estimated& piece = estimated[static_cast<std::size_t>(e)];
+    const thermal_model::Plane& plane = planes[static_cast<std::size_t>(e)];
+    piece_planes.push_back(&plane);
+    moment += piece.area_m2 * thermal_model::LiftFromPlane(thermal_model::AreaCentroid(piece.polygon), piece.frame);
+    area += piece.area_m2;
+    const auto farthest = [&](const std::vector<Eigen::Vector3d>& ring) {
+      for (const auto& vertex : ring) {
+        indexes.vertex_distance_m =
+            std::max(indexes.vertex_distance_m, std::abs(truth.normal.dot(vertex) - truth.offset_m));
+      }
+    };
+    farthest(plane.vertices);
+    for (const auto& hole : plane.holes) farthest(hole);
+    indexes.angle_deg =
+        std::max(indexes.angle_deg, std::acos(std::clamp(piece.normal.dot(truth.normal), -1.0, 1.0)) * 180.0 / M_PI);
+  }
+  indexes.centre_distance_m = area > 0.0 ? (moment / area - truth.visible_centroid).norm() : INFINITY;
+  indexes.boundary_error_m = BoundaryError(truth, piece_planes, settings.boundary_step_m);
   return indexes;
 }
 
@@ -284,23 +314,29 @@ PlaneMapScore ScorePlanes(const std::vector<GroundTruthPlane>& ground_truth,
   // Per estimated plane: whether it is true to a ground-truth plane of its own label, and to one of any label.
   std::vector<std::uint8_t> true_to_label(estimated.size(), 0), true_to_any(estimated.size(), 0);
   std::vector<Overlaps> overlaps_of(ground_truth.size());
-  tbb::parallel_for(std::size_t{0}, ground_truth.size(),
-                    [&](std::size_t g) { overlaps_of[g] = Overlap(ground_truth[g], prepared, settings); });
+  std::vector<std::vector<int>> pieces_of(ground_truth.size());
+  std::vector<double> pieces_cover_m2(ground_truth.size(), 0.0);
+  tbb::parallel_for(std::size_t{0}, ground_truth.size(), [&](std::size_t g) {
+    overlaps_of[g] = Overlap(ground_truth[g], prepared, settings);
+    pieces_of[g] = Pieces(overlaps_of[g], prepared, settings);
+    if (!pieces_of[g].empty())
+      pieces_cover_m2[g] = Overlap(ground_truth[g], prepared, settings, &pieces_of[g]).covered_m2;
+  });
   for (std::size_t g = 0; g < ground_truth.size(); ++g) {
     const GroundTruthPlane& truth = ground_truth[g];
-    const Overlaps& overlaps = overlaps_of[g];
-    for (const auto& [e, area] : overlaps.area_by_plane) {
-      const Estimated& plane = prepared[static_cast<std::size_t>(e)];
-      if (area < settings.true_min_share * plane.area_m2) continue;
+    for (const int e : pieces_of[g]) {
       true_to_any[static_cast<std::size_t>(e)] = 1;
-      if (plane.label == truth.label) true_to_label[static_cast<std::size_t>(e)] = 1;
+      if (prepared[static_cast<std::size_t>(e)].label == truth.label) true_to_label[static_cast<std::size_t>(e)] = 1;
     }
     if (!truth.structural()) continue;
     score.visible_structural_area_m2 += truth.visible_area_m2;
-    score.labelled_area_m2 += overlaps.labelled_m2;
+    score.labelled_area_m2 += overlaps_of[g].labelled_m2;
     if (truth.visible_area_m2 < settings.min_visible_area_m2) continue;
     ++score.judged;
-    score.planes.push_back(Index(truth, overlaps, prepared, estimated, settings));
+    score.planes.push_back(
+        Index(truth, overlaps_of[g], pieces_of[g], pieces_cover_m2[g], prepared, estimated, settings));
+    const PlaneIndexes& indexes = score.planes.back();
+    if (indexes.found && indexes.pieces > std::max<std::size_t>(1, indexes.visible_patches)) ++score.over_segmented;
   }
   std::vector<int> false_other;
   for (std::size_t e = 0; e < estimated.size(); ++e) {

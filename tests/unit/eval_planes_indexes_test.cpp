@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "eval/plane_indexes.hpp"
+#include "sim/mesh_io/surface_sampling.hpp"
 #include "vantage/thermal_model/polygon_measures.hpp"
 
 namespace vantage::eval {
@@ -135,22 +136,48 @@ TEST(PlaneIndexes, SpuriousAndMislabelledPlanesAreFalse) {
   EXPECT_EQ(score.found, 6u);  // the true planes are still all found
 }
 
-TEST(PlaneIndexes, SplitPlaneIsMatchedToItsLargestPieceAndFoundByAll) {
+TEST(PlaneIndexes, SplitPlaneIsJudgedAsTheUnionOfItsPiecesAndCountedOverSegmented) {
   const auto truth = PlaneRegions(BoxRoom());
   std::vector<Plane> map = PerfectMap();
-  // The wall x = 0 as two pieces, 1.5 m and 2.5 m wide.
+  // The wall x = 0 as two pieces, 1.5 m and 2.5 m wide, though the scans saw it whole.
   map[2] = Rectangle(PlaneLabel::kWall, V(0, 0, 0), V(0, 1.5, 0), V(0, 0, 3));
   map.push_back(Rectangle(PlaneLabel::kWall, V(0, 1.5, 0), V(0, 2.5, 0), V(0, 0, 3)));
   const PlaneMapScore score = ScorePlanes(truth, map);
   const PlaneIndexes& split = IndexesOfWallAtXZero(score, truth);
   EXPECT_TRUE(split.found);
   EXPECT_EQ(split.pieces, 2u);
-  EXPECT_EQ(split.matched, 6);
+  EXPECT_EQ(split.visible_patches, 1u);
+  EXPECT_EQ(split.matched, 6);  // the larger piece
   EXPECT_NEAR(split.matched_share, 2.5 / 4.0, 0.01);
   EXPECT_NEAR(split.coverage_share, 1.0, 1e-3);
-  // The larger piece's centre (0, 2.75, 1.5) against the wall's (0, 2, 1.5).
-  EXPECT_NEAR(split.centre_distance_m, 0.75, 0.005);
+  // The pieces' area-weighted centre is the wall's.
+  EXPECT_LT(split.centre_distance_m, 0.005);
+  EXPECT_EQ(score.over_segmented, 1u);
   EXPECT_EQ(score.false_structural, 0u);
+}
+
+TEST(PlaneIndexes, PlaneSeenInTwoPatchesAsTwoPiecesIsNotOverSegmented) {
+  const sim::TriangleMesh room = BoxRoom();
+  // Scan points everywhere but behind a column standing against the wall x = 0: the wall's band y in [1.5, 2.5] and
+  // the floor and ceiling there.
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& sample : sim::SampleSurface(room, 0.01)) {
+    const bool hidden = sample.point.x() < 0.2 && sample.point.y() > 1.5 && sample.point.y() < 2.5;
+    if (!hidden) points.push_back(sample.point);
+  }
+  const auto truth = GroundTruthPlanes(room, points);
+  std::vector<Plane> map = PerfectMap();
+  map[2] = Rectangle(PlaneLabel::kWall, V(0, 0, 0), V(0, 1.5, 0), V(0, 0, 3));
+  map.push_back(Rectangle(PlaneLabel::kWall, V(0, 2.5, 0), V(0, 1.5, 0), V(0, 0, 3)));
+  const PlaneMapScore score = ScorePlanes(truth, map);
+  const PlaneIndexes& wall = IndexesOfWallAtXZero(score, truth);
+  EXPECT_NEAR(wall.visible_area_m2, 9.0, 0.2);  // 2 cm either side of the band are within reach of a point
+  EXPECT_EQ(wall.visible_patches, 2u);
+  EXPECT_EQ(wall.pieces, 2u);
+  EXPECT_TRUE(wall.found);
+  EXPECT_LT(wall.centre_distance_m, 0.01);
+  EXPECT_LT(wall.boundary_error_m, 0.05);
+  EXPECT_EQ(score.over_segmented, 0u);
 }
 
 TEST(PlaneIndexes, PlanesInWorldMovesPlanesRigidly) {
