@@ -10,7 +10,8 @@ target_link_libraries(vantage_eval PUBLIC vantage_thermal_model)
 vantage_warnings(vantage_eval)
 
 add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp)
-target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_rpc)
+target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_rpc vantage_thermal_model_server
+                      nlohmann_json::nlohmann_json)
 vantage_warnings(vantage-eval)
 
 add_executable(vantage-sim-scan ${PROJECT_SOURCE_DIR}/edge-agent/tools/sim_scan_main.cpp)

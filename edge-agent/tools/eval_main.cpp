@@ -15,14 +15,18 @@
 #include <vector>
 
 #include <grpcpp/grpcpp.h>
+#include <nlohmann/json.hpp>
 
 #include "agent/step_times.hpp"
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
+#include "eval/plane_ground_truth.hpp"
+#include "eval/plane_indexes.hpp"
 #include "eval/raster_coverage.hpp"
 #include "eval/report.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
+#include "model_conversion.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/flags.hpp"
@@ -171,6 +175,56 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
   return 0;
 }
 
+// The plane model against the world's planar regions as far as the scans saw them (wall-climbing paper IV.B: dc, dv,
+// a; and what the paper leaves out: found share, labelled area, boundary error, false planes); planes_score.json.
+std::string ScorePlaneModel(const vantage::v1::PlaneModel& model, const vantage::sim::World& world,
+                            const std::vector<Eigen::Vector3d>& points_world,
+                            const Eigen::Isometry3d& world_from_mission) {
+  std::vector<vantage::thermal_model::Plane> planes;
+  for (const vantage::v1::Plane& plane : model.planes()) planes.push_back(vantage::thermal_model::FromProto(plane));
+  const auto ground_truth = vantage::eval::GroundTruthPlanes(world.mesh, points_world);
+  const vantage::eval::PlaneMapScore score =
+      vantage::eval::ScorePlanes(ground_truth, vantage::eval::PlanesInWorld(planes, world_from_mission));
+  std::printf(
+      "planes: %zu estimated; structural ground-truth planes >= 1 m2 seen: %zu, found %zu (%.1f %%); dc median %.3f "
+      "max %.3f m, dv median %.3f max %.3f m, a median %.2f max %.2f deg, boundary median %.3f max %.3f m; "
+      "labelled area %.1f %% of %.1f m2; false structural %zu, false other %zu\n",
+      planes.size(), score.judged, score.found, 100.0 * score.found_share, score.centre_distance_median_m,
+      score.centre_distance_max_m, score.vertex_distance_median_m, score.vertex_distance_max_m, score.angle_median_deg,
+      score.angle_max_deg, score.boundary_error_median_m, score.boundary_error_max_m, 100.0 * score.labelled_area_share,
+      score.visible_structural_area_m2, score.false_structural, score.false_other);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const vantage::eval::PlaneIndexes& plane : score.planes) {
+    rows.push_back({{"ground_truth_id", plane.ground_truth_id},
+                    {"label", std::string(vantage::thermal_model::LabelName(plane.label))},
+                    {"visible_area_m2", plane.visible_area_m2},
+                    {"found", plane.found},
+                    {"label_correct", plane.label_correct},
+                    {"dc_m", plane.centre_distance_m},
+                    {"dv_m", plane.vertex_distance_m},
+                    {"a_deg", plane.angle_deg},
+                    {"boundary_error_m", plane.boundary_error_m}});
+  }
+  const nlohmann::ordered_json document = {{"estimated_planes", planes.size()},
+                                           {"judged", score.judged},
+                                           {"found", score.found},
+                                           {"found_share", score.found_share},
+                                           {"dc_median_m", score.centre_distance_median_m},
+                                           {"dc_max_m", score.centre_distance_max_m},
+                                           {"dv_median_m", score.vertex_distance_median_m},
+                                           {"dv_max_m", score.vertex_distance_max_m},
+                                           {"a_median_deg", score.angle_median_deg},
+                                           {"a_max_deg", score.angle_max_deg},
+                                           {"boundary_error_median_m", score.boundary_error_median_m},
+                                           {"boundary_error_max_m", score.boundary_error_max_m},
+                                           {"labelled_area_share", score.labelled_area_share},
+                                           {"visible_structural_area_m2", score.visible_structural_area_m2},
+                                           {"false_structural", score.false_structural},
+                                           {"false_other", score.false_other},
+                                           {"planes", std::move(rows)}};
+  return document.dump(2) + "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,6 +243,10 @@ int main(int argc, char** argv) {
       {"scanner-height-m", "1.4", "scanner height of the visible surface's viewpoints", ""},
       {"raster-cell-m", "0.1", "cell size of the top-down raster coverage", ""},
       {"cloud", "", "evaluate this PLY (world frame) instead of a mission; --fleet and --mission are not used", ""},
+      {"score-planes", "true",
+       "score the plane model against the world's planar regions (dc, dv, a, found and labelled shares, false "
+       "planes; planes_score.json)",
+       ""},
       {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
       {"timeout-s", "120", "deadline of each call to the fleet service", ""}};
   for (const Threshold& threshold : Thresholds()) {
@@ -270,6 +328,10 @@ int main(int argc, char** argv) {
     vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");
     WriteFile(out_dir / "planes.json", vantage::PlanesJson(planes));
     WriteFile(out_dir / "planes.obj", vantage::PlanesObj(planes));
+    if (flags.GetBool("score-planes")) {
+      WriteFile(out_dir / "planes_score.json",
+                ScorePlaneModel(planes, world, points_world, report.errors.world_from_mission));
+    }
   }
   std::cout << vantage::eval::SummaryTable(report) << "wrote " << (out_dir / "summary.json").string() << "\n";
 

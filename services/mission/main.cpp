@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
           {"max-long-poll-s", "10", "longest a NextTask call waits for a task", ""},
           {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
           {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
+          {"thermal-model-deadline-s", "120",
+           "deadline of one call to the thermal-model service (AddScan: a plane update)", ""},
           {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
           {"refine-poses", "true", "refine every scan's pose with the registration service's pose graph",
            "VANTAGE_REFINE_POSES"},
@@ -69,6 +71,8 @@ int main(int argc, char** argv) {
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("registration-deadline-s") * 1000));
     orchestrator_settings.planner_deadline =
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("planner-deadline-s") * 1000));
+    orchestrator_settings.thermal_model_deadline =
+        std::chrono::milliseconds(static_cast<long>(flags.GetDouble("thermal-model-deadline-s") * 1000));
     orchestrator_settings.mep_phase = flags.GetBool("mep-phase");
     orchestrator_settings.refine_poses = flags.GetBool("refine-poses");
     mission::Orchestrator orchestrator(

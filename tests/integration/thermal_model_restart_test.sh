@@ -109,7 +109,9 @@ done
 echo "== the final planes of both missions, over the fleet API"
 for mission in "$reference" "$interrupted"; do
   "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission" --world "$world" \
-    --seed "$seed" --visible false --out "$RUN_DIR/result-$mission" >/dev/null || fail "vantage-eval of $mission"
+    --seed "$seed" --visible false --out "$RUN_DIR/result-$mission" >"$RUN_DIR/eval-$mission.log" \
+    || fail "vantage-eval of $mission"
+  grep "^planes:" "$RUN_DIR/eval-$mission.log" || true
   for file in planes.json planes.obj; do
     [ -s "$RUN_DIR/result-$mission/$file" ] || fail "vantage-eval wrote no $file for $mission"
   done

@@ -20,8 +20,8 @@ namespace vantage::mission {
 struct OrchestratorSettings {
   std::chrono::milliseconds registration_deadline{120000};
   std::chrono::milliseconds planner_deadline{120000};
-  std::chrono::milliseconds map_update_deadline{60000};     // PutScan, InsertScan
-  std::chrono::milliseconds thermal_model_deadline{60000};  // each call to the thermal-model service
+  std::chrono::milliseconds map_update_deadline{60000};      // PutScan, InsertScan
+  std::chrono::milliseconds thermal_model_deadline{120000};  // each call to the thermal-model service
   RetrySettings retry;
   std::chrono::milliseconds idle_poll{500};  // how often an idle worker looks at the database (other replicas)
   int max_resync_rounds = 3;                 // FAILED_PRECONDITION → re-send missing scans → retry, this often
