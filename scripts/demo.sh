@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: a complete autonomous scanning mission on a built-in simulated building.
 # Starts PostgreSQL and every service on loopback, runs one simulated robot through a whole mission with progress
-# on the terminal, then writes runs/<mission-id>/{summary.json,combined.ply,planes.json,planes.obj,scans.csv} and
+# on the terminal, then writes runs/<mission-id>/{summary.json,combined.ply,planes.json,planes.obj,scans.csv,...} and
 # prints the summary.
 # The dashboard is live meanwhile: open the printed http://127.0.0.1:PORT/#token=... URL (a free port unless
 # --http-port N; --stay keeps everything up after the mission, until Ctrl-C).
@@ -114,7 +114,8 @@ fi
 "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --world "$world" --seed "$seed" \
   --out "$out" ${step_times[@]+"${step_times[@]}"}
 mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
-echo "demo: results in $out (summary.json, combined.ply, planes.json, planes.obj, scans.csv, step_times.csv, logs/)"
+echo "demo: results in $out (summary.json, combined.ply, planes.json, planes.obj, planes_score.json," \
+  "scans.csv, step_times.csv, logs/)"
 if [ "$stay" = true ]; then
   echo "demo: the stack and the dashboard stay up until Ctrl-C: $dashboard_url"
   while kill -0 "$(cat "$RUN_DIR/pids/mission")" 2>/dev/null; do sleep 1; done
