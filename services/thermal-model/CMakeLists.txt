@@ -10,6 +10,7 @@ vantage_warnings(vantage_thermal_model)
 target_sources(vantage_thermal_model PRIVATE
   lib/src/voxel_map.cpp
   lib/src/voxel_filter.cpp
+  lib/src/voxel_neighbourhoods.cpp
   lib/src/statistical_outlier_removal.cpp
   lib/src/normal_estimation.cpp
   lib/src/region_growing.cpp

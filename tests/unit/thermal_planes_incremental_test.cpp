@@ -42,6 +42,7 @@ struct TwoRooms {
     for (std::size_t i = 0; i < poses.size(); ++i) {
       test::ScannerSettings scanner;
       scanner.seed = 11 + i;
+      scanner.step_deg = 0.4;
       scans.push_back(test::ScanScene(scene, poses[i], scanner));
     }
   }

@@ -2,7 +2,7 @@
 
 // Analytic ground truth for the plane map's tests: scenes of rectangles (walls with their openings cut out, floors,
 // ceilings), ray-cast from scanner positions with range noise, and each ground-truth plane's visible part (its area
-// and centre, found by casting a ray to every 2 cm cell of it), so the indexes dc, dv and a of the wall-climbing
+// and centre, found by casting a ray to every 4 cm cell of it), so the indexes dc, dv and a of the wall-climbing
 // paper (IV.B) can be asserted plane by plane.
 
 #include <algorithm>
@@ -129,7 +129,7 @@ struct VisiblePart {
 };
 
 inline VisiblePart Visible(const Scene& scene, int plane, const std::vector<Eigen::Isometry3d>& poses,
-                           const ScannerSettings& settings = {}, double cell_m = 0.02) {
+                           const ScannerSettings& settings = {}, double cell_m = 0.04) {
   VisiblePart part;
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < scene.rectangles.size(); ++i) {

@@ -24,7 +24,7 @@ TEST(ThermalPlanesSettings, OutOfRangeValuesAreNamedWithTheirRangeAndUnit) {
   EXPECT_EQ(few.Validate(), "min_region_voxels is 1; it must be from 3 to 1000000 voxels");
   PlaneMapSettings wide;
   wide.normal_radius_m = 0.5;
-  EXPECT_EQ(wide.Validate(), "normal_radius_m must be at most 4 voxel_size_m");
+  EXPECT_EQ(wide.Validate(), "normal_radius_m must be at most 3 voxel_size_m");
   PlaneMapSettings negative;
   negative.pose_follow_m = -1.0;
   EXPECT_EQ(negative.Validate(), "pose_follow_m is -1; it must be a finite number from 0 to 10 m");

@@ -17,7 +17,7 @@ std::optional<std::string> PlaneMapSettings::Validate() const {
       .Require(normal_radius_m >= voxel_size_m, "normal_radius_m must be at least voxel_size_m")
       // The incremental map re-derives normals within 8 voxels of a change (plane_map.cpp): a wider radius would
       // reach past it.
-      .Require(normal_radius_m <= 4.0 * voxel_size_m, "normal_radius_m must be at most 4 voxel_size_m")
+      .Require(normal_radius_m <= 3.0 * voxel_size_m, "normal_radius_m must be at most 3 voxel_size_m")
       .Above("smoothness_angle_deg", smoothness_angle_deg, 0.0, 45.0, "deg")
       .Above("max_curvature", max_curvature, 0.0, 1.0 / 3.0, "(λ₀ / Σλ)")
       .Count("min_region_voxels", static_cast<std::uint64_t>(std::max(min_region_voxels, 0)), 3, 1'000'000, "voxels")

@@ -40,6 +40,7 @@ struct PlaneMapState {
   std::vector<PlaneGroup> groups;
   std::vector<Plane> planes;  // every group's planes, labelled, by id
   std::uint32_t next_id = 1;
+  std::uint32_t growth_pass = 0;
 };
 
 // Re-segments what the changed voxels can have changed (plane_map_update.cpp) and returns what it did.

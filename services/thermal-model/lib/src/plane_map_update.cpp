@@ -27,11 +27,7 @@ namespace {
 
 using KeySet = absl::flat_hash_set<std::uint64_t>;
 
-// The block of 8³ voxels a voxel lies in, packed like a voxel key.
-std::uint64_t BlockOf(std::uint64_t key) {
-  constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
-  return ((key >> 42 & kMask) >> 3) << 42 | ((key >> 21 & kMask) >> 3) << 21 | ((key & kMask) >> 3);
-}
+constexpr double kOutlierSearchRings = 2.0;
 
 KeySet Dilate(const KeySet& blocks) {
   KeySet dilated;
@@ -47,14 +43,14 @@ KeySet Dilate(const KeySet& blocks) {
 }
 
 bool Touches(const PlaneRegion& region, const KeySet& blocks) {
-  const auto inside = [&](std::uint64_t key) { return blocks.contains(BlockOf(key)); };
+  const auto inside = [&](std::uint64_t key) { return blocks.contains(VoxelMap::BlockKey(key)); };
   return std::any_of(region.voxels.begin(), region.voxels.end(), inside) ||
          std::any_of(region.support.begin(), region.support.end(), inside);
 }
 
 // A grown region's plane: RANSAC, the least-squares refit, the support; nullopt when too little of it is planar.
-std::optional<PlaneRegion> FitRegion(const VoxelMap& map, std::vector<std::uint64_t> voxels,
-                                     const PlaneMapSettings& settings, int support_rings) {
+std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> voxels, const PlaneMapSettings& settings,
+                                     int support_rings) {
   PlaneRegion region;
   region.id = voxels.front();
   region.voxels = std::move(voxels);
@@ -63,10 +59,13 @@ std::optional<PlaneRegion> FitRegion(const VoxelMap& map, std::vector<std::uint6
   if (!fit || static_cast<int>(region.inliers.size()) < settings.min_region_voxels) return std::nullopt;
   region.fit = *fit;
   region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings);
+  VoxelLookup lookup(map);
   region.support_centroids.reserve(region.support.size());
-  for (const std::uint64_t key : region.support) region.support_centroids.push_back(map.Find(key)->attributes.centroid);
+  for (const std::uint64_t key : region.support) {
+    region.support_centroids.push_back(lookup.Find(key)->attributes.centroid);
+  }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const std::uint64_t key : region.inliers) sum += map.Find(key)->attributes.centroid;
+  for (const std::uint64_t key : region.inliers) sum += lookup.Find(key)->attributes.centroid;
   region.centroid = sum / static_cast<double>(region.inliers.size());
   return region;
 }
@@ -149,20 +148,25 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
 
   // 1. Which voxels' attributes can have changed, and which regions with them.
   KeySet changed_blocks;
-  for (const std::uint64_t key : changed) changed_blocks.insert(BlockOf(key));
+  for (const std::uint64_t key : changed) changed_blocks.insert(VoxelMap::BlockKey(key));
   const KeySet derive_blocks = Dilate(changed_blocks);
   const KeySet region_blocks = Dilate(derive_blocks);
   std::vector<std::uint64_t> derive;
   for (const std::uint64_t key : map.Keys()) {
-    if (derive_blocks.contains(BlockOf(key))) derive.push_back(key);
+    if (derive_blocks.contains(VoxelMap::BlockKey(key))) derive.push_back(key);
   }
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
 
   // 2. Voxel filter's sums → centroids, statistical outlier removal, normals (III.B).
   RefreshCentroids(map, changed);
-  RemoveStatisticalOutliers(map, derive, {settings.outlier_neighbours, settings.outlier_stddev, 2.0});
-  EstimateNormals(map, derive, settings.normal_radius_m);
+  {
+    const OutlierSettings outliers{settings.outlier_neighbours, settings.outlier_stddev, kOutlierSearchRings};
+    const VoxelNeighbourhoods neighbourhoods(
+        map, derive, std::max(kOutlierSearchRings, settings.normal_radius_m / settings.voxel_size_m));
+    RemoveStatisticalOutliers(neighbourhoods, map.voxel_m(), outliers);
+    EstimateNormals(neighbourhoods, map.voxel_m(), settings.normal_radius_m);
+  }
 
   // 3. Region growing from the re-derived voxels and the voxels of the regions near them; RANSAC per region.
   std::vector<std::uint64_t> starts = derive;
@@ -173,10 +177,9 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
     starts.insert(starts.end(), region.voxels.begin(), region.voxels.end());
   }
   for (const std::uint64_t id : removed_regions) state.regions.erase(id);
-  KeySet taken;
   std::vector<std::vector<std::uint64_t>> grown =
-      GrowRegions(map, std::move(starts),
-                  {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels}, taken);
+      GrowRegions(map, starts, {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels},
+                  ++state.growth_pass);
   std::vector<std::optional<PlaneRegion>> fitted(grown.size());
   tbb::parallel_for(std::size_t{0}, grown.size(),
                     [&](std::size_t i) { fitted[i] = FitRegion(map, std::move(grown[i]), settings, support_rings); });

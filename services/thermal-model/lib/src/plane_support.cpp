@@ -7,8 +7,9 @@
 
 namespace vantage::thermal_model {
 
-std::vector<std::uint64_t> PlaneSupport(const VoxelMap& map, const std::vector<std::uint64_t>& inliers,
-                                        const PlaneFit& fit, double distance_m, int rings) {
+std::vector<std::uint64_t> PlaneSupport(VoxelMap& map, const std::vector<std::uint64_t>& inliers, const PlaneFit& fit,
+                                        double distance_m, int rings) {
+  VoxelLookup lookup(map);
   absl::flat_hash_set<std::uint64_t> support(inliers.begin(), inliers.end());
   std::vector<std::uint64_t> frontier = inliers;
   std::vector<std::uint64_t> next_frontier;
@@ -20,7 +21,7 @@ std::vector<std::uint64_t> PlaneSupport(const VoxelMap& map, const std::vector<s
           for (int dz = -1; dz <= 1; ++dz) {
             const std::uint64_t next_key = NeighbourKey(key, dx, dy, dz);
             if (support.contains(next_key)) continue;
-            const Voxel* next = map.Find(next_key);
+            const Voxel* next = lookup.Find(next_key);
             if (next == nullptr || !next->attributes.kept) continue;
             if (next->attributes.view.dot(fit.normal) <= 0.0) continue;
             if (std::abs(fit.normal.dot(next->attributes.centroid) - fit.offset_m) > distance_m) continue;

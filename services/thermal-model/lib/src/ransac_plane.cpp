@@ -12,8 +12,9 @@ std::optional<PlaneFit> FitPlane(const VoxelMap& map, const std::vector<std::uin
   const double voxel_m = map.voxel_m();
   PointSums sums;
   sums.origin = VoxelCorner(keys.front(), voxel_m);
+  ConstVoxelLookup lookup(map);
   for (const std::uint64_t key : keys) {
-    const Voxel* voxel = map.Find(key);
+    const Voxel* voxel = lookup.Find(key);
     if (voxel != nullptr) sums.Add(*voxel, voxel_m);
   }
   if (sums.count < 3.0) return std::nullopt;
@@ -35,8 +36,9 @@ namespace {
 void CollectInliers(const VoxelMap& map, const std::vector<std::uint64_t>& region, const Eigen::Vector3d& normal,
                     double offset_m, double distance_m, std::vector<std::uint64_t>& inliers) {
   inliers.clear();
+  ConstVoxelLookup lookup(map);
   for (const std::uint64_t key : region) {
-    const Voxel* voxel = map.Find(key);
+    const Voxel* voxel = lookup.Find(key);
     if (voxel != nullptr && std::abs(normal.dot(voxel->attributes.centroid) - offset_m) <= distance_m) {
       inliers.push_back(key);
     }
@@ -51,7 +53,8 @@ std::optional<PlaneFit> RansacPlane(const VoxelMap& map, const std::vector<std::
   if (region.size() < 3) return std::nullopt;
   std::vector<Eigen::Vector3d> centroids;
   centroids.reserve(region.size());
-  for (const std::uint64_t key : region) centroids.push_back(map.Find(key)->attributes.centroid);
+  ConstVoxelLookup lookup(map);
+  for (const std::uint64_t key : region) centroids.push_back(lookup.Find(key)->attributes.centroid);
   // Scoring every hypothesis on at most this many centroids keeps a floor's RANSAC in milliseconds; the winner is
   // refitted on all of them.
   constexpr std::size_t kScoredCentroids = 2000;

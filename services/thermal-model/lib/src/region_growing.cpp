@@ -12,15 +12,15 @@ bool IsSeedVoxel(const Voxel& voxel, double max_curvature) {
   return voxel.attributes.kept && voxel.attributes.has_normal && voxel.attributes.curvature < max_curvature;
 }
 
-std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::vector<std::uint64_t> starts,
-                                                    const RegionGrowingSettings& settings,
-                                                    absl::flat_hash_set<std::uint64_t>& taken) {
+std::vector<std::vector<std::uint64_t>> GrowRegions(VoxelMap& map, const std::vector<std::uint64_t>& starts,
+                                                    const RegionGrowingSettings& settings, std::uint32_t pass) {
+  VoxelLookup lookup(map);
   const double min_cos = std::cos(Radians(settings.smoothness_angle_deg));
   const double max_step_m = 0.4 * map.voxel_m();
   std::vector<std::tuple<double, std::uint64_t>> seeds;
   seeds.reserve(starts.size());
   for (const std::uint64_t key : starts) {
-    const Voxel* voxel = map.Find(key);
+    const Voxel* voxel = lookup.Find(key);
     if (voxel != nullptr && IsSeedVoxel(*voxel, settings.max_curvature)) {
       seeds.emplace_back(voxel->attributes.curvature, key);
     }
@@ -30,22 +30,22 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::ve
   std::vector<std::vector<std::uint64_t>> regions;
   std::vector<std::uint64_t> frontier;
   for (const auto& [curvature, seed] : seeds) {
-    if (taken.contains(seed)) continue;
+    Voxel* seed_voxel = lookup.Find(seed);
+    if (seed_voxel->grown == pass) continue;
     std::vector<std::uint64_t> region{seed};
-    taken.insert(seed);
+    seed_voxel->grown = pass;
     frontier.assign(1, seed);
     while (!frontier.empty()) {
       const std::uint64_t key = frontier.back();
       frontier.pop_back();
-      const Voxel& current = *map.Find(key);
+      const Voxel& current = *lookup.Find(key);
       for (int dx = -1; dx <= 1; ++dx) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dz = -1; dz <= 1; ++dz) {
             if (dx == 0 && dy == 0 && dz == 0) continue;
             const std::uint64_t next_key = NeighbourKey(key, dx, dy, dz);
-            if (taken.contains(next_key)) continue;
-            const Voxel* next = map.Find(next_key);
-            if (next == nullptr || !IsSeedVoxel(*next, settings.max_curvature)) continue;
+            Voxel* next = lookup.Find(next_key);
+            if (next == nullptr || next->grown == pass || !IsSeedVoxel(*next, settings.max_curvature)) continue;
             if (next->attributes.normal.dot(current.attributes.normal) < min_cos) continue;
             // Parallel but offset (a 10 cm step in a wall, two faces of a thin slab): not the same surface.
             const Eigen::Vector3d step = next->attributes.centroid - current.attributes.centroid;
@@ -53,7 +53,7 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::ve
                 std::abs(next->attributes.normal.dot(step)) > max_step_m) {
               continue;
             }
-            taken.insert(next_key);
+            next->grown = pass;
             region.push_back(next_key);
             frontier.push_back(next_key);
           }

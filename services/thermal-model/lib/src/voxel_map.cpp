@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace vantage::thermal_model {
 namespace {
@@ -11,50 +12,84 @@ constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << 21) - 1;
 
 }  // namespace
 
-const Voxel* VoxelMap::Find(std::uint64_t key) const {
-  const auto found = index_.find(key);
-  return found == index_.end() ? nullptr : &voxels_[found->second];
+std::uint64_t VoxelMap::BlockKey(std::uint64_t key) {
+  constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+  return ((key >> 42 & kMask) >> kBlockBits) << 42 | ((key >> 21 & kMask) >> kBlockBits) << 21 |
+         ((key & kMask) >> kBlockBits);
 }
 
-Voxel* VoxelMap::Find(std::uint64_t key) {
-  const auto found = index_.find(key);
-  return found == index_.end() ? nullptr : &voxels_[found->second];
+std::uint32_t VoxelMap::SlotInBlock(std::uint64_t key) {
+  constexpr std::uint64_t kLocal = (std::uint64_t{1} << kBlockBits) - 1;
+  return static_cast<std::uint32_t>((key >> 42 & kLocal) << (2 * kBlockBits) | (key >> 21 & kLocal) << kBlockBits |
+                                    (key & kLocal));
 }
+
+const VoxelMap::BlockSlots* VoxelMap::Block(std::uint64_t block_key) const {
+  const auto found = blocks_.find(block_key);
+  return found == blocks_.end() ? nullptr : &block_slots_[found->second];
+}
+
+const Voxel* VoxelMap::Find(std::uint64_t key) const {
+  const BlockSlots* slots = Block(BlockKey(key));
+  if (slots == nullptr) return nullptr;
+  const std::uint32_t slot = (*slots)[SlotInBlock(key)];
+  return slot == kNoSlot ? nullptr : &voxels_[slot];
+}
+
+Voxel* VoxelMap::Find(std::uint64_t key) { return const_cast<Voxel*>(std::as_const(*this).Find(key)); }
 
 Voxel& VoxelMap::FindOrAdd(std::uint64_t key) {
-  const auto [slot, inserted] = index_.try_emplace(key, 0U);
-  if (inserted) {
+  // Keys come sorted (voxel_filter.cpp), so runs share a block: the last one is remembered.
+  const std::uint64_t block_key = BlockKey(key);
+  if (block_key != last_block_key_) {
+    const auto [block, inserted] = blocks_.try_emplace(block_key, 0U);
+    if (inserted) {
+      block->second = static_cast<std::uint32_t>(block_slots_.size());
+      block_slots_.emplace_back();
+      block_slots_.back().fill(kNoSlot);
+    }
+    last_block_key_ = block_key;
+    last_block_ = block->second;
+  }
+  std::uint32_t& slot = block_slots_[last_block_][SlotInBlock(key)];
+  if (slot == kNoSlot) {
     if (free_slots_.empty()) {
-      slot->second = static_cast<std::uint32_t>(voxels_.size());
+      slot = static_cast<std::uint32_t>(voxels_.size());
       voxels_.emplace_back();
     } else {
-      slot->second = free_slots_.back();
+      slot = free_slots_.back();
       free_slots_.pop_back();
     }
-    voxels_[slot->second] = Voxel{};
-    voxels_[slot->second].key = key;
+    voxels_[slot] = Voxel{};
+    voxels_[slot].key = key;
+    voxels_[slot].live = true;
+    ++live_;
   }
-  return voxels_[slot->second];
+  return voxels_[slot];
 }
 
 void VoxelMap::Erase(std::uint64_t key) {
-  const auto found = index_.find(key);
-  if (found == index_.end()) return;
-  free_slots_.push_back(found->second);
-  index_.erase(found);
+  const auto block = blocks_.find(BlockKey(key));
+  if (block == blocks_.end()) return;
+  std::uint32_t& slot = block_slots_[block->second][SlotInBlock(key)];
+  if (slot == kNoSlot) return;
+  voxels_[slot].live = false;
+  free_slots_.push_back(slot);
+  slot = kNoSlot;
+  --live_;
 }
 
 std::vector<std::uint64_t> VoxelMap::Keys() const {
   std::vector<std::uint64_t> keys;
-  keys.reserve(index_.size());
-  for (const auto& [key, slot] : index_) keys.push_back(key);
+  keys.reserve(live_);
+  for (const Voxel& voxel : voxels_) {
+    if (voxel.live) keys.push_back(voxel.key);
+  }
   return keys;
 }
 
 std::vector<std::uint64_t> VoxelMap::SortedKeys() const {
-  std::vector<std::uint64_t> keys;
-  keys.reserve(index_.size());
-  for (const auto& [key, slot] : index_) keys.push_back(key);
+  std::vector<std::uint64_t> keys = Keys();
   std::sort(keys.begin(), keys.end());
   return keys;
 }

@@ -13,7 +13,7 @@ struct PlaneMapSettings {
   int outlier_neighbours = 8;
   double outlier_stddev = 2.0;
   // Normals and normal-based region growing.
-  double normal_radius_m = 0.15;
+  double normal_radius_m = 0.10;
   double smoothness_angle_deg = 5.0;
   double max_curvature = 0.05;
   int min_region_voxels = 40;

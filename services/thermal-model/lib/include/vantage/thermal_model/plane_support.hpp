@@ -12,7 +12,7 @@ namespace vantage::thermal_model {
 // centroid lies within distance_m of the plane and that was seen from the plane's side. Region growing stops where
 // the normals bend (the last normal radius before a corner, an edge or an opening's reveal); this gives the plane its
 // full extent back, so polygons reach the corners. Keys ascending.
-std::vector<std::uint64_t> PlaneSupport(const VoxelMap& map, const std::vector<std::uint64_t>& inliers,
-                                        const PlaneFit& fit, double distance_m, int rings);
+std::vector<std::uint64_t> PlaneSupport(VoxelMap& map, const std::vector<std::uint64_t>& inliers, const PlaneFit& fit,
+                                        double distance_m, int rings);
 
 }  // namespace vantage::thermal_model

@@ -3,8 +3,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <absl/container/flat_hash_set.h>
-
 #include "vantage/thermal_model/voxel_map.hpp"
 
 namespace vantage::thermal_model {
@@ -24,10 +22,10 @@ bool IsSeedVoxel(const Voxel& voxel, double max_curvature);
 // plane (parallel surfaces a step apart are not one surface). A voxel flatter than max_curvature grows the region; one
 // above it stops it (it is left to the plane's support, see plane_support.hpp). The regions are then the connected
 // components of that relation, whatever the order, which is what lets the map re-grow only the regions near a new scan.
-// `starts` are voxels to grow from (others are reached through them); `taken` marks voxels already in a region (it is
-// updated). Regions smaller than min_region_voxels are dropped; each region's keys ascending.
-std::vector<std::vector<std::uint64_t>> GrowRegions(const VoxelMap& map, std::vector<std::uint64_t> starts,
-                                                    const RegionGrowingSettings& settings,
-                                                    absl::flat_hash_set<std::uint64_t>& taken);
+// `starts` are voxels to grow from (others are reached through them); a voxel whose `grown` equals `pass` is taken
+// (a new pass number per call marks every voxel free again). Regions smaller than min_region_voxels are dropped; each
+// region's keys ascending.
+std::vector<std::vector<std::uint64_t>> GrowRegions(VoxelMap& map, const std::vector<std::uint64_t>& starts,
+                                                    const RegionGrowingSettings& settings, std::uint32_t pass);
 
 }  // namespace vantage::thermal_model

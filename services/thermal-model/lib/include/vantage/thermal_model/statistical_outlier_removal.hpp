@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "vantage/thermal_model/voxel_map.hpp"
+#include "vantage/thermal_model/voxel_neighbourhoods.hpp"
 
 namespace vantage::thermal_model {
 
@@ -21,8 +22,9 @@ void RefreshCentroids(VoxelMap& map, const std::vector<std::uint64_t>& keys);
 // as just beyond the search), and the voxel is dropped when that distance exceeds mean + σ·stddev of the distances
 // around it (its neighbours', weighted by their point counts). The statistics are local, not the whole map's, so a
 // new scan changes the verdict only near its voxels and the map stays incremental; a voxel with fewer than k/2
-// neighbours is dropped outright. Two passes over `keys`: the distances, then the verdicts; the centroids of the keys'
-// neighbours must be current.
-void RemoveStatisticalOutliers(VoxelMap& map, const std::vector<std::uint64_t>& keys, const OutlierSettings& settings);
+// neighbours is dropped outright. Two passes over the neighbourhoods' voxels (gathered with at least search_rings):
+// the distances, then the verdicts; the centroids of their neighbours must be current.
+void RemoveStatisticalOutliers(const VoxelNeighbourhoods& neighbourhoods, double voxel_m,
+                               const OutlierSettings& settings);
 
 }  // namespace vantage::thermal_model
