@@ -3,7 +3,10 @@
 // anonymous API requests get 401 with the JSON error body; the mission list shows the mission; the scan and
 // registration counts on the page equal the API's once the mission is complete; the 3D view drew as many points as
 // the map it loaded (N > 0, the API's decimated count) and those points are on the canvas; the map grew while the
-// page watched (the live stream woke reloads); the planner's candidates were shown while it planned.
+// page watched (the live stream woke reloads); the planner's candidates were shown while it planned. The planes
+// layer: off at first; turned on, it draws every plane GET .../planes returns (the scene's plane count and the
+// renderer's triangle count grow by exactly the planes' fills, the canvas changes) with a legend whose counts per
+// label are the API's; turned off, it is gone again.
 import assert from "node:assert/strict";
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -160,5 +163,112 @@ test("the dashboard follows the mission live and shows what the API says", { tim
       `${lit.count} of ${lit.total} pixels lit, map seen at scans ${[...mapScansSeen].join(",")}, ` +
       `${state.events} events, up to ${candidatesSeen} candidates shown, ${state.mapLoads} map loads`,
   );
+  assert.deepEqual(consoleErrors.filter((text) => !/GPU stall|WebGL/.test(text)), []);
+});
+
+// The canvas's pixels are kept in the page (window.vantageTestPixels) and compared there: pixelsChanged() counts the
+// pixels with a channel more than 16 levels off the kept ones.
+const keepPixels = () =>
+  page.evaluate(() => {
+    const canvas = document.querySelector("#scene canvas");
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    copy.getContext("2d").drawImage(canvas, 0, 0);
+    window.vantageTestPixels = copy.getContext("2d").getImageData(0, 0, copy.width, copy.height).data;
+  });
+const pixelsChanged = () =>
+  page.evaluate(() => {
+    const canvas = document.querySelector("#scene canvas");
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    copy.getContext("2d").drawImage(canvas, 0, 0);
+    const now = copy.getContext("2d").getImageData(0, 0, copy.width, copy.height).data;
+    const kept = window.vantageTestPixels;
+    let changed = 0;
+    for (let i = 0; i < now.length; i += 4) {
+      const difference = Math.max(Math.abs(now[i] - kept[i]), Math.abs(now[i + 1] - kept[i + 1]), Math.abs(now[i + 2] - kept[i + 2]));
+      if (difference > 16) changed += 1;
+    }
+    return { changed, total: now.length / 4 };
+  });
+
+test("the planes layer draws the building model's planes, coloured by label", { timeout: 60_000 }, async () => {
+  const toggle = page.locator("[data-testid=planes-toggle]");
+  assert.equal(await toggle.count(), 1, "the panel has a planes toggle");
+  assert.equal(await toggle.isChecked(), false, "the planes are off at first");
+  assert.equal(await page.locator("[data-testid=plane-legend]").isVisible(), false);
+  assert.equal(await page.evaluate(() => window.vantageDashboard.planesShown), 0);
+
+  // The thermal-model service may still be folding in the last scan: wait until two reads a second apart agree.
+  let response = await api(`/v1/missions/${missionId}/planes`);
+  for (const deadline = Date.now() + 30_000; Date.now() < deadline; ) {
+    await new Promise((resolve) => setTimeout(resolve, 1000));
+    const again = await api(`/v1/missions/${missionId}/planes`);
+    const settled = again.status === 200 && JSON.stringify(again.body) === JSON.stringify(response.body);
+    response = again;
+    if (settled && response.body.planes?.length > 0) break;
+  }
+  assert.equal(response.status, 200, JSON.stringify(response.body));
+  const { frame, planes } = response.body;
+  assert.equal(frame, "mission");
+  assert.ok(planes.length > 0, "the completed mission has planes");
+  const labels = ["wall", "floor", "ceiling", "other"];
+  for (const plane of planes) {
+    assert.ok(labels.includes(plane.label), `plane ${plane.id} is labelled ${plane.label}`);
+    assert.ok(plane.vertices.length >= 3 && plane.area_m2 > 0, `plane ${plane.id} is a polygon`);
+  }
+  assert.ok(planes.some((plane) => plane.label === "wall"), "a room has walls");
+  assert.ok(planes.some((plane) => plane.label === "floor"), "and a floor");
+  // When the service triangulates the polygons, the page draws exactly those triangles.
+  const apiTriangles = planes.every((plane) => Array.isArray(plane.triangles) && plane.triangles.length >= 3)
+    ? planes.reduce((sum, plane) => sum + plane.triangles.length / 3, 0)
+    : null;
+
+  await page.waitForFunction(() => window.vantageDashboard.pointsDrawn > 0);
+  const before = await page.evaluate(() => ({ ...window.vantageDashboard }));
+  await keepPixels();
+  await toggle.check();
+  await page.waitForFunction(
+    (count) => {
+      const shown = window.vantageDashboard;
+      return shown.planeLoads > 0 && shown.planesLoaded === count && shown.planesShown === count;
+    },
+    planes.length,
+    { timeout: 15_000 },
+  );
+  const loaded = await page.evaluate(() => ({ ...window.vantageDashboard }));
+  if (apiTriangles !== null) assert.equal(loaded.planeTriangles, apiTriangles);
+  assert.ok(loaded.planeTriangles >= planes.length, `${loaded.planeTriangles} triangles for ${planes.length} planes`);
+  // The renderer drew the planes' fills on top of what it drew before (the map is final, nothing else changed).
+  await page.waitForFunction(
+    (expected) => window.vantageDashboard.trianglesDrawn === expected,
+    before.trianglesDrawn + loaded.planeTriangles,
+    { timeout: 10_000 },
+  );
+  assert.equal(await page.locator("[data-testid=scene]").getAttribute("data-planes-shown"), String(planes.length));
+
+  // The legend: one entry per label, each counting the API's planes of that label.
+  assert.equal(await page.locator("[data-testid=plane-legend]").isVisible(), true);
+  const items = page.locator("[data-testid=plane-legend-item]");
+  assert.equal(await items.count(), labels.length);
+  for (const label of labels) {
+    const item = page.locator(`[data-testid=plane-legend-item][data-label=${label}]`);
+    assert.equal(Number(await item.getAttribute("data-count")), planes.filter((plane) => plane.label === label).length);
+  }
+  assert.match(await page.locator("[data-testid=planes-status]").textContent(), new RegExp(`^${planes.length} planes`));
+
+  // The pixels: the translucent polygons tint a good share of the view.
+  const { changed, total } = await pixelsChanged();
+  assert.ok(changed / total > 0.05, `the planes changed only ${changed} of ${total} pixels`);
+  if (process.env.VANTAGE_SCREENSHOT) await page.screenshot({ path: process.env.VANTAGE_SCREENSHOT.replace(/\.png$/, "-planes.png") });
+
+  // Off again: the layer is gone from the scene and the legend hidden.
+  await toggle.uncheck();
+  await page.waitForFunction(() => window.vantageDashboard.planesShown === 0);
+  assert.equal(await page.locator("[data-testid=plane-legend]").isVisible(), false);
+  const counts = labels.map((label) => `${planes.filter((plane) => plane.label === label).length} ${label}`).join(", ");
+  console.log(`planes: ${planes.length} (${counts}), ${loaded.planeTriangles} triangles, ${changed} of ${total} pixels tinted`);
   assert.deepEqual(consoleErrors.filter((text) => !/GPU stall|WebGL/.test(text)), []);
 });

@@ -75,6 +75,26 @@ export interface Plans {
   history: Plan[];
 }
 
+// One plane of the building model (GET /v1/missions/{id}/planes), in the mission frame.
+export interface PlaneRecord {
+  id: number;
+  label: string; // "wall", "floor", "ceiling", "other"
+  confidence: number;
+  normal: [number, number, number];
+  offset_m: number;
+  centroid: [number, number, number];
+  vertices: number[][]; // the outer ring
+  holes: number[][][];
+  triangles?: number[]; // flat index list over vertices then each hole's vertices, three per triangle
+  area_m2: number;
+  points: number;
+  rmse_m: number;
+}
+export interface Planes {
+  frame: string;
+  planes: PlaneRecord[];
+}
+
 export class ApiError extends Error {
   constructor(
     readonly status: number,
@@ -127,6 +147,9 @@ export class Api {
   }
   plans(id: string): Promise<Plans> {
     return this.json(`/v1/missions/${encodeURIComponent(id)}/plans`);
+  }
+  planes(id: string): Promise<Planes> {
+    return this.json(`/v1/missions/${encodeURIComponent(id)}/planes`);
   }
   async map(id: string, maxPoints: number): Promise<ArrayBuffer> {
     const response = await this.request(`/v1/missions/${encodeURIComponent(id)}/map?max_points=${maxPoints}`);

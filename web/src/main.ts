@@ -1,12 +1,12 @@
 // The dashboard: the mission list, the chosen mission followed live (Server-Sent Events wake a refresh), and the
-// combined map in 3D. The operator token comes in the URL fragment (#token=..., never sent to the server in the
+// combined map in 3D, with the building model's planes over it when the operator turns them on. The operator token comes in the URL fragment (#token=..., never sent to the server in the
 // URL), is kept in this tab's sessionStorage and removed from the address bar.
 import "./style.css";
 
 import { Api, ApiError, type Mission, type Plans, type ScanRecord } from "./api";
-import { followMission } from "./event_stream";
+import { followMission, type MissionEvent } from "./event_stream";
 import { decodeMap } from "./map_format";
-import { isTerminal, renderDetails, renderMissionList, renderRobotList } from "./panels";
+import { isTerminal, renderDetails, renderMissionList, renderPlaneLegend, renderRobotList } from "./panels";
 import { MissionScene, type ColourMode } from "./scene";
 
 // What the dashboard shows, readable by a test (window.vantageDashboard) and by a curious operator.
@@ -21,7 +21,17 @@ interface DashboardState {
   mapLoads: number;
   events: number;
   pointsDrawn: number;
+  planesLoaded: number; // planes in the last GET .../planes
+  planeLoads: number;
+  planeTriangles: number; // triangles of the loaded planes' fills
+  planesShown: number; // plane meshes in the 3D view (0 while the layer is off)
+  trianglesDrawn: number; // triangles the renderer drew in its last frame
+  planesError: string | null;
 }
+
+// The events after which the planes may have changed: a scan merged, the pose graph moved scans, a plan made.
+const kPlaneEvents = new Set(["scan.registered", "poses.refined", "plan.created"]);
+const planesMayHaveChanged = (event: MissionEvent): boolean => kPlaneEvents.has(event.type) || event.type.startsWith("planes");
 
 declare global {
   interface Window {
@@ -72,6 +82,12 @@ class Dashboard {
     mapLoads: 0,
     events: 0,
     pointsDrawn: 0,
+    planesLoaded: 0,
+    planeLoads: 0,
+    planeTriangles: 0,
+    planesShown: 0,
+    trianglesDrawn: 0,
+    planesError: null,
   };
   private missions: Mission[] = [];
   private stopFollowing: (() => void) | null = null;
@@ -80,12 +96,29 @@ class Dashboard {
   private mapInFlight = false;
   private mapWanted = false;
   private lastMapSignature = "";
+  private readonly planesToggle = byId<HTMLInputElement>("show-planes");
+  private planesTimer: number | undefined;
+  private planesInFlight = false;
+  private planesWanted = false;
+  private planesStale = true; // changed since the last load, which waits until the layer is shown
 
   constructor(private readonly api: Api) {
     const scene = this.scene;
     const state = this.state;
     window.vantageDashboard = new Proxy(state, {
-      get: (target, key) => (key === "pointsDrawn" ? scene.stats.pointsDrawn : target[key as keyof DashboardState]),
+      get: (target, key) => {
+        if (key === "pointsDrawn") return scene.stats.pointsDrawn;
+        if (key === "trianglesDrawn") return scene.stats.trianglesDrawn;
+        if (key === "planesShown") return scene.planeCounts().shown;
+        return target[key as keyof DashboardState];
+      },
+    });
+    this.planesToggle.checked = false;
+    this.planesToggle.addEventListener("change", () => {
+      const shown = this.planesToggle.checked;
+      this.scene.setPlanesVisible(shown);
+      byId("plane-legend").hidden = !shown;
+      if (shown && this.planesStale) this.schedulePlanes(0);
     });
     byId<HTMLSelectElement>("colour-mode").addEventListener("change", (event) =>
       this.scene.setColourMode((event.target as HTMLSelectElement).value as ColourMode),
@@ -134,11 +167,15 @@ class Dashboard {
     this.renderList();
     this.stopFollowing?.();
     this.stopFollowing = followMission(missionId, this.api.headers(), {
-      onEvent: () => {
+      onEvent: (event) => {
         this.state.events += 1;
         this.scheduleRefresh();
+        if (planesMayHaveChanged(event)) this.schedulePlanes(750);
       },
-      onEnd: () => this.scheduleRefresh(),
+      onEnd: () => {
+        this.scheduleRefresh();
+        this.schedulePlanes(0);
+      },
       onStatus: (status) =>
         this.setConnection(
           status === "live" ? "live" : status === "ended" ? "mission ended" : "reconnecting…",
@@ -146,6 +183,11 @@ class Dashboard {
         ),
     });
     this.scheduleRefresh(0);
+    this.scene.setPlanes([]);
+    this.state.planesLoaded = 0;
+    this.state.planeTriangles = 0;
+    renderPlaneLegend(byId("plane-legend-items"), []);
+    this.schedulePlanes(0);
   }
 
   // Events come in bursts (stored, registered, refined, planned): one refresh per burst.
@@ -223,6 +265,49 @@ class Dashboard {
       if (this.mapWanted) {
         this.mapWanted = false;
         this.scheduleMap(0);
+      }
+    }
+  }
+
+  private schedulePlanes(delayMs: number): void {
+    this.planesStale = true;
+    window.clearTimeout(this.planesTimer);
+    this.planesTimer = window.setTimeout(() => void this.loadPlanes(), delayMs);
+  }
+
+  // Loads the planes only while they are shown; otherwise they stay stale until the layer is turned on.
+  private async loadPlanes(): Promise<void> {
+    const id = this.state.missionId;
+    if (!id || !this.planesToggle.checked) return;
+    if (this.planesInFlight) {
+      this.planesWanted = true;
+      return;
+    }
+    this.planesInFlight = true;
+    this.planesStale = false;
+    const status = byId("planes-status");
+    try {
+      const { planes } = await this.api.planes(id);
+      if (id === this.state.missionId) {
+        this.scene.setPlanes(planes);
+        renderPlaneLegend(byId("plane-legend-items"), planes);
+        this.state.planesLoaded = planes.length;
+        this.state.planeLoads += 1;
+        this.state.planeTriangles = this.scene.planeCounts().triangles;
+        this.state.planesError = null;
+        const area = planes.reduce((sum, plane) => sum + plane.area_m2, 0);
+        status.textContent = planes.length ? `${planes.length} planes · ${area.toFixed(0)} m²` : "no planes yet";
+      }
+    } catch (error) {
+      if (error instanceof ApiError && error.status === 401) return this.showError(error);
+      this.planesStale = true;
+      this.state.planesError = error instanceof Error ? error.message : String(error);
+      status.textContent = `planes: ${this.state.planesError}`;
+    } finally {
+      this.planesInFlight = false;
+      if (this.planesWanted) {
+        this.planesWanted = false;
+        this.schedulePlanes(0);
       }
     }
   }

@@ -1,6 +1,7 @@
 // The dashboard's side panels: the mission and robot lists, and the chosen mission's state, progress, latest plan
 // and scans. Plain DOM; every figure the test reads has a data-testid.
-import type { Mission, Plans, Robot, ScanRecord } from "./api";
+import type { Mission, PlaneRecord, Plans, Robot, ScanRecord } from "./api";
+import { kPlaneColours, kPlaneLabels, labelOf } from "./planes";
 
 const kTerminal = new Set(["MISSION_STATE_COMPLETED", "MISSION_STATE_ABORTED", "MISSION_STATE_FAILED"]);
 
@@ -172,4 +173,19 @@ export function renderDetails(
     children.push(element("p", { class: "hint" }, `ended: ${mission.stop_reason}`));
   }
   panel.replaceChildren(...children);
+}
+
+// The planes' legend: each label's colour, how many planes carry it and their area.
+export function renderPlaneLegend(list: HTMLElement, planes: PlaneRecord[]): void {
+  list.replaceChildren(
+    ...kPlaneLabels.map((name) => {
+      const labelled = planes.filter((plane) => labelOf(plane) === name);
+      const area = labelled.reduce((sum, plane) => sum + plane.area_m2, 0);
+      const item = element("li", { "data-testid": "plane-legend-item", "data-label": name, "data-count": String(labelled.length) });
+      const swatch = element("span", { class: "swatch" });
+      swatch.style.background = `#${kPlaneColours[name].toString(16).padStart(6, "0")}`;
+      item.append(swatch, element("span", {}, name), element("span", { class: "count" }, `${labelled.length} · ${area.toFixed(0)} m²`));
+      return item;
+    }),
+  );
 }

@@ -1,16 +1,19 @@
 // The live 3D view: the combined map as points (mission frame, z up), the scan positions, the robot at its last
-// scan, the planned path, the next pose and the planner's top candidates.
+// scan, the planned path, the next pose and the planner's top candidates; the building model's planes when shown.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
-import type { Candidate, Plan, ScanRecord } from "./api";
+import type { Candidate, Plan, PlaneRecord, ScanRecord } from "./api";
 import { colourByHeight, colourByIntensity } from "./colors";
+import { disposeTree } from "./dispose";
 import type { MapCloud } from "./map_format";
+import { PlanesLayer, type PlaneCounts } from "./planes";
 
 export type ColourMode = "height" | "intensity";
 
 export interface SceneStats {
   pointsDrawn: number; // points the renderer drew in its last frame (WebGLRenderer.info)
+  trianglesDrawn: number; // triangles it drew in that frame (the planes' fills, the markers)
   frames: number;
 }
 
@@ -20,7 +23,7 @@ const kRobot = 0xffa31a;
 const kPath = 0xff3ea5;
 
 export class MissionScene {
-  readonly stats: SceneStats = { pointsDrawn: 0, frames: 0 };
+  readonly stats: SceneStats = { pointsDrawn: 0, trianglesDrawn: 0, frames: 0 };
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(55, 1, 0.05, 500);
@@ -33,6 +36,7 @@ export class MissionScene {
   private framed = false;
   private sectionShare = 0.85; // of the map's height, from the floor: the ceiling is cut away to look inside
   private readonly sectionPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 0);
+  private readonly planes = new PlanesLayer([this.sectionPlane]); // cut by the same section as the cloud
   private renderQueued = false;
 
   constructor(private readonly container: HTMLElement) {
@@ -50,7 +54,7 @@ export class MissionScene {
     material.clippingPlanes = [this.sectionPlane];
     this.cloud = new THREE.Points(new THREE.BufferGeometry(), material);
     this.cloud.frustumCulled = false;
-    this.scene.add(this.cloud, this.overlay, this.grid);
+    this.scene.add(this.cloud, this.overlay, this.grid, this.planes.group);
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
   }
@@ -84,6 +88,20 @@ export class MissionScene {
   setColourMode(mode: ColourMode): void {
     this.colourMode = mode;
     if (this.map) this.setMap(this.map);
+  }
+
+  setPlanes(planes: PlaneRecord[]): void {
+    this.planes.setPlanes(planes);
+    this.requestRender();
+  }
+
+  setPlanesVisible(visible: boolean): void {
+    this.planes.setVisible(visible);
+    this.requestRender();
+  }
+
+  planeCounts(): PlaneCounts {
+    return this.planes.counts();
   }
 
   hasIntensity(): boolean {
@@ -177,8 +195,10 @@ export class MissionScene {
       this.renderQueued = false;
       this.renderer.render(this.scene, this.camera);
       this.stats.pointsDrawn = this.renderer.info.render.points;
+      this.stats.trianglesDrawn = this.renderer.info.render.triangles;
       this.stats.frames += 1;
       this.container.dataset.pointsDrawn = String(this.stats.pointsDrawn);
+      this.container.dataset.planesShown = String(this.planes.counts().shown);
     });
   }
 }
@@ -199,14 +219,4 @@ function arrow(x: number, y: number, z: number, yaw: number, color: number, leng
   mesh.position.set(x, y, z);
   mesh.rotation.z = yaw;
   return mesh;
-}
-
-function disposeTree(object: THREE.Object3D): void {
-  object.traverse((node) => {
-    const mesh = node as THREE.Mesh;
-    mesh.geometry?.dispose();
-    const material = mesh.material as THREE.Material | THREE.Material[] | undefined;
-    if (Array.isArray(material)) material.forEach((m) => m.dispose());
-    else material?.dispose();
-  });
 }
