@@ -57,6 +57,8 @@ bench: build
 	@$(BUILD)/bin/sim_bench lab 3
 	@$(BUILD)/bin/registration_bench
 	@$(BUILD)/bin/nbv_mission_bench --worlds=lab --strategies=vantage,bimbot,random --seeds=1,2,3
+	@$(BUILD)/bin/plane_map_bench --worlds=lab,basement,hall,narrow,tests/data/worlds/office_wing.obj --seeds=1 \
+	  --csv=$(BUILD)/plane_map_bench.csv
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')

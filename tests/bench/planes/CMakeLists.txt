@@ -8,3 +8,8 @@ target_include_directories(vantage_pcl_plane_pipeline SYSTEM PRIVATE ${PCL_INCLU
 target_compile_definitions(vantage_pcl_plane_pipeline PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(vantage_pcl_plane_pipeline PUBLIC vantage_thermal_model Eigen3::Eigen PRIVATE ${PCL_LIBRARIES})
 vantage_warnings(vantage_pcl_plane_pipeline)
+
+add_executable(plane_map_bench plane_map_bench.cpp bench_rows.cpp plane_scoring.cpp)
+target_link_libraries(plane_map_bench PRIVATE vantage_pcl_plane_pipeline vantage_thermal_model vantage_eval vantage_nbv
+                                              vantage_sim vantage_rpc vantage_test_support nlohmann_json::nlohmann_json)
+vantage_warnings(plane_map_bench)
