@@ -35,7 +35,7 @@ endforeach()
 
 
 # --- unit tests of the polygons
-foreach(step projection measures triangulation hull simplify)
+foreach(step projection measures triangulation hull simplify random)
   vantage_unit_test(thermal_polygon_${step}_test vantage_thermal_model)
 endforeach()
 
