@@ -39,19 +39,21 @@ Spread SpreadOf(std::vector<double> values) {
 
 void PrintTable(const std::vector<MethodRow>& rows, double min_area_m2) {
   std::printf(
-      "\n| world | method | scans | planes | GT structural planes >= %.0f m2 found | dc mm (median/max) | dv mm | "
+      "\n| world | method | scans | planes | GT structural planes >= %.0f m2 found (over-segmented) | dc mm "
+      "(median/max) | dv mm | "
       "a deg | labelled area | boundary mm | false planes: structural (mislabelled) / other | update per scan s "
       "(median/max) |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n",
       min_area_m2);
   for (const MethodRow& row : rows) {
     std::printf(
-        "| %s | %s | %d | %zu | %zu/%zu (%.1f %%) | %s | %s | %s | %.1f %% of %.0f m2 | %s | %zu (%zu) / %zu | %s |\n",
+        "| %s | %s | %d | %zu | %zu/%zu (%.1f %%) (%zu) | %s | %s | %s | %.1f %% of %.0f m2 | %s | %zu (%zu) / %zu | "
+        "%s |\n",
         row.world.c_str(), row.method.c_str(), row.scans, row.planes, row.structural_found, row.structural_total,
-        100.0 * Share(row.structural_found, row.structural_total), Text(row.dc_m, 1000.0, "{:.1f}/{:.1f}").c_str(),
-        Text(row.dv_m, 1000.0, "{:.1f}/{:.1f}").c_str(), Text(row.angle_deg, 1.0, "{:.2f}/{:.2f}").c_str(),
-        100.0 * row.labelled_area_share, row.visible_structural_area_m2,
-        Text(row.boundary_m, 1000.0, "{:.0f}/{:.0f}").c_str(), row.false_structural,
+        100.0 * Share(row.structural_found, row.structural_total), row.over_segmented,
+        Text(row.dc_m, 1000.0, "{:.1f}/{:.1f}").c_str(), Text(row.dv_m, 1000.0, "{:.1f}/{:.1f}").c_str(),
+        Text(row.angle_deg, 1.0, "{:.2f}/{:.2f}").c_str(), 100.0 * row.labelled_area_share,
+        row.visible_structural_area_m2, Text(row.boundary_m, 1000.0, "{:.0f}/{:.0f}").c_str(), row.false_structural,
         row.false_structural_on_other_surface, row.false_other, Text(row.update_s, 1.0, "{:.3f}/{:.3f}").c_str());
   }
   std::fflush(stdout);
@@ -59,7 +61,8 @@ void PrintTable(const std::vector<MethodRow>& rows, double min_area_m2) {
 
 void WriteCsv(const std::vector<MethodRow>& rows, const std::string& path) {
   std::ofstream csv(path);
-  csv << "world,seed,method,scans,planes,structural_found,structural_total,dc_median_m,dc_max_m,dv_median_m,"
+  csv << "world,seed,method,scans,planes,structural_found,structural_total,over_segmented,dc_median_m,dc_max_m,dv_"
+         "median_m,"
          "dv_max_m,angle_median_deg,angle_max_deg,labelled_area_share,boundary_median_m,boundary_max_m,"
          "visible_structural_area_m2,false_structural,false_structural_on_other_surface,false_other,update_median_s,"
          "update_max_s,update_total_s\n";
@@ -85,6 +88,7 @@ void WriteJson(const std::vector<MethodRow>& rows, const std::string& path) {
                    {"planes", row.planes},
                    {"structural_found", row.structural_found},
                    {"structural_total", row.structural_total},
+                   {"over_segmented", row.over_segmented},
                    {"dc_m", SpreadJson(row.dc_m)},
                    {"dv_m", SpreadJson(row.dv_m)},
                    {"angle_deg", SpreadJson(row.angle_deg)},

@@ -25,6 +25,7 @@ struct MethodRow {
   // Ground-truth structural planes (wall, floor, ceiling) of at least the minimum area, visible to the scans.
   std::size_t structural_found = 0;
   std::size_t structural_total = 0;
+  std::size_t over_segmented = 0;  // found planes reported in more pieces than they have visible patches
   // The wall-climbing paper's indexes over the found ground-truth planes (IV.B): centre distance dc, largest vertex
   // distance from the ground-truth plane dv, the angle between the normals a.
   Spread dc_m, dv_m, angle_deg;

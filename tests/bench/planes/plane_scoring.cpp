@@ -45,6 +45,7 @@ eval::PlaneMapScore ScoreInto(const PlaneTruth& truth, const std::vector<thermal
   row.planes = planes.size();
   row.structural_found = score.found;
   row.structural_total = score.judged;
+  row.over_segmented = score.over_segmented;
   std::vector<double> dc, dv, angle, boundary;
   for (const eval::PlaneIndexes& indexes : score.planes) {
     if (!indexes.found) continue;
