@@ -1,7 +1,9 @@
 #include "eval/plane_ground_truth.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include <Eigen/Geometry>
@@ -235,8 +237,83 @@ std::vector<sim::SurfaceSample> SampleRegions(const sim::TriangleMesh& mesh,
   return samples;
 }
 
+using Segment2 = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
+
+// The region's own edges in its frame: the triangle edges no other triangle of the region shares.
+std::vector<Segment2> RegionBoundary(const sim::TriangleMesh& mesh, const GroundTruthPlane& plane) {
+  using Key = std::array<long long, 6>;
+  const auto quantised = [](const Eigen::Vector3d& x) {
+    return std::array<long long, 3>{std::llround(x.x() * 1e6), std::llround(x.y() * 1e6), std::llround(x.z() * 1e6)};
+  };
+  std::map<Key, std::pair<int, Segment2>> edges;
+  for (const std::uint32_t t : plane.triangles) {
+    const auto& corners = mesh.triangles[t];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = mesh.vertices[corners[k]];
+      const Eigen::Vector3d& b = mesh.vertices[corners[(k + 1) % 3]];
+      auto qa = quantised(a), qb = quantised(b);
+      if (qb < qa) std::swap(qa, qb);
+      const Key key{qa[0], qa[1], qa[2], qb[0], qb[1], qb[2]};
+      auto& entry = edges[key];
+      ++entry.first;
+      const auto flat = thermal_model::ProjectOntoPlane({a, b}, plane.frame);
+      entry.second = {flat[0], flat[1]};
+    }
+  }
+  std::vector<Segment2> boundary;
+  for (const auto& [key, entry] : edges) {
+    if (entry.first == 1) boundary.push_back(entry.second);
+  }
+  return boundary;
+}
+
+// The outline runs through the outermost visible samples, up to a sample spacing inside the region's real edges;
+// vertexes that close to an edge move onto it (onto the corner where two edges meet), so the boundary error measures
+// the map, not the sampling. Shadow boundaries, where the scans stopped seeing the region, stay as sampled.
+void SnapToRegionEdges(std::vector<thermal_model::Polygon2>& outline, const std::vector<Segment2>& boundary,
+                       double reach_m) {
+  const auto snap = [&](Eigen::Vector2d& vertex) {
+    struct Near {
+      double distance;
+      Eigen::Vector2d foot, direction;
+    };
+    std::vector<Near> near;
+    for (const auto& [a, b] : boundary) {
+      const Eigen::Vector2d ab = b - a;
+      const double length2 = ab.squaredNorm();
+      if (length2 <= 0.0) continue;
+      const Eigen::Vector2d foot = a + std::clamp((vertex - a).dot(ab) / length2, 0.0, 1.0) * ab;
+      const double distance = (vertex - foot).norm();
+      if (distance <= reach_m) near.push_back({distance, foot, ab / std::sqrt(length2)});
+    }
+    if (near.empty()) return;
+    std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) { return x.distance < y.distance; });
+    Eigen::Vector2d snapped = near.front().foot;
+    for (std::size_t k = 1; k < near.size(); ++k) {
+      const Eigen::Vector2d& d1 = near.front().direction;
+      const Eigen::Vector2d& d2 = near[k].direction;
+      const double cross = d1.x() * d2.y() - d1.y() * d2.x();
+      if (std::abs(cross) < 0.1) continue;  // parallel edges: no corner between them
+      // The corner where the two edges' lines meet.
+      const Eigen::Vector2d offset = near[k].foot - near.front().foot;
+      const double along = (offset.x() * d2.y() - offset.y() * d2.x()) / cross;
+      const Eigen::Vector2d corner = near.front().foot + along * d1;
+      if ((corner - vertex).norm() <= 2.0 * reach_m) snapped = corner;
+      break;
+    }
+    vertex = snapped;
+  };
+  for (auto& polygon : outline) {
+    for (auto& vertex : polygon.outline) snap(vertex);
+    for (auto& hole : polygon.holes) {
+      for (auto& vertex : hole) snap(vertex);
+    }
+  }
+}
+
 // The visible samples' area, area centroid and outline.
-void SummariseVisible(GroundTruthPlane& plane, const PlaneGroundTruthSettings& settings) {
+void SummariseVisible(const sim::TriangleMesh& mesh, GroundTruthPlane& plane,
+                      const PlaneGroundTruthSettings& settings) {
   plane.visible_area_m2 = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < plane.visible_samples.size(); ++i) {
@@ -251,6 +328,7 @@ void SummariseVisible(GroundTruthPlane& plane, const PlaneGroundTruthSettings& s
                                                 .min_area_m2 = settings.outline_min_area_m2};
   plane.visible_outline =
       thermal_model::ConcaveHull(thermal_model::ProjectOntoPlane(plane.visible_samples, plane.frame), hull);
+  SnapToRegionEdges(plane.visible_outline, RegionBoundary(mesh, plane), 1.5 * settings.sample_spacing_m);
 }
 
 std::vector<GroundTruthPlane> WithVisibleSamples(const sim::TriangleMesh& mesh,
@@ -268,7 +346,7 @@ std::vector<GroundTruthPlane> WithVisibleSamples(const sim::TriangleMesh& mesh,
     plane.visible_samples.push_back(samples[i].point);
     plane.visible_sample_area_m2.push_back(samples[i].area_m2);
   }
-  for (GroundTruthPlane& plane : planes) SummariseVisible(plane, settings);
+  for (GroundTruthPlane& plane : planes) SummariseVisible(mesh, plane, settings);
   return planes;
 }
 

@@ -46,10 +46,11 @@ TEST(PlaneGroundTruth, TwoRoomsRegionsFollowTheConstruction) {
     }
     if (plane.label != PlaneLabel::kWall) continue;
     EXPECT_NEAR(plane.normal.z(), 0.0, 1e-9);
-    // Every sample visible: the visible area is the region's, its outline the wall's rectangle (less the door).
+    // Every sample visible: the visible area is the region's, its outline (snapped to the region's edges) the wall's
+    // rectangle less the door.
     EXPECT_NEAR(plane.visible_area_m2, plane.area_m2, 1e-6 * plane.area_m2);
     ASSERT_EQ(plane.visible_outline.size(), 1u);
-    EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.area_m2, 0.05 * plane.area_m2);
+    EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.area_m2, 0.005 * plane.area_m2);
     const bool with_door = std::abs(plane.area_m2 - (5.0 * 3.0 - 1.0 * 2.1)) < 1e-9;
     door_walls += with_door ? 1 : 0;
     if (!with_door) {
@@ -97,7 +98,7 @@ TEST(PlaneGroundTruth, OnlyWhatTheScansSawCounts) {
       EXPECT_NEAR(plane.visible_area_m2, length * 1.5, 0.03 * length * 1.5);
       EXPECT_NEAR(plane.visible_centroid.z(), 0.75, 0.03);
       ASSERT_EQ(plane.visible_outline.size(), 1u);
-      EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.visible_area_m2, 0.06 * plane.visible_area_m2);
+      EXPECT_NEAR(thermal_model::Area(plane.visible_outline[0]), plane.visible_area_m2, 0.03 * plane.visible_area_m2);
     }
   }
   EXPECT_EQ(seen_walls, 3);

@@ -68,9 +68,8 @@ TEST(PlaneIndexes, PerfectMapScoresZero) {
   EXPECT_LT(score.centre_distance_max_m, 0.005);
   EXPECT_LT(score.vertex_distance_max_m, 1e-9);
   EXPECT_LT(score.angle_max_deg, 1e-6);
-  // The truth's outline runs along its outermost samples: up to a sample spacing (3 cm) inside the true edges, a
-  // little more at corners.
-  EXPECT_LT(score.boundary_error_max_m, 0.05);
+  // The truth's outline is snapped onto the region's edges: the outlines agree to the 5 mm they are sampled at.
+  EXPECT_LT(score.boundary_error_max_m, 0.005);
   // Samples exactly on a polygon's edge may fall either side.
   EXPECT_NEAR(score.labelled_area_share, 1.0, 1e-3);
   EXPECT_NEAR(score.visible_structural_area_m2, 2 * 24.0 + 2 * 12.0 + 2 * 18.0, 1e-6);
@@ -104,8 +103,8 @@ TEST(PlaneIndexes, ShiftedAndTiltedWallGivesTheHandComputedIndexes) {
   EXPECT_NEAR(moved.angle_deg, 2.0, 1e-9);
   EXPECT_NEAR(score.angle_max_deg, 2.0, 1e-9);
   EXPECT_NEAR(score.vertex_distance_max_m, 0.03 + 1.5 * std::sin(tilt), 1e-9);
-  // Projected onto the true plane the tilted wall is 3 cos 2° high: its edges stay within the sampling's 5 cm.
-  EXPECT_LT(moved.boundary_error_m, 0.05);
+  // Projected onto the true plane the tilted wall is 3 cos 2° high: its top and bottom edges 0.9 mm in.
+  EXPECT_NEAR(moved.boundary_error_m, 1.5 * (1.0 - std::cos(tilt)), 0.003);
   EXPECT_EQ(score.found, 6u);
 }
 
