@@ -23,7 +23,7 @@ TEST(ConcaveHull, SquareIsOneRingOfFourCorners) {
   const auto hull = ConcaveHull(SamplePoints(square, kSpacing_m), {});
   ASSERT_EQ(hull.size(), 1u);
   EXPECT_TRUE(hull[0].holes.empty());
-  EXPECT_NEAR(Area(hull[0]), 16.0, 1e-9);  // the outermost points are the square's edges
+  EXPECT_NEAR(Area(hull[0]), 16.0, 1e-6);  // the outermost points are the square's edges
   EXPECT_GT(SignedArea(hull[0].outline), 0.0);
   EXPECT_EQ(hull[0].outline.size(), 4u);
 }

@@ -21,9 +21,11 @@ struct Raster {
   int height = 0;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // the corner of cell (0, 0)
   double cell_m = 0.0;
-  std::vector<std::uint8_t> cells;  // 1 = filled
-  // Per cell, the extremes (min u, max u, min v, max v) of its points; NaN for a cell no point fell in.
-  std::vector<Eigen::Vector4d> extremes;
+  std::vector<std::uint8_t> cells;     // 1 = filled
+  std::vector<std::uint8_t> measured;  // 1 = a point fell in it (the closing fills others)
+  // Per measured cell, the extremes (min u, max u, min v, max v) of its points relative to the cell's corner (floats
+  // relative to the corner keep the per-cell memory small without losing precision).
+  std::vector<Eigen::Vector4f> extremes;
 
   std::size_t Index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
@@ -51,18 +53,23 @@ Raster BinPoints(const std::vector<Eigen::Vector2d>& points, double cell_m, int 
   raster.origin = low - slack / 2.0 - Eigen::Vector2d::Constant(margin * cell_m);
   const std::size_t cell_count = static_cast<std::size_t>(raster.width) * static_cast<std::size_t>(raster.height);
   raster.cells.assign(cell_count, 0);
-  raster.extremes.assign(cell_count, Eigen::Vector4d::Constant(std::nan("")));
+  raster.extremes.resize(cell_count);  // read only where `measured` is set
   for (const auto& point : points) {
     const Eigen::Vector2d at = (point - raster.origin) / cell_m;
     const int i = std::clamp(static_cast<int>(std::floor(at.x())), margin, margin + cells_u - 1);
     const int j = std::clamp(static_cast<int>(std::floor(at.y())), margin, margin + cells_v - 1);
     const std::size_t index = raster.Index(i, j);
-    Eigen::Vector4d& extreme = raster.extremes[index];
-    if (raster.cells[index] == 0) extreme = Eigen::Vector4d(point.x(), point.x(), point.y(), point.y());
-    extreme = Eigen::Vector4d(std::min(extreme[0], point.x()), std::max(extreme[1], point.x()),
-                              std::min(extreme[2], point.y()), std::max(extreme[3], point.y()));
-    raster.cells[index] = 1;
+    const Eigen::Vector2f local = (point - raster.origin - cell_m * Eigen::Vector2d(i, j)).cast<float>();
+    Eigen::Vector4f& extreme = raster.extremes[index];
+    if (raster.cells[index] == 0) {
+      extreme = Eigen::Vector4f(local.x(), local.x(), local.y(), local.y());
+      raster.cells[index] = 1;
+    } else {
+      extreme = Eigen::Vector4f(std::min(extreme[0], local.x()), std::max(extreme[1], local.x()),
+                                std::min(extreme[2], local.y()), std::max(extreme[3], local.y()));
+    }
   }
+  raster.measured = raster.cells;
   return raster;
 }
 
@@ -136,15 +143,16 @@ constexpr int kStepJ[4] = {0, 1, 0, -1};
 // it cuts across, never cross: the ring stays simple.
 double EdgeCoordinate(const Raster& raster, const Edge& edge) {
   constexpr double kMostInset = 0.45;  // of a cell
-  const Eigen::Vector4d& extreme = raster.extremes[edge.cell];
   const int i = static_cast<int>(edge.cell % static_cast<std::size_t>(raster.width));
   const int j = static_cast<int>(edge.cell / static_cast<std::size_t>(raster.width));
   const Eigen::Vector2d low = raster.origin + raster.cell_m * Eigen::Vector2d(i, j);
   const Eigen::Vector2d high = low + Eigen::Vector2d::Constant(raster.cell_m);
   const double most = kMostInset * raster.cell_m;
-  if (std::isnan(extreme[0])) {
+  if (raster.measured[edge.cell] == 0) {
     return edge.direction == 0 ? low.y() : edge.direction == 1 ? high.x() : edge.direction == 2 ? high.y() : low.x();
   }
+  const Eigen::Vector4d extreme =
+      raster.extremes[edge.cell].cast<double>() + Eigen::Vector4d(low.x(), low.x(), low.y(), low.y());
   switch (edge.direction) {
     case 0:
       return std::min(extreme[2], low.y() + most);  // bottom side
