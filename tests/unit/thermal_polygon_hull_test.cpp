@@ -93,6 +93,25 @@ TEST(ConcaveHull, SamplingGapsCloseButADoorwayStays) {
   EXPECT_FALSE(Contains(hull[1], {2.45, 1.5}));
 }
 
+TEST(ConcaveHull, MinWidthOpensAwayASliverOfTheFloorsPoints) {
+  // The wall's points and, across the door's bottom, a 2 cm row of floor points within the wall's inlier distance.
+  const Polygon2 wall = test_shapes::WallWithWindowAndDoor();
+  std::vector<Eigen::Vector2d> points = SamplePoints(wall, kSpacing_m);
+  for (double u = 4.0; u <= 4.9; u += kSpacing_m) points.push_back({u, 0.01});
+  const auto kept = ConcaveHull(points, {});
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_TRUE(Contains(kept[0], {4.45, 0.01}));  // the sliver closes the door's bottom
+  const auto opened =
+      ConcaveHull(points, {.cell_m = 0.05, .closing_gap_m = 0.15, .min_area_m2 = 0.25, .min_width_m = 0.1});
+  ASSERT_EQ(opened.size(), 1u);
+  EXPECT_FALSE(Contains(opened[0], {4.45, 0.01}));
+  ExpectArea(opened[0], wall, kSpacing_m);
+  const Polygon2 simplified = SimplifyPolygon(opened[0], 0.03);
+  EXPECT_EQ(simplified.outline.size(), 8u);
+  ASSERT_EQ(simplified.holes.size(), 1u);
+  EXPECT_EQ(simplified.holes[0].size(), 4u);
+}
+
 TEST(ConcaveHull, SmallPatchesAreDropped) {
   std::vector<Eigen::Vector2d> points = SamplePoints(test_shapes::Square(), kSpacing_m);
   for (const auto& point : SamplePoints({{{6, 0}, {6.3, 0}, {6.3, 0.3}, {6, 0.3}}, {}}, kSpacing_m)) {

@@ -264,12 +264,18 @@ std::vector<std::vector<Eigen::Vector2d>> TraceRings(const Raster& raster, const
 std::vector<Polygon2> ConcaveHull(const std::vector<Eigen::Vector2d>& points, const ConcaveHullSettings& settings) {
   std::vector<Polygon2> polygons;
   if (points.empty() || !(settings.cell_m > 0.0)) return polygons;
-  // Gaps up to 2r cells close; r is the largest that does not close a gap of closing_gap_m.
+  // Gaps up to 2r cells (at most closing_gap_m) close.
   const int r = std::max(0, static_cast<int>(std::floor(settings.closing_gap_m / (2.0 * settings.cell_m) + 1e-9)));
-  Raster raster = BinPoints(points, settings.cell_m, r + 1);
+  // Parts up to 2·opening cells wide go.
+  const int opening = std::max(0, static_cast<int>(std::floor(settings.min_width_m / (2.0 * settings.cell_m) + 1e-9)));
+  Raster raster = BinPoints(points, settings.cell_m, std::max(r, opening) + 1);
   if (r > 0) {
     Filter(raster, r, true);
     Filter(raster, r, false);
+  }
+  if (opening > 0) {
+    Filter(raster, opening, false);
+    Filter(raster, opening, true);
   }
   std::vector<std::uint32_t> labels;
   const std::vector<std::size_t> sizes = LabelPatches(raster, labels);

@@ -12,6 +12,10 @@ struct ConcaveHullSettings {
   double cell_m = 0.05;         // the raster the projected points are binned into
   double closing_gap_m = 0.15;  // sampling gaps narrower than this are closed; openings wider stay holes
   double min_area_m2 = 0.25;    // patches smaller than this are dropped
+  // Parts narrower than this are opened away (a morphological opening after the closing): slivers such as a row of a
+  // neighbouring surface's points within the plane's inlier distance. 0 (the default) keeps everything; a value opens
+  // by a square of half-width floor(min_width_m / (2 cell_m)) cells, removing parts up to 2r cells wide.
+  double min_width_m = 0.0;
 };
 
 // The concave outline of points projected onto a plane (wall-climbing paper III.B): each connected patch becomes one
