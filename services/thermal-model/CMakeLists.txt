@@ -57,3 +57,19 @@ vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage
 target_compile_definitions(thermal_model_server_test PRIVATE
   VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
 add_dependencies(thermal_model_server_test vantage-thermal-model)
+
+# --- the thermal voxel model, orthoimages, anomalies and doors (issue 11, h-thermal). libpng (Debian's libpng-dev)
+# --- writes the orthoimages: the one PNG encoder every Debian has, its simplified png_image API needs no setjmp.
+find_package(PNG REQUIRED)
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/thermal_voxel_model.cpp
+  lib/src/orthoimage.cpp
+  lib/src/orthoimage_font.cpp
+  lib/src/png_writer.cpp)
+target_link_libraries(vantage_thermal_model PUBLIC PNG::PNG)
+foreach(module model)
+  vantage_unit_test(thermal_voxels_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module render)
+  vantage_unit_test(thermal_orthoimage_${module}_test vantage_thermal_model)
+endforeach()
