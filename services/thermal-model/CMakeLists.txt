@@ -65,11 +65,16 @@ target_sources(vantage_thermal_model PRIVATE
   lib/src/thermal_voxel_model.cpp
   lib/src/orthoimage.cpp
   lib/src/orthoimage_font.cpp
-  lib/src/png_writer.cpp)
+  lib/src/png_writer.cpp
+  lib/src/anomalies_baseline.cpp
+  lib/src/anomalies.cpp)
 target_link_libraries(vantage_thermal_model PUBLIC PNG::PNG)
 foreach(module model)
   vantage_unit_test(thermal_voxels_${module}_test vantage_thermal_model)
 endforeach()
 foreach(module render)
   vantage_unit_test(thermal_orthoimage_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module planted)
+  vantage_unit_test(thermal_anomalies_${module}_test vantage_thermal_model)
 endforeach()

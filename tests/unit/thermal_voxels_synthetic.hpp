@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "vantage/thermal_model/plane.hpp"
 #include "vantage/thermal_model/plane_projection.hpp"
