@@ -67,7 +67,9 @@ target_sources(vantage_thermal_model PRIVATE
   lib/src/orthoimage_font.cpp
   lib/src/png_writer.cpp
   lib/src/anomalies_baseline.cpp
-  lib/src/anomalies.cpp)
+  lib/src/anomalies.cpp
+  lib/src/doors.cpp
+  lib/src/doors_rooms.cpp)
 target_link_libraries(vantage_thermal_model PUBLIC PNG::PNG)
 foreach(module model)
   vantage_unit_test(thermal_voxels_${module}_test vantage_thermal_model)
@@ -77,4 +79,7 @@ foreach(module render)
 endforeach()
 foreach(module planted)
   vantage_unit_test(thermal_anomalies_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module openings)
+  vantage_unit_test(thermal_doors_${module}_test vantage_thermal_model)
 endforeach()

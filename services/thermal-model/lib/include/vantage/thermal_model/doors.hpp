@@ -20,6 +20,8 @@ struct DoorSettings {
   double raster_m = 0.02;           // the wall polygon's raster the openings are found in
   double room_cell_m = 0.10;        // the floor raster rooms are flood-filled in
   double side_distance_m = 0.40;    // a door's sides: this far in front of and behind its centre
+  double min_room_area_m2 = 1.0;    // smaller floor parts (the strip between a wall's two faces) are no room
+  double wall_foot_height_m = 0.5;  // walls whose lowest point is higher above the floor do not bound rooms
 
   double MinWidthM() const { return robot_width_m + 2.0 * clearance_m; }
   std::optional<std::string> Validate() const;
@@ -56,7 +58,9 @@ RoomMap FindRooms(const std::vector<Plane>& planes, const DoorSettings& settings
 
 // The openings of one wall plane wide and tall enough (without rooms).
 std::vector<Door> FindWallDoors(const Plane& wall, const DoorSettings& settings);
-// Every wall's doors with the rooms they join, in the planes' order.
+// Every wall's doors with the rooms they join, in the planes' order. A doorway seen from both rooms is a hole in both
+// faces of its wall: doors of facing walls closer than half their width are one, centred between the faces, its front
+// the first face's front and its back the other's.
 std::vector<Door> FindDoors(const std::vector<Plane>& planes, const DoorSettings& settings);
 
 }  // namespace vantage::thermal_model
