@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "vantage/geometry/angles.hpp"
 
 namespace vantage::thermal_model {
@@ -14,6 +16,8 @@ constexpr double kTiltDeg = 10.0;
 constexpr double kLevelAreaShare = 0.25;  // of the largest level of the same kind
 constexpr double kMinLevelAreaM2 = 1.0;
 constexpr double kMinWallAreaM2 = 0.5;
+// A column's or a pilaster's face (0.3–0.6 m in the worlds and in most buildings) is not a wall.
+constexpr double kMinWallWidthM = 1.0;
 
 double Clamp01(double value) { return std::clamp(value, 0.0, 1.0); }
 
@@ -112,22 +116,29 @@ void LabelPlanes(std::vector<Plane>& planes) {
     if (std::abs(nz) <= vertical_sin && !plane.vertices.empty()) {
       double bottom = std::numeric_limits<double>::infinity();
       double top = -std::numeric_limits<double>::infinity();
+      const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(plane.normal).normalized();
+      double left = std::numeric_limits<double>::infinity();
+      double right = -std::numeric_limits<double>::infinity();
       for (const Eigen::Vector3d& vertex : plane.vertices) {
         bottom = std::min(bottom, vertex.z());
         top = std::max(top, vertex.z());
+        left = std::min(left, along.dot(vertex));
+        right = std::max(right, along.dot(vertex));
       }
+      const double width_margin = (right - left) - kMinWallWidthM;
       const double rise_margin = (top - bottom) / height_m - 0.5;
       const double reach = std::max(0.4, 0.15 * height_m);
       const double top_margin = top - (ceiling_z - reach);
       const double area_margin = plane.area_m2 - kMinWallAreaM2;
-      if (rise_margin >= 0.0 && top_margin >= 0.0 && area_margin >= 0.0) {
+      if (rise_margin >= 0.0 && top_margin >= 0.0 && area_margin >= 0.0 && width_margin >= 0.0) {
         plane.label = PlaneLabel::kWall;
         plane.confidence = std::min({Sure(rise_margin, 0.3), Sure(top_margin, reach), Sure(area_margin, 1.0),
-                                     Sure((vertical_sin - std::abs(nz)) / vertical_sin, 0.5)});
+                                     Sure(width_margin, 1.0), Sure((vertical_sin - std::abs(nz)) / vertical_sin, 0.5)});
         continue;
       }
-      // Vertical but short, low or small: how far it falls short of a wall.
-      const double shortfall = std::max({-rise_margin / 0.5, -top_margin / height_m, -area_margin / kMinWallAreaM2});
+      // Vertical but short, low, narrow or small: how far it falls short of a wall.
+      const double shortfall = std::max({-rise_margin / 0.5, -top_margin / height_m, -area_margin / kMinWallAreaM2,
+                                         -width_margin / kMinWallWidthM});
       plane.confidence = Sure(shortfall, 0.5);
       continue;
     }

@@ -64,6 +64,11 @@ std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> v
   for (const std::uint64_t key : region.support) {
     region.support_centroids.push_back(lookup.Find(key)->attributes.centroid);
   }
+  region.box_min = region.box_max = region.support_centroids.front();
+  for (const Eigen::Vector3d& p : region.support_centroids) {
+    region.box_min = region.box_min.cwiseMin(p);
+    region.box_max = region.box_max.cwiseMax(p);
+  }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const std::uint64_t key : region.inliers) sum += lookup.Find(key)->attributes.centroid;
   region.centroid = sum / static_cast<double>(region.inliers.size());

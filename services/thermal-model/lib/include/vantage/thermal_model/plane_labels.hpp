@@ -20,7 +20,8 @@ BuildingLevels FindLevels(const std::vector<Plane>& planes);
 //  - floor: normal within 10° of +Z, at the floor level;
 //  - ceiling: normal within 10° of −Z, at the ceiling level;
 //  - wall: normal within 10° of horizontal, rising over at least half the floor-to-ceiling height and reaching up to
-//    near the ceiling (a shelf or a cabinet side stops short of it), at least 0.5 m² ;
+//    near the ceiling (a shelf or a cabinet side stops short of it), at least 1 m wide (a column's or a pilaster's
+//    face is narrower) and 0.5 m²;
 //  - other: the rest (table tops, shelves, duct faces, beams' undersides, small or short planes).
 // The confidence (0..1) is how clearly the deciding rules hold: 1 when every margin is wide, towards 0.5 when a rule
 // holds only just, and for `other` how far the plane is from every structural rule.

@@ -18,6 +18,8 @@ struct PlaneRegion {
   std::vector<Eigen::Vector3d> support_centroids;
   PlaneFit fit;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // the support centroids' bounding box
+  Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
 };
 
 struct MergeSettings {
