@@ -137,8 +137,8 @@ void LabelPlanes(std::vector<Plane>& planes) {
         continue;
       }
       // Vertical but short, low, narrow or small: how far it falls short of a wall.
-      const double shortfall = std::max({-rise_margin / 0.5, -top_margin / height_m, -area_margin / kMinWallAreaM2,
-                                         -width_margin / kMinWallWidthM});
+      const double shortfall = std::max(
+          {-rise_margin / 0.5, -top_margin / height_m, -area_margin / kMinWallAreaM2, -width_margin / kMinWallWidthM});
       plane.confidence = Sure(shortfall, 0.5);
       continue;
     }

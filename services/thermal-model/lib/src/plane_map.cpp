@@ -1,5 +1,6 @@
 #include "vantage/thermal_model/plane_map.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "plane_map_state.hpp"
@@ -15,6 +16,10 @@ bool MovedEnough(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, con
   return delta.translation().norm() > settings.pose_follow_m || angle_deg > settings.pose_follow_deg;
 }
 
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 PlaneMap::PlaneMap(PlaneMapSettings settings) : state_(std::make_unique<PlaneMapState>(settings)) {}
@@ -24,6 +29,7 @@ PlaneMap& PlaneMap::operator=(PlaneMap&&) noexcept = default;
 
 PlaneUpdateStats PlaneMap::AddScan(const std::string& scan_id, const Eigen::Isometry3d& pose,
                                    const PointCloud& scanner_points) {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::uint64_t> changed;
   const auto existing = state_->scans.find(scan_id);
   if (existing != state_->scans.end()) {
@@ -37,11 +43,14 @@ PlaneUpdateStats PlaneMap::AddScan(const std::string& scan_id, const Eigen::Isom
   scan.points = VoxelFilter(scanner_points.points, state_->settings.voxel_size_m / 2.0);
   scan.pose = pose;
   AccumulateScan(state_->voxels, scan.points, scan.pose, +1, changed);
-  return UpdateSegmentation(*state_, std::move(changed));
+  PlaneUpdateStats stats = UpdateSegmentation(*state_, std::move(changed));
+  stats.time_s = SecondsSince(start);  // the filter and the voxel sums included
+  return stats;
 }
 
 PlaneUpdateStats PlaneMap::UpdatePoses(const std::vector<std::pair<std::string, Eigen::Isometry3d>>& poses,
                                        std::vector<std::string>* missing) {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::uint64_t> changed;
   for (const auto& [scan_id, pose] : poses) {
     const auto found = state_->scans.find(scan_id);
@@ -59,9 +68,12 @@ PlaneUpdateStats PlaneMap::UpdatePoses(const std::vector<std::pair<std::string, 
     PlaneUpdateStats stats;
     stats.planes = state_->planes.size();
     stats.voxels = state_->voxels.size();
+    stats.time_s = SecondsSince(start);
     return stats;
   }
-  return UpdateSegmentation(*state_, std::move(changed));
+  PlaneUpdateStats stats = UpdateSegmentation(*state_, std::move(changed));
+  stats.time_s = SecondsSince(start);
+  return stats;
 }
 
 bool PlaneMap::HasScan(const std::string& scan_id) const { return state_->scans.contains(scan_id); }

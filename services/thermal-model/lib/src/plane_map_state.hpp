@@ -13,6 +13,7 @@
 #include "vantage/thermal_model/plane_map_settings.hpp"
 #include "vantage/thermal_model/plane_merging.hpp"
 #include "vantage/thermal_model/voxel_map.hpp"
+#include "vantage/thermal_model/voxel_neighbourhoods.hpp"
 
 namespace vantage::thermal_model {
 
@@ -41,6 +42,7 @@ struct PlaneMapState {
   std::vector<Plane> planes;  // every group's planes, labelled, by id
   std::uint32_t next_id = 1;
   std::uint32_t growth_pass = 0;
+  VoxelNeighbourhoods neighbourhoods;  // scratch of the update, kept for its buffers
 };
 
 // Re-segments what the changed voxels can have changed (plane_map_update.cpp) and returns what it did.

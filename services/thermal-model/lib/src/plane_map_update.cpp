@@ -50,7 +50,7 @@ bool Touches(const PlaneRegion& region, const KeySet& blocks) {
 
 // A grown region's plane: RANSAC, the least-squares refit, the support; nullopt when too little of it is planar.
 std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> voxels, const PlaneMapSettings& settings,
-                                     int support_rings) {
+                                     int support_rings, std::uint64_t inlier_tag) {
   PlaneRegion region;
   region.id = voxels.front();
   region.voxels = std::move(voxels);
@@ -58,8 +58,9 @@ std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> v
       RansacPlane(map, region.voxels, settings.ransac_distance_m, settings.ransac_iterations, region.inliers);
   if (!fit || static_cast<int>(region.inliers.size()) < settings.min_region_voxels) return std::nullopt;
   region.fit = *fit;
-  region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings);
   VoxelLookup lookup(map);
+  for (const std::uint64_t key : region.inliers) lookup.Find(key)->inlier_tag = inlier_tag;
+  region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings, inlier_tag);
   region.support_centroids.reserve(region.support.size());
   for (const std::uint64_t key : region.support) {
     region.support_centroids.push_back(lookup.Find(key)->attributes.centroid);
@@ -167,10 +168,10 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
   RefreshCentroids(map, changed);
   {
     const OutlierSettings outliers{settings.outlier_neighbours, settings.outlier_stddev, kOutlierSearchRings};
-    const VoxelNeighbourhoods neighbourhoods(
-        map, derive, std::max(kOutlierSearchRings, settings.normal_radius_m / settings.voxel_size_m));
-    RemoveStatisticalOutliers(neighbourhoods, map.voxel_m(), outliers);
-    EstimateNormals(neighbourhoods, map.voxel_m(), settings.normal_radius_m);
+    state.neighbourhoods.Gather(map, derive,
+                                std::max(kOutlierSearchRings, settings.normal_radius_m / settings.voxel_size_m));
+    RemoveStatisticalOutliers(state.neighbourhoods, map.voxel_m(), outliers);
+    EstimateNormals(state.neighbourhoods, map.voxel_m(), settings.normal_radius_m);
   }
 
   // 3. Region growing from the re-derived voxels and the voxels of the regions near them; RANSAC per region.
@@ -186,8 +187,10 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
       GrowRegions(map, starts, {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels},
                   ++state.growth_pass);
   std::vector<std::optional<PlaneRegion>> fitted(grown.size());
-  tbb::parallel_for(std::size_t{0}, grown.size(),
-                    [&](std::size_t i) { fitted[i] = FitRegion(map, std::move(grown[i]), settings, support_rings); });
+  tbb::parallel_for(std::size_t{0}, grown.size(), [&](std::size_t i) {
+    fitted[i] =
+        FitRegion(map, std::move(grown[i]), settings, support_rings, std::uint64_t{state.growth_pass} << 32 | i);
+  });
   std::vector<std::uint64_t> new_regions;
   for (auto& region : fitted) {
     if (!region) continue;

@@ -19,7 +19,8 @@ bool Coplanar(const PlaneRegion& a, const PlaneRegion& b, const MergeSettings& s
 
 bool Touching(const PlaneRegion& a, const PlaneRegion& b, const MergeSettings& settings) {
   // Boxes farther apart than the gap cannot touch (the ceiling panels between beams, most pairs of a floor's pieces).
-  if (((a.box_min - b.box_max).array() > settings.gap_m).any() || ((b.box_min - a.box_max).array() > settings.gap_m).any()) {
+  if (((a.box_min - b.box_max).array() > settings.gap_m).any() ||
+      ((b.box_min - a.box_max).array() > settings.gap_m).any()) {
     return false;
   }
   const PlaneRegion& first = a.id <= b.id ? a : b;

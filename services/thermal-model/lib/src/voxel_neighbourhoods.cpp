@@ -7,7 +7,7 @@
 
 namespace vantage::thermal_model {
 
-VoxelNeighbourhoods::VoxelNeighbourhoods(VoxelMap& map, const std::vector<std::uint64_t>& keys, double rings) {
+void VoxelNeighbourhoods::Gather(VoxelMap& map, const std::vector<std::uint64_t>& keys, double rings) {
   std::vector<Eigen::Vector3i> offsets = SphereOffsets(rings);
   // Nearest first, so a caller that wants fewer rings stops at the first offset beyond them.
   std::stable_sort(offsets.begin(), offsets.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
@@ -17,7 +17,7 @@ VoxelNeighbourhoods::VoxelNeighbourhoods(VoxelMap& map, const std::vector<std::u
   for (const Eigen::Vector3i& offset : offsets) shifts.push_back(NeighbourKey(0, offset.x(), offset.y(), offset.z()));
   stride_ = offsets.size();
   voxels_.resize(keys.size());
-  counts_.assign(keys.size(), 0);
+  counts_.resize(keys.size());
   neighbours_.resize(keys.size() * stride_);
   squared_rings_.resize(keys.size() * stride_);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keys.size(), 256),

@@ -37,7 +37,8 @@ struct VoxelAttributes {
 struct Voxel {
   std::uint64_t key = 0;
   bool live = false;
-  std::uint32_t grown = 0;  // the update that last put this voxel in a region (region growing's "taken")
+  std::uint32_t grown = 0;       // the update that last put this voxel in a region (region growing's "taken")
+  std::uint64_t inlier_tag = 0;  // the (update, region) whose RANSAC inlier it last was (plane_support.hpp)
   VoxelSums sums;
   VoxelAttributes attributes;
 };
