@@ -28,6 +28,7 @@ namespace {
 using KeySet = absl::flat_hash_set<std::uint64_t>;
 
 constexpr double kOutlierSearchRings = 2.0;
+constexpr double kSameOrientationCos = 0.9;
 
 KeySet Dilate(const KeySet& blocks) {
   KeySet dilated;
@@ -112,6 +113,12 @@ void CarryIds(const std::vector<PlaneGroup>& dissolved, std::vector<PlaneGroup>&
   std::vector<Candidate> candidates;
   for (std::size_t g = 0; g < created.size(); ++g) {
     for (std::size_t og = 0; og < dissolved.size(); ++og) {
+      // Only a plane of about the same orientation can be the same plane: the rest share at most an edge's voxels,
+      // and skipping them spares merging every pair of inlier lists.
+      if (created[g].planes.empty() || dissolved[og].planes.empty() ||
+          created[g].planes.front().normal.dot(dissolved[og].planes.front().normal) < kSameOrientationCos) {
+        continue;
+      }
       const std::size_t overlap = Overlap(created[g].inliers, dissolved[og].inliers);
       if (overlap == 0) continue;
       for (std::size_t p = 0; p < created[g].planes.size(); ++p) {

@@ -26,6 +26,7 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(VoxelMap& map, const std::ve
     }
   }
   std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
 
   std::vector<std::vector<std::uint64_t>> regions;
   std::vector<std::uint64_t> frontier;
