@@ -29,9 +29,10 @@ interface DashboardState {
   planesError: string | null;
 }
 
-// The events after which the planes may have changed: a scan merged, the pose graph moved scans, a plan made.
-const kPlaneEvents = new Set(["scan.registered", "poses.refined", "plan.created"]);
-const planesMayHaveChanged = (event: MissionEvent): boolean => kPlaneEvents.has(event.type) || event.type.startsWith("planes");
+// The events after which the planes may have changed: the mission service stored new planes (planes.updated, after
+// it synced the thermal model at a plan step), a scan merged, the pose graph moved scans, a plan made.
+const kPlaneEvents = new Set(["planes.updated", "scan.registered", "poses.refined", "plan.created"]);
+const planesMayHaveChanged = (event: MissionEvent): boolean => kPlaneEvents.has(event.type);
 
 declare global {
   interface Window {
