@@ -12,12 +12,16 @@ namespace {
 // cloud answers the same and keeps its neighbour search small.
 constexpr double kThinningVoxelM = 0.01;
 
-void PrintPlane(const eval::PlaneIndexes& indexes, const std::vector<thermal_model::Plane>& planes) {
+void PrintPlane(const eval::PlaneIndexes& indexes, const std::vector<eval::GroundTruthPlane>& truth,
+                const std::vector<thermal_model::Plane>& planes) {
+  const Eigen::Vector3d& centre = truth[indexes.ground_truth_id].visible_centroid;
   std::printf(
-      "    GT %3u %-7s %6.1f m2 %s pieces %zu cover %5.1f %% matched %3d (%s) dc %6.1f mm dv %6.1f mm a %5.2f deg "
+      "    GT %3u %-7s at (%6.2f, %6.2f, %5.2f) %6.1f m2 %s pieces %zu cover %5.1f %% matched %3d (%s) dc %6.1f mm dv "
+      "%6.1f mm a %5.2f deg "
       "boundary %6.0f mm\n",
-      indexes.ground_truth_id, std::string(thermal_model::LabelName(indexes.label)).c_str(), indexes.visible_area_m2,
-      indexes.found ? "found  " : "MISSING", indexes.pieces, 100.0 * indexes.coverage_share, indexes.matched,
+      indexes.ground_truth_id, std::string(thermal_model::LabelName(indexes.label)).c_str(), centre.x(), centre.y(),
+      centre.z(), indexes.visible_area_m2, indexes.found ? "found  " : "MISSING", indexes.pieces,
+      100.0 * indexes.coverage_share, indexes.matched,
       indexes.matched >= 0
           ? std::string(thermal_model::LabelName(planes[static_cast<std::size_t>(indexes.matched)].label)).c_str()
           : "-",
@@ -66,7 +70,7 @@ eval::PlaneMapScore ScoreInto(const PlaneTruth& truth, const std::vector<thermal
   if (detail) {
     std::printf("  %s, %s: %zu planes; judged ground-truth planes:\n", row.world.c_str(), row.method.c_str(),
                 planes.size());
-    for (const eval::PlaneIndexes& indexes : score.planes) PrintPlane(indexes, planes);
+    for (const eval::PlaneIndexes& indexes : score.planes) PrintPlane(indexes, truth.planes, planes);
     for (const int index : score.false_plane_indexes) {
       const thermal_model::Plane& plane = planes[static_cast<std::size_t>(index)];
       std::printf("    false %-7s plane %u: %.2f m2, centroid (%.2f, %.2f, %.2f), normal (%.2f, %.2f, %.2f)\n",
