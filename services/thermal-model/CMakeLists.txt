@@ -69,7 +69,8 @@ target_sources(vantage_thermal_model PRIVATE
   lib/src/anomalies_baseline.cpp
   lib/src/anomalies.cpp
   lib/src/doors.cpp
-  lib/src/doors_rooms.cpp)
+  lib/src/doors_rooms.cpp
+  lib/src/doors_room_coverage.cpp)
 target_link_libraries(vantage_thermal_model PUBLIC PNG::PNG)
 foreach(module model)
   vantage_unit_test(thermal_voxels_${module}_test vantage_thermal_model)

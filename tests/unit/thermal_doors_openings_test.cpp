@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "thermal_voxels_synthetic.hpp"
 #include "vantage/thermal_model/doors.hpp"
 
@@ -89,6 +91,37 @@ TEST(ThermalDoors, TheDoorwayThroughBothFacesIsOneDoorJoiningTwoRooms) {
   // The first face (x = 3.95) faces west: its front is the west room.
   EXPECT_EQ(door.front_room, west);
   EXPECT_EQ(door.back_room, east);
+}
+
+TEST(ThermalDoors, ARoomsCoverageCountsItsFloorAndTheWallsFacingIntoIt) {
+  const std::vector<Plane> planes = TwoRooms();
+  ThermalVoxelModel model;
+  model.SetPlanes(planes);
+  // One scan in the west room: every point of its floor and walls, none beyond the partition's west face.
+  ThermalPoints west;
+  for (const Plane& plane : planes) {
+    const ThermalPoints all = synthetic::SamplePlane(plane, [](const Eigen::Vector3d&) { return 20.0; }, {});
+    for (std::size_t i = 0; i < all.points_mission.size(); ++i) {
+      if (all.points_mission[i].x() > 3.97) continue;
+      west.points_mission.push_back(all.points_mission[i]);
+      west.temperature_c.push_back(all.temperature_c[i]);
+      west.weight.push_back(all.weight[i]);
+    }
+  }
+  model.AddScan(1, west);
+  const RoomMap rooms = FindRooms(planes, DoorSettings{});
+  const std::vector<RoomCoverage> coverage = RoomCoverages(model.Maps(), rooms);
+  ASSERT_EQ(coverage.size(), 2u);
+  const RoomCoverage& west_room = coverage[rooms.At({2, 3, 0}) - 1];
+  const RoomCoverage& east_room = coverage[rooms.At({6, 3, 0}) - 1];
+  // Floor 24 m² less the partition's strip, walls 6 + 6 + 4 + 4 m long and 2.7 m high less the door (1.8 m²).
+  const double expected_m2 = 4.0 * 6.0 + 20.0 * 2.7 - 0.9 * 2.05;
+  EXPECT_NEAR(west_room.area_m2, expected_m2, 0.05 * expected_m2);
+  EXPECT_NEAR(east_room.area_m2, expected_m2, 0.05 * expected_m2);
+  std::printf("west room %.2f m² (expected %.2f) %.1f %% sensed, east room %.2f m² %.1f %% sensed\n", west_room.area_m2,
+              expected_m2, 100 * west_room.Share(), east_room.area_m2, 100 * east_room.Share());
+  EXPECT_GT(west_room.Share(), 0.97);
+  EXPECT_LT(east_room.Share(), 0.03);
 }
 
 TEST(ThermalDoors, SettingsAreChecked) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "vantage/thermal_model/plane.hpp"
+#include "vantage/thermal_model/thermal_voxel_model.hpp"
 
 namespace vantage::thermal_model {
 
@@ -55,6 +56,17 @@ struct RoomMap {
   std::uint32_t At(const Eigen::Vector3d& point_mission) const;  // 0 outside
 };
 RoomMap FindRooms(const std::vector<Plane>& planes, const DoorSettings& settings);
+
+// How much of a room's structural area has a temperature (NBTS finishes a room at 90 % or under 1 % gain): its
+// floor's and ceiling's voxels above and below its cells, and its walls' voxels on the side facing into it.
+struct RoomCoverage {
+  std::uint32_t room = 0;
+  double area_m2 = 0.0;
+  double sensed_m2 = 0.0;
+  double Share() const { return area_m2 > 0.0 ? sensed_m2 / area_m2 : 0.0; }
+};
+// One entry per room, rooms 1..room_count in order.
+std::vector<RoomCoverage> RoomCoverages(const std::vector<PlaneThermalMap>& maps, const RoomMap& rooms);
 
 // The openings of one wall plane wide and tall enough (without rooms).
 std::vector<Door> FindWallDoors(const Plane& wall, const DoorSettings& settings);
