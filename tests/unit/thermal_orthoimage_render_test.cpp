@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <png.h>
+
 #include "thermal_voxels_synthetic.hpp"
 #include "vantage/thermal_model/orthoimage.hpp"
 #include "vantage/thermal_model/png_writer.hpp"
@@ -108,6 +110,85 @@ TEST(ThermalOrthoimage, WritesAFileLibpngReadsBack) {
   std::remove(path.c_str());
   EXPECT_FALSE(DecodePng({1, 2, 3}));
   EXPECT_TRUE(WritePng(rendered.ortho.image, "/nonexistent-dir/x.png"));
+}
+
+// Decoded by libpng itself (its simplified API), not by the library's own reader, so an encoder bug cannot cancel out.
+std::optional<RgbaImage> DecodeWithLibpng(const std::vector<std::uint8_t>& bytes) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) return std::nullopt;
+  image.format = PNG_FORMAT_RGBA;
+  std::vector<std::uint8_t> buffer(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, buffer.data(), 0, nullptr) == 0) return std::nullopt;
+  RgbaImage decoded;
+  decoded.width_px = static_cast<int>(image.width);
+  decoded.height_px = static_cast<int>(image.height);
+  for (std::size_t i = 0; i + 3 < buffer.size(); i += 4)
+    decoded.pixels.push_back({buffer[i], buffer[i + 1], buffer[i + 2], buffer[i + 3]});
+  return decoded;
+}
+
+TEST(ThermalOrthoimage, AHotSpotIsWhereItIsInTheColourTheLegendGivesItsTemperature) {
+  // A 4 × 2.5 m wall at 18 °C with a 40 °C spot 0.3 m square centred 1.1 m along it and 1.7 m up, on 15 .. 45 °C.
+  const Plane wall = synthetic::WallAtX(1, 0.0, 0.0, 4.0, 2.5);
+  const Eigen::Vector3d spot(0.0, 1.1, 1.7);
+  ThermalVoxelModel model;
+  model.SetPlanes({wall});
+  synthetic::SampleSpec spec;
+  spec.noise_k = 0.0;
+  model.AddScan(1, synthetic::SamplePlane(
+                       wall,
+                       [&](const Eigen::Vector3d& p) {
+                         return std::abs(p.y() - spot.y()) < 0.15 && std::abs(p.z() - spot.z()) < 0.15 ? 40.0 : 18.0;
+                       },
+                       spec));
+  const PlaneThermalMap& map = model.Maps().front();
+  OrthoimageSettings settings;
+  settings.scale_min_c = 15.0;
+  settings.scale_max_c = 45.0;
+  const Orthoimage ortho = RenderOrthoimage(map, settings);
+  const std::optional<RgbaImage> png = DecodeWithLibpng(EncodePng(ortho.image));
+  ASSERT_TRUE(png);
+  const int ppc = settings.pixels_per_cell;
+  EXPECT_EQ(png->width_px, map.columns * ppc + ortho.image.width_px - ortho.map_width_px);
+  EXPECT_GE(png->width_px, map.columns * ppc + settings.legend_width_px);
+  EXPECT_EQ(png->height_px, std::max(map.rows * ppc, settings.min_height_px));
+  EXPECT_EQ(png->pixels, ortho.image.pixels);
+
+  // The spot's pixel: its frame coordinates, u to the right, v up from the image's bottom row of cells.
+  const auto pixel_of = [&](const Eigen::Vector3d& point) {
+    const Eigen::Vector2d uv = ProjectOntoPlane({point}, map.frame).front() - map.min_uv;
+    return Eigen::Vector2i(static_cast<int>(uv.x() / map.cell_m * ppc),
+                           static_cast<int>((map.rows - uv.y() / map.cell_m) * ppc));
+  };
+  const Eigen::Vector2i hot = pixel_of(spot);
+  const Rgba hot_colour = ThermalColour((40.0 - 15.0) / 30.0);
+  EXPECT_EQ(png->At(hot.x(), hot.y()), hot_colour);
+  // 0.5 m to either side and above: the wall's own colour, so the spot is not mirrored or flipped.
+  const Rgba wall_colour = ThermalColour((18.0 - 15.0) / 30.0);
+  for (const Eigen::Vector3d& away :
+       {Eigen::Vector3d(spot + Eigen::Vector3d(0, 0.5, 0)), Eigen::Vector3d(spot - Eigen::Vector3d(0, 0.5, 0)),
+        Eigen::Vector3d(spot + Eigen::Vector3d(0, 0, 0.5))}) {
+    const Eigen::Vector2i p = pixel_of(away);
+    EXPECT_EQ(png->At(p.x(), p.y()), wall_colour) << away.transpose();
+  }
+  // Mirrored across the wall's middle, the spot would be at y = 2.9 m: plain wall there.
+  const Eigen::Vector2i mirrored = pixel_of({0.0, 2.9, 1.7});
+  EXPECT_EQ(png->At(mirrored.x(), mirrored.y()), wall_colour);
+
+  // Reading the legend: the bar's colour at 40 °C (5/6 of the way up) is the spot's, its ends the scale's ends.
+  const int bar_x = ortho.bar_x_px + 3;
+  const int span_px = ortho.bar_bottom_px - ortho.bar_top_px;
+  const int at_40_px = ortho.bar_bottom_px - static_cast<int>(std::lround(25.0 / 30.0 * span_px));
+  const Rgba legend_40 = png->At(bar_x, at_40_px);
+  EXPECT_NEAR(legend_40.r, hot_colour.r, 6);
+  EXPECT_NEAR(legend_40.g, hot_colour.g, 6);
+  EXPECT_NEAR(legend_40.b, hot_colour.b, 6);
+  EXPECT_EQ(png->At(bar_x, ortho.bar_top_px), ThermalColour(1.0));
+  EXPECT_EQ(png->At(bar_x, ortho.bar_bottom_px), ThermalColour(0.0));
+  ASSERT_FALSE(ortho.scale.ticks_c.empty());
+  EXPECT_GE(ortho.scale.ticks_c.front(), 15.0);
+  EXPECT_LE(ortho.scale.ticks_c.back(), 45.0);
 }
 
 TEST(ThermalOrthoimage, SettingsAreChecked) {

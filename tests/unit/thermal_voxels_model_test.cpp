@@ -135,6 +135,47 @@ TEST(ThermalVoxels, TheResultDoesNotDependOnTheOrderOfScansOrPlanes) {
   }
 }
 
+TEST(ThermalVoxels, AVoxelsMeanCountAndSpreadAreOverEveryScansPoints) {
+  const Plane wall = synthetic::WallAtX(1, 0.0, 0.0, 4.0, 2.5);
+  ThermalVoxelModel model;
+  model.SetPlanes({wall});
+  const auto points = [](std::vector<std::pair<float, float>> temperatures_and_weights) {
+    ThermalPoints scan;
+    for (std::size_t i = 0; i < temperatures_and_weights.size(); ++i) {
+      // All within 4 mm of one spot, a fifth of a voxel from its edges.
+      scan.points_mission.emplace_back(0.01, 3.01 + 0.002 * static_cast<double>(i), 1.01);
+      scan.temperature_c.push_back(temperatures_and_weights[i].first);
+      scan.weight.push_back(temperatures_and_weights[i].second);
+    }
+    return scan;
+  };
+  model.AddScan(1, points({{20.0f, 1.0f}, {22.0f, 1.0f}}));
+  model.AddScan(2, points({{25.0f, 2.0f}}));
+  const auto only_cell = [&]() {
+    const PlaneThermalMap& map = model.Maps().front();
+    const ThermalCell* found = nullptr;
+    int cells = 0;
+    for (std::size_t i = 0; i < map.cells.size(); ++i) {
+      if (map.cells[i].count == 0) continue;
+      ++cells;
+      found = &map.cells[i];
+    }
+    EXPECT_EQ(cells, 1);
+    return found == nullptr ? ThermalCell{} : *found;
+  };
+  // Weighted: mean (20 + 22 + 2·25) / 4 = 23 °C; E[t²] − mean² = (400 + 484 + 2·625) / 4 − 529 = 4.5 K².
+  ThermalCell cell = only_cell();
+  EXPECT_EQ(cell.count, 3u);
+  EXPECT_NEAR(cell.mean_c, 23.0, 1e-4);
+  EXPECT_NEAR(cell.spread_k, std::sqrt(4.5), 1e-3);
+  EXPECT_NEAR(cell.weight, 4.0, 1e-6);
+  model.RemoveScan(2);
+  cell = only_cell();
+  EXPECT_EQ(cell.count, 2u);
+  EXPECT_NEAR(cell.mean_c, 21.0, 1e-4);
+  EXPECT_NEAR(cell.spread_k, 1.0, 1e-3);
+}
+
 TEST(ThermalVoxels, SettingsAreChecked) {
   EXPECT_FALSE(ThermalVoxelSettings{}.Validate());
   ThermalVoxelSettings bad;
