@@ -88,6 +88,8 @@ TEST(ThermalDoors, TheDoorwayThroughBothFacesIsOneDoorJoiningTwoRooms) {
   const Door& door = doors.front();
   EXPECT_NEAR((door.centre_mission - Eigen::Vector3d(4.0, 2.45, 1.025)).norm(), 0.0, 0.03);
   EXPECT_NEAR(door.width_m, 0.9, 0.03);
+  EXPECT_NEAR(door.height_m, 2.05, 0.03);
+  EXPECT_EQ(door.wall_plane_id, 6u);
   // The first face (x = 3.95) faces west: its front is the west room.
   EXPECT_EQ(door.front_room, west);
   EXPECT_EQ(door.back_room, east);
