@@ -57,3 +57,15 @@ vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage
 target_compile_definitions(thermal_model_server_test PRIVATE
   VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
 add_dependencies(thermal_model_server_test vantage-thermal-model)
+
+# --- calibration and the 360° thermal point cloud (issue 11): the head's rotation, target detection, normalized DLT
+# --- with Levenberg–Marquardt refinement, vignetting estimation, z-buffered projection of scans into shots and fusion
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/thermal_shot.cpp
+  lib/src/target_detection.cpp
+  lib/src/calibration.cpp
+  lib/src/calibration_refinement.cpp
+  lib/src/vignetting_estimation.cpp
+  lib/src/thermal_cloud_zbuffer.cpp
+  lib/src/thermal_cloud_normals.cpp
+  lib/src/thermal_cloud.cpp)

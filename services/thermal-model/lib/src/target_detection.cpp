@@ -1,0 +1,225 @@
+#include "vantage/thermal_model/target_detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <tuple>
+
+#include <absl/container/flat_hash_map.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "vantage/geometry/settings_check.hpp"
+
+namespace vantage::thermal_model {
+namespace {
+
+void Require(const std::optional<std::string>& error, const char* what) {
+  if (error) throw std::invalid_argument(std::string(what) + ": " + *error);
+}
+
+std::uint64_t CellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
+  constexpr std::int64_t kOffset = std::int64_t{1} << 20;
+  constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+  return (static_cast<std::uint64_t>(x + kOffset) & kMask) << 42 |
+         (static_cast<std::uint64_t>(y + kOffset) & kMask) << 21 | (static_cast<std::uint64_t>(z + kOffset) & kMask);
+}
+
+// Saturated points chained by gaps below cluster_gap_m, over a hash grid of that cell size.
+std::vector<std::vector<std::size_t>> Clusters(const std::vector<Eigen::Vector3d>& points, double gap_m) {
+  absl::flat_hash_map<std::uint64_t, std::vector<std::size_t>> cells;
+  std::vector<Eigen::Vector3i> cell_of(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d scaled = points[i] / gap_m;
+    cell_of[i] = Eigen::Vector3i(static_cast<int>(std::floor(scaled.x())), static_cast<int>(std::floor(scaled.y())),
+                                 static_cast<int>(std::floor(scaled.z())));
+    cells[CellKey(cell_of[i].x(), cell_of[i].y(), cell_of[i].z())].push_back(i);
+  }
+  std::vector<bool> seen(points.size(), false);
+  std::vector<std::vector<std::size_t>> clusters;
+  const double gap_squared = gap_m * gap_m;
+  for (std::size_t seed = 0; seed < points.size(); ++seed) {
+    if (seen[seed]) continue;
+    std::vector<std::size_t> cluster{seed};
+    seen[seed] = true;
+    for (std::size_t next = 0; next < cluster.size(); ++next) {
+      const std::size_t i = cluster[next];
+      const Eigen::Vector3i& c = cell_of[i];
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const auto found = cells.find(CellKey(c.x() + dx, c.y() + dy, c.z() + dz));
+            if (found == cells.end()) continue;
+            for (const std::size_t j : found->second) {
+              if (seen[j] || (points[j] - points[i]).squaredNorm() > gap_squared) continue;
+              seen[j] = true;
+              cluster.push_back(j);
+            }
+          }
+    }
+    clusters.push_back(std::move(cluster));
+  }
+  return clusters;
+}
+
+float Median(std::vector<float> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+}  // namespace
+
+std::optional<std::string> ScanTargetSettings::Validate() const {
+  SettingsCheck check;
+  check.Range("saturated_intensity", saturated_intensity, 0.0, 1.0, "")
+      .Above("cluster_gap_m", cluster_gap_m, 0.0, 1.0, "m")
+      .Count("min_points", static_cast<std::uint64_t>(std::max(min_points, 0)), 3, 1'000'000, "points")
+      .Above("max_diameter_m", max_diameter_m, 0.0, 10.0, "m");
+  return check.error();
+}
+
+std::optional<std::string> ColdBlobSettings::Validate() const {
+  SettingsCheck check;
+  check.Above("min_contrast_k", min_contrast_k, 0.0, 1000.0, "K")
+      .Count("min_pixels", static_cast<std::uint64_t>(std::max(min_pixels, 0)), 1, 1'000'000, "pixels")
+      .Count("max_pixels", static_cast<std::uint64_t>(std::max(max_pixels, 0)), 1, 100'000'000, "pixels")
+      .Require(max_pixels >= min_pixels, "max_pixels must be at least min_pixels")
+      .Count("border_px", static_cast<std::uint64_t>(std::max(border_px, 0)), 0, 1000, "px");
+  return check.error();
+}
+
+std::optional<std::string> TargetMatchSettings::Validate() const {
+  SettingsCheck check;
+  check.Above("max_distance_px", max_distance_px, 0.0, 10000.0, "px");
+  return check.error();
+}
+
+std::vector<ScanTarget> DetectScanTargets(const PointCloud& scan, const ScanTargetSettings& settings) {
+  Require(settings.Validate(), "scan target settings");
+  if (scan.intensities.size() != scan.points.size())
+    throw std::invalid_argument("scan targets: the scan needs one intensity per point");
+  std::vector<Eigen::Vector3d> saturated;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (scan.intensities[i] >= settings.saturated_intensity) saturated.push_back(scan.points[i]);
+  }
+  std::vector<ScanTarget> targets;
+  for (const std::vector<std::size_t>& cluster : Clusters(saturated, settings.cluster_gap_m)) {
+    if (static_cast<int>(cluster.size()) < settings.min_points) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), mean_direction = Eigen::Vector3d::Zero();
+    for (const std::size_t i : cluster) {
+      mean += saturated[i];
+      mean_direction += saturated[i].normalized();
+    }
+    mean /= static_cast<double>(cluster.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    double diameter_squared = 0.0;
+    for (const std::size_t i : cluster) {
+      const Eigen::Vector3d d = saturated[i] - mean;
+      scatter += d * d.transpose();
+      diameter_squared = std::max(diameter_squared, 4.0 * d.squaredNorm());
+    }
+    if (diameter_squared > settings.max_diameter_m * settings.max_diameter_m) continue;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+    ScanTarget target;
+    target.normal = solver.eigenvectors().col(0);
+    if (target.normal.dot(mean) > 0) target.normal = -target.normal;  // towards the scanner
+    // The scanner samples the disc evenly in angle, as the camera's pixels do: the mean ray, not the mean point, is
+    // where the camera sees the blob's centroid.
+    const Eigen::Vector3d ray = mean_direction.normalized();
+    const double along = target.normal.dot(ray);
+    target.centre_m = std::abs(along) > 1e-6 ? ray * (target.normal.dot(mean) / along) : mean;
+    target.points = static_cast<int>(cluster.size());
+    targets.push_back(target);
+  }
+  return targets;
+}
+
+std::vector<ColdBlob> DetectColdBlobs(const ThermalShot& shot, const ColdBlobSettings& settings) {
+  Require(settings.Validate(), "cold blob settings");
+  const int width = shot.width_px, height = shot.height_px;
+  if (width <= 0 || height <= 0 || shot.kelvin.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("cold blobs: the shot's pixels do not match its size");
+  const float background = Median(shot.kelvin);
+  const float threshold = background - static_cast<float>(settings.min_contrast_k);
+  std::vector<int> label(shot.kelvin.size(), 0);  // 0 unvisited, 1 visited
+  std::vector<ColdBlob> blobs;
+  std::vector<int> stack;
+  for (std::size_t start = 0; start < shot.kelvin.size(); ++start) {
+    if (label[start] != 0 || shot.kelvin[start] > threshold) continue;
+    label[start] = 1;
+    stack.assign(1, static_cast<int>(start));
+    double sum_u = 0, sum_v = 0, sum_k = 0;
+    int count = 0;
+    bool touches_border = false;
+    while (!stack.empty()) {
+      const int pixel = stack.back();
+      stack.pop_back();
+      const int u = pixel % width, v = pixel / width;
+      sum_u += u + 0.5;
+      sum_v += v + 0.5;
+      sum_k += shot.kelvin[static_cast<std::size_t>(pixel)];
+      ++count;
+      if (u < settings.border_px || v < settings.border_px || u >= width - settings.border_px ||
+          v >= height - settings.border_px)
+        touches_border = true;
+      const int neighbours[4][2] = {{u - 1, v}, {u + 1, v}, {u, v - 1}, {u, v + 1}};
+      for (const auto& [nu, nv] : neighbours) {
+        if (nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
+        const auto index =
+            static_cast<std::size_t>(nv) * static_cast<std::size_t>(width) + static_cast<std::size_t>(nu);
+        if (label[index] != 0 || shot.kelvin[index] > threshold) continue;
+        label[index] = 1;
+        stack.push_back(static_cast<int>(index));
+      }
+    }
+    if (touches_border || count < settings.min_pixels || count > settings.max_pixels) continue;
+    ColdBlob blob;
+    blob.centre_px = Eigen::Vector2d(sum_u / count, sum_v / count);
+    blob.pixels = count;
+    blob.contrast_k = background - sum_k / count;
+    blobs.push_back(blob);
+  }
+  return blobs;
+}
+
+Eigen::Matrix<double, 3, 4> NominalCamera::Projection() const {
+  Eigen::Matrix3d intrinsics;
+  intrinsics << fx_px, 0, cx_px, 0, fy_px, cy_px, 0, 0, 1;
+  const Eigen::Isometry3d camera_from_head = camera_in_head.inverse();
+  Eigen::Matrix<double, 3, 4> extrinsics;
+  extrinsics << camera_from_head.linear(), camera_from_head.translation();
+  return intrinsics * extrinsics;
+}
+
+std::vector<Correspondence> MatchTargets(const std::vector<ScanTarget>& targets, const std::vector<ColdBlob>& blobs,
+                                         const ThermalShot& shot, const NominalCamera& nominal,
+                                         const TargetMatchSettings& settings) {
+  Require(settings.Validate(), "target match settings");
+  const Eigen::Matrix<double, 3, 4> projection = nominal.Projection();
+  const Eigen::Matrix3d head_from_scanner = HeadFromScanner(shot.pan_deg, shot.tilt_deg);
+  std::vector<Eigen::Vector3d> heads(targets.size());
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, target, blob
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    heads[t] = head_from_scanner * targets[t].centre_m;
+    const Eigen::Vector3d image = projection * heads[t].homogeneous();
+    if (image.z() <= 0) continue;
+    const Eigen::Vector2d pixel = image.head<2>() / image.z();
+    for (std::size_t b = 0; b < blobs.size(); ++b) {
+      const double distance = (blobs[b].centre_px - pixel).norm();
+      if (distance <= settings.max_distance_px) pairs.emplace_back(distance, t, b);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> target_used(targets.size(), false), blob_used(blobs.size(), false);
+  std::vector<Correspondence> correspondences;
+  for (const auto& [distance, t, b] : pairs) {
+    if (target_used[t] || blob_used[b]) continue;
+    target_used[t] = blob_used[b] = true;
+    correspondences.push_back({heads[t], blobs[b].centre_px});
+  }
+  return correspondences;
+}
+
+}  // namespace vantage::thermal_model
