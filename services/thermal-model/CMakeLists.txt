@@ -69,3 +69,9 @@ target_sources(vantage_thermal_model PRIVATE
   lib/src/thermal_cloud_zbuffer.cpp
   lib/src/thermal_cloud_normals.cpp
   lib/src/thermal_cloud.cpp)
+
+# --- unit tests of the calibration and the thermal cloud (on the simulator's worlds, scanner and camera)
+vantage_unit_test(thermal_calibration_degenerate_test vantage_thermal_model)
+foreach(test thermal_calibration_targets_test)
+  vantage_unit_test(${test} vantage_thermal_model vantage_sim)
+endforeach()

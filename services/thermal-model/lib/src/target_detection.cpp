@@ -69,6 +69,49 @@ float Median(std::vector<float> values) {
   return *middle;
 }
 
+// The centroid of the disc's image in the nominal camera, from its scan points each weighted by the pixels it covers:
+// (scanner solid angle per sample ∝ cos elevation) · (surface per scanner steradian: r_s² / cos incidence_s) ·
+// (camera steradians per surface: cos incidence_c / r_c²) · (pixels per camera steradian: 1 / cos³ off-axis).
+std::optional<Eigen::Vector2d> ImageCentroid(const ScanTarget& target, const Eigen::Matrix3d& head_from_scanner,
+                                             const NominalCamera& nominal,
+                                             const Eigen::Matrix<double, 3, 4>& projection) {
+  const Eigen::Vector3d camera_centre = nominal.camera_in_head.translation();
+  const Eigen::Vector3d axis = nominal.camera_in_head.linear().col(2);
+  const Eigen::Vector3d normal = head_from_scanner * target.normal;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double total = 0;
+  for (const Eigen::Vector3d& scanner_point : target.points_m) {
+    const Eigen::Vector3d head = head_from_scanner * scanner_point;
+    const Eigen::Vector3d image = projection * head.homogeneous();
+    if (image.z() <= 0) return std::nullopt;
+    const double range_s = scanner_point.norm();
+    const Eigen::Vector3d to_camera = head - camera_centre;
+    const double range_c = to_camera.norm();
+    const double cos_elevation = scanner_point.head<2>().norm() / range_s;
+    const double cos_incidence_s = std::max(std::abs(normal.dot(head)) / range_s, 0.05);
+    const double cos_incidence_c = std::abs(normal.dot(to_camera)) / range_c;
+    const double cos_off_axis = axis.dot(to_camera) / range_c;
+    const double weight = cos_elevation * range_s * range_s / cos_incidence_s * cos_incidence_c / (range_c * range_c) /
+                          (cos_off_axis * cos_off_axis * cos_off_axis);
+    sum += weight * image.head<2>() / image.z();
+    total += weight;
+  }
+  if (!(total > 0)) return std::nullopt;
+  return sum / total;
+}
+
+// Where the nominal camera's ray through `pixel` meets the disc's plane (head frame).
+Eigen::Vector3d OnDisc(const Eigen::Vector2d& pixel, const Eigen::Vector3d& disc_point, const Eigen::Vector3d& normal,
+                       const NominalCamera& nominal) {
+  const Eigen::Vector3d optical((pixel.x() - nominal.cx_px) / nominal.fx_px,
+                                (pixel.y() - nominal.cy_px) / nominal.fy_px, 1.0);
+  const Eigen::Vector3d ray = nominal.camera_in_head.linear() * optical;
+  const Eigen::Vector3d origin = nominal.camera_in_head.translation();
+  const double along = normal.dot(ray);
+  if (std::abs(along) < 1e-9) return disc_point;
+  return origin + ray * (normal.dot(disc_point - origin) / along);
+}
+
 }  // namespace
 
 std::optional<std::string> ScanTargetSettings::Validate() const {
@@ -107,11 +150,8 @@ std::vector<ScanTarget> DetectScanTargets(const PointCloud& scan, const ScanTarg
   std::vector<ScanTarget> targets;
   for (const std::vector<std::size_t>& cluster : Clusters(saturated, settings.cluster_gap_m)) {
     if (static_cast<int>(cluster.size()) < settings.min_points) continue;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), mean_direction = Eigen::Vector3d::Zero();
-    for (const std::size_t i : cluster) {
-      mean += saturated[i];
-      mean_direction += saturated[i].normalized();
-    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const std::size_t i : cluster) mean += saturated[i];
     mean /= static_cast<double>(cluster.size());
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     double diameter_squared = 0.0;
@@ -125,12 +165,8 @@ std::vector<ScanTarget> DetectScanTargets(const PointCloud& scan, const ScanTarg
     ScanTarget target;
     target.normal = solver.eigenvectors().col(0);
     if (target.normal.dot(mean) > 0) target.normal = -target.normal;  // towards the scanner
-    // The scanner samples the disc evenly in angle, as the camera's pixels do: the mean ray, not the mean point, is
-    // where the camera sees the blob's centroid.
-    const Eigen::Vector3d ray = mean_direction.normalized();
-    const double along = target.normal.dot(ray);
-    target.centre_m = std::abs(along) > 1e-6 ? ray * (target.normal.dot(mean) / along) : mean;
-    target.points = static_cast<int>(cluster.size());
+    target.centre_m = mean;
+    for (const std::size_t i : cluster) target.points_m.push_back(saturated[i]);
     targets.push_back(target);
   }
   return targets;
@@ -202,10 +238,10 @@ std::vector<Correspondence> MatchTargets(const std::vector<ScanTarget>& targets,
   std::vector<Eigen::Vector3d> heads(targets.size());
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, target, blob
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    heads[t] = head_from_scanner * targets[t].centre_m;
-    const Eigen::Vector3d image = projection * heads[t].homogeneous();
-    if (image.z() <= 0) continue;
-    const Eigen::Vector2d pixel = image.head<2>() / image.z();
+    const std::optional<Eigen::Vector2d> centroid = ImageCentroid(targets[t], head_from_scanner, nominal, projection);
+    if (!centroid) continue;
+    const Eigen::Vector2d& pixel = *centroid;
+    heads[t] = OnDisc(pixel, head_from_scanner * targets[t].centre_m, head_from_scanner * targets[t].normal, nominal);
     for (std::size_t b = 0; b < blobs.size(); ++b) {
       const double distance = (blobs[b].centre_px - pixel).norm();
       if (distance <= settings.max_distance_px) pairs.emplace_back(distance, t, b);

@@ -23,19 +23,20 @@ struct ScanTargetSettings {
   std::optional<std::string> Validate() const;
 };
 
-// A disc found in a scan: its centre in the scanner frame (where the mean viewing ray from the scanner meets the disc's
-// fitted plane, which is the point a camera near the scanner sees as the disc's image centroid) and its normal.
+// A disc found in a scan, in the scanner frame: its points, their mean and its fitted plane's normal (facing the
+// scanner). MatchTargets turns the points into the point a camera sees as the blob's centroid.
 struct ScanTarget {
   Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();
-  int points = 0;
+  std::vector<Eigen::Vector3d> points_m;
 };
 
 std::vector<ScanTarget> DetectScanTargets(const PointCloud& scan, const ScanTargetSettings& settings = {});
 
 struct ColdBlobSettings {
-  // A pixel belongs to a blob when it is this much below the image's robust background (the median).
-  double min_contrast_k = 6.0;
+  // A pixel belongs to a blob when it is this much below the image's robust background (the median): an ice-cold
+  // target is ~20 K below a room, a thermal bridge a few kelvin.
+  double min_contrast_k = 10.0;
   int min_pixels = 6;
   int max_pixels = 20000;
   int border_px = 2;  // blobs touching the image border are cut and dropped
@@ -81,7 +82,10 @@ struct Correspondence {
 };
 
 // Pairs each scan target with the nearest blob of the shot around its nominal projection, one to one (closest pairs
-// first), within max_distance_px.
+// first), within max_distance_px. A disc's image centroid is not the image of its centre (perspective): the target's
+// point is where the nominal camera's ray through the centroid of its points' projections meets the disc's plane, each
+// point weighted by the image area it stands for (the scanner samples evenly in azimuth and elevation, pixels evenly on
+// the image plane), so both sides measure the same spot to within the camera's small offset and mounting error.
 std::vector<Correspondence> MatchTargets(const std::vector<ScanTarget>& targets, const std::vector<ColdBlob>& blobs,
                                          const ThermalShot& shot, const NominalCamera& nominal,
                                          const TargetMatchSettings& settings = {});
