@@ -30,7 +30,12 @@ class ShotReader {
  public:
   ShotReader(const ThermalShot& shot, const CameraCalibration& calibration, const ShotCamera& camera,
              const DepthBuffer& depth, const ThermalCloudSettings& settings)
-      : shot_(shot), calibration_(calibration), camera_(camera), depth_(depth), settings_(settings) {}
+      : shot_(shot),
+        calibration_(calibration),
+        camera_(camera),
+        depth_(depth),
+        settings_(settings),
+        step_rad_(settings.scan_step_deg * std::numbers::pi / 180.0) {}
 
   Reading Read(const Eigen::Vector3d& point) const {
     Reading reading;
@@ -44,20 +49,28 @@ class ShotReader {
     const double margin = settings_.occlusion_margin_m + settings_.occlusion_margin_fraction * depth;
     const double nearest = depth_.At(pu, pv);
     if (depth > nearest + margin) return reading;  // something nearer the camera covers the point
+    // The z-buffer's splats reach past a foreground surface's true edge by up to their radius, so there the buffer
+    // says "foreground" over pixels that see the background: a depth edge within that radius (plus the 3 × 3 read)
+    // means the pixels around the point may mix two surfaces.
+    if (settings_.skip_depth_edges) {
+      const double splat_px = std::clamp(settings_.splat_scale * camera_.focal_px * step_rad_ * point.norm() / depth,
+                                         0.5, static_cast<double>(settings_.max_splat_radius_px));
+      const int reach = static_cast<int>(std::ceil(splat_px)) + 1;
+      for (int dv = -reach; dv <= reach; ++dv) {
+        for (int du = -reach; du <= reach; ++du) {
+          const int nu = pu + du, nv = pv + dv;
+          if (nu < 0 || nv < 0 || nu >= shot_.width_px || nv >= shot_.height_px) return reading;
+          if (std::abs(depth_.At(nu, nv) - depth) > margin) return reading;
+        }
+      }
+    }
     double sum = 0;
     int count = 0;
     for (int dv = -1; dv <= 1; ++dv) {
       for (int du = -1; du <= 1; ++du) {
         const int nu = pu + du, nv = pv + dv;
-        if (nu < 0 || nv < 0 || nu >= shot_.width_px || nv >= shot_.height_px) {
-          if (settings_.skip_depth_edges) return reading;
-          continue;
-        }
-        const double around = depth_.At(nu, nv);
-        if (std::abs(around - depth) > margin) {
-          if (settings_.skip_depth_edges) return reading;  // the pixel straddles a depth edge: it mixes two surfaces
-          continue;
-        }
+        if (nu < 0 || nv < 0 || nu >= shot_.width_px || nv >= shot_.height_px) continue;
+        if (std::abs(depth_.At(nu, nv) - depth) > margin) continue;  // only without skip_depth_edges
         double kelvin = shot_.At(nu, nv);
         if (settings_.correct_vignetting) kelvin += calibration_.vignetting.LossK(nu + 0.5, nv + 0.5);
         sum += kelvin;
@@ -78,6 +91,7 @@ class ShotReader {
   const ShotCamera& camera_;
   const DepthBuffer& depth_;
   const ThermalCloudSettings& settings_;
+  double step_rad_;
 };
 
 }  // namespace

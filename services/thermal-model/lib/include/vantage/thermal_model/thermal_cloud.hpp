@@ -19,7 +19,9 @@ struct ThermalCloudSettings {
   // A point is hidden when the z-buffer at its pixel is nearer than its depth by more than this plus a share of it.
   double occlusion_margin_m = 0.05;
   double occlusion_margin_fraction = 0.02;
-  // Pixels whose 3 × 3 neighbourhood of the z-buffer spans more than the margin straddle a depth edge: read by none.
+  // Points with a depth edge (a z-buffer pixel off their depth by more than the margin) within a splat radius + 1 px of
+  // their pixel get nothing from that shot: the splats overhang a foreground's true edge, so those pixels may mix two
+  // surfaces.
   bool skip_depth_edges = true;
   double min_depth_m = 0.3;
   double max_depth_m = 60.0;
