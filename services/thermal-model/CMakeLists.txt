@@ -84,3 +84,21 @@ endforeach()
 foreach(module openings)
   vantage_unit_test(thermal_doors_${module}_test vantage_thermal_model)
 endforeach()
+
+# --- calibration and the 360° thermal point cloud (issue 11): the head's rotation, target detection, normalized DLT
+# --- with Levenberg–Marquardt refinement, vignetting estimation, z-buffered projection of scans into shots and fusion
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/thermal_shot.cpp
+  lib/src/target_detection.cpp
+  lib/src/calibration.cpp
+  lib/src/calibration_refinement.cpp
+  lib/src/vignetting_estimation.cpp
+  lib/src/thermal_cloud_zbuffer.cpp
+  lib/src/thermal_cloud_normals.cpp
+  lib/src/thermal_cloud.cpp)
+
+# --- unit tests of the calibration and the thermal cloud (on the simulator's worlds, scanner and camera)
+vantage_unit_test(thermal_calibration_degenerate_test vantage_thermal_model)
+foreach(test thermal_calibration_targets_test thermal_vignetting_flat_test thermal_cloud_occlusion_test)
+  vantage_unit_test(${test} vantage_thermal_model vantage_sim)
+endforeach()
