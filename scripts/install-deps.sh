@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config ccache git
-  libeigen3-dev libpcl-dev liboctomap-dev libembree-dev libnanoflann-dev libtbb-dev libzstd-dev zlib1g-dev
+  libeigen3-dev libpcl-dev liboctomap-dev libembree-dev libnanoflann-dev libtbb-dev libzstd-dev zlib1g-dev libpng-dev
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   libpqxx-dev postgresql libboost-dev libboost-program-options-dev libspdlog-dev libssl-dev
   libgtest-dev libgmock-dev nlohmann-json3-dev libassimp-dev
