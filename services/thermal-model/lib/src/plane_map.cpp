@@ -43,7 +43,9 @@ PlaneUpdateStats PlaneMap::AddScan(const std::string& scan_id, const Eigen::Isom
   scan.points = VoxelFilter(scanner_points.points, state_->settings.voxel_size_m / 2.0);
   scan.pose = pose;
   AccumulateScan(state_->voxels, scan.points, scan.pose, +1, changed);
+  const double filter_s = SecondsSince(start);
   PlaneUpdateStats stats = UpdateSegmentation(*state_, std::move(changed));
+  stats.filter_s = filter_s;
   stats.time_s = SecondsSince(start);  // the filter and the voxel sums included
   return stats;
 }
@@ -71,7 +73,9 @@ PlaneUpdateStats PlaneMap::UpdatePoses(const std::vector<std::pair<std::string, 
     stats.time_s = SecondsSince(start);
     return stats;
   }
+  const double filter_s = SecondsSince(start);
   PlaneUpdateStats stats = UpdateSegmentation(*state_, std::move(changed));
+  stats.filter_s = filter_s;
   stats.time_s = SecondsSince(start);
   return stats;
 }

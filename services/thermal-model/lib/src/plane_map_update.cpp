@@ -155,6 +155,13 @@ void CarryIds(const std::vector<PlaneGroup>& dissolved, std::vector<PlaneGroup>&
 
 PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint64_t> changed) {
   const auto start = std::chrono::steady_clock::now();
+  PlaneUpdateStats stats;
+  auto lap_start = start;
+  const auto lap = [&lap_start](double& phase_s) {
+    const auto now = std::chrono::steady_clock::now();
+    phase_s = std::chrono::duration<double>(now - lap_start).count();
+    lap_start = now;
+  };
   const PlaneMapSettings& settings = state.settings;
   VoxelMap& map = state.voxels;
   const int support_rings = std::max(1, static_cast<int>(std::ceil(settings.normal_radius_m / settings.voxel_size_m)));
@@ -180,6 +187,7 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
     RemoveStatisticalOutliers(state.neighbourhoods, map.voxel_m(), outliers);
     EstimateNormals(state.neighbourhoods, map.voxel_m(), settings.normal_radius_m);
   }
+  lap(stats.normals_s);
 
   // 3. Region growing from the re-derived voxels and the voxels of the regions near them; RANSAC per region.
   std::vector<std::uint64_t> starts = derive;
@@ -193,6 +201,7 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
   std::vector<std::vector<std::uint64_t>> grown =
       GrowRegions(map, starts, {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels},
                   ++state.growth_pass);
+  lap(stats.growing_s);
   std::vector<std::optional<PlaneRegion>> fitted(grown.size());
   tbb::parallel_for(std::size_t{0}, grown.size(), [&](std::size_t i) {
     fitted[i] =
@@ -204,6 +213,7 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
     new_regions.push_back(region->id);
     state.regions.emplace(region->id, std::move(*region));
   }
+  lap(stats.fitting_s);
 
   // 4. Merge groups to redo: those that lost a region, and those coplanar and touching a new region.
   const MergeSettings merge = MergeSettingsOf(settings);
@@ -239,6 +249,7 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
   std::vector<const PlaneRegion*> regroup_regions;
   for (const std::uint64_t id : regroup) regroup_regions.push_back(&state.regions.at(id));
   const std::vector<std::vector<std::size_t>> merged = MergeGroups(regroup_regions, merge);
+  lap(stats.merging_s);
 
   // 5. Each new group's planes: projection, concave hull, Douglas–Peucker.
   std::vector<PlaneGroup> created(merged.size());
@@ -256,6 +267,7 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
     created[g].planes = OutlinePlanes(map, members, settings);
   });
   CarryIds(dissolved, created, state.next_id);
+  lap(stats.outline_s);
 
   std::size_t changed_planes = 0;
   KeySet surviving_ids;
@@ -275,8 +287,8 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
     state.planes.insert(state.planes.end(), group.planes.begin(), group.planes.end());
   LabelPlanes(state.planes);
   std::sort(state.planes.begin(), state.planes.end(), [](const Plane& a, const Plane& b) { return a.id < b.id; });
+  lap(stats.labels_s);
 
-  PlaneUpdateStats stats;
   stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.planes = state.planes.size();
   stats.planes_changed = changed_planes;

@@ -23,6 +23,15 @@ struct PlaneUpdateStats {
   std::size_t planes = 0;          // planes in the map after the update
   std::size_t planes_changed = 0;  // planes re-extracted (new, grown, moved or removed)
   std::size_t voxels = 0;          // voxels of the map after the filter
+  // Where time_s went (wall clock), for the bench: the voxel filter and sums; centroids, outliers and normals;
+  // region growing; RANSAC, refit and support; merging; outlines (projection, hull, Douglas–Peucker); labels.
+  double filter_s = 0.0;
+  double normals_s = 0.0;
+  double growing_s = 0.0;
+  double fitting_s = 0.0;
+  double merging_s = 0.0;
+  double outline_s = 0.0;
+  double labels_s = 0.0;
 };
 
 // A mission's parametric expression map (wall-climbing paper III.B), kept incrementally: each registered scan is
