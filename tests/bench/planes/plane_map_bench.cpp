@@ -7,6 +7,7 @@
 // Run by hand (minutes): plane_map_bench --worlds=lab,basement --seeds=1
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -66,17 +67,20 @@ MissionRecord RunMission(const sim::World& world, std::uint64_t seed, std::uint3
     const Eigen::Isometry3d scanner_pose = drivers::ScannerPoseOnBase(base, settings.scan.scanner_height_m);
     const PointCloud scanner_points = Transformed(step.world_points, scanner_pose.inverse());
     const Clock::time_point start = Clock::now();
+    // The process's CPU time too: on a shared, loaded machine it varies far less than the wall clock.
+    const std::clock_t cpu_start = std::clock();
     const thermal_model::PlaneUpdateStats stats =
         map.AddScan(fmt::format("scan-{:03d}", step.scan), scanner_pose, scanner_points);
     record.update_s.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     record.scans = step.scan;
     record.scanner_origins.push_back(scanner_pose.translation());
     record.combined.reserve(record.combined.size() + step.world_points.size());
     for (const Eigen::Vector3d& point : step.world_points.points) record.combined.push_back(point.cast<float>());
     std::printf(
-        "  %s scan %2d: %zu points, update %.3f s (filter %.3f, normals %.3f, growing %.3f, fitting %.3f, merging "
+        "  %s scan %2d: %zu points, update %.3f s, CPU %.3f s (filter %.3f, normals %.3f, growing %.3f, fitting %.3f, merging "
         "%.3f, outline %.3f, labels %.3f), %zu planes (%zu changed), %zu voxels\n",
-        world.name.c_str(), step.scan, step.world_points.size(), record.update_s.back(), stats.filter_s,
+        world.name.c_str(), step.scan, step.world_points.size(), record.update_s.back(), cpu_s, stats.filter_s,
         stats.normals_s, stats.growing_s, stats.fitting_s, stats.merging_s, stats.outline_s, stats.labels_s,
         stats.planes, stats.planes_changed, stats.voxels);
     std::fflush(stdout);
