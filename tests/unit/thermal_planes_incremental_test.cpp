@@ -21,11 +21,14 @@ struct TwoRooms {
 
   TwoRooms() {
     const int floor = scene.AddPlane(PlaneLabel::kFloor, {0, 0, 1}, "floor");
+    const int ceiling = scene.AddPlane(PlaneLabel::kCeiling, {0, 0, -1}, "ceiling");
+    const int south = scene.AddPlane(PlaneLabel::kWall, {0, 1, 0}, "south");
+    const int north = scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north");
     for (const auto& [x0, x1] : {std::pair{0.0, 5.0}, std::pair{5.1, 9.0}}) {
       scene.AddAxisRectangle(floor, 2, 0.0, {x0, 0.0}, {x1, 4.0});
-      scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kCeiling, {0, 0, -1}, "ceiling"), 2, 2.8, {x0, 0.0}, {x1, 4.0});
-      scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {0, 1, 0}, "south"), 1, 0.0, {0.0, x0}, {2.8, x1});
-      scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north"), 1, 4.0, {0.0, x0}, {2.8, x1});
+      scene.AddAxisRectangle(ceiling, 2, 2.8, {x0, 0.0}, {x1, 4.0});
+      scene.AddAxisRectangle(south, 1, 0.0, {0.0, x0}, {2.8, x1});
+      scene.AddAxisRectangle(north, 1, 4.0, {0.0, x0}, {2.8, x1});
     }
     scene.AddAxisRectangle(floor, 2, 0.0, {5.0, 1.5}, {5.1, 2.4});  // the door's threshold
     scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "west"), 0, 0.0, {0, 0}, {4, 2.8});
@@ -82,9 +85,8 @@ TEST(ThermalPlanesIncremental, ScansAddedOneByOneInAnyOrderGiveTheSamePlanes) {
   for (std::size_t i = rooms.poses.size(); i-- > 0;)
     backward.AddScan(std::to_string(i), rooms.poses[i], rooms.scans[i]);
   ExpectSamePlanes(forward.Planes(), backward.Planes());
-  // And they are right: the floor (joined through the door), each room's ceiling, south and north walls, west, east,
-  // the partition's two faces.
-  EXPECT_EQ(forward.Planes().size(), 11U) << test::Describe(forward.Planes());
+  // And they are right: the floor, ceiling, south and north walls across both rooms, west, east, two partition faces.
+  EXPECT_EQ(forward.Planes().size(), 8U) << test::Describe(forward.Planes());
   test::ExpectPlanesFound(rooms.scene, forward.Planes(), rooms.poses, 0.05, 0.02, 0.3);
   EXPECT_EQ(forward.ScanIds(), (std::vector<std::string>{"0", "1", "2"}));
 }

@@ -1,6 +1,6 @@
 // Walls close together stay apart: two parallel wall faces 10 cm apart seen from one room, and the two faces of a
-// 10 cm partition wall seen from the rooms on either side; the partition keeps the rooms' floors, ceilings and outer
-// wall pieces apart too.
+// 10 cm partition wall seen from the rooms on either side; the outer walls, floor and ceiling the two rooms share are
+// one plane each.
 
 #include <gtest/gtest.h>
 
@@ -56,16 +56,20 @@ TEST(ThermalPlanesWalls, TwoParallelWallFaces10CmApartStayTwoPlanes) {
 TEST(ThermalPlanesWalls, APartitionWallsTwoFacesSeenFromTwoRoomsAreTwoPlanes) {
   // Rooms x 0..3 and 3.1..6.1 (y 0..4, z 0..3) behind a 10 cm partition; each scanned from its centre.
   Scene scene;
-  for (const auto& [x0, x1] : {std::pair{0.0, 3.0}, std::pair{3.1, 6.1}}) {
-    scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kFloor, {0, 0, 1}, "floor"), 2, 0.0, {x0, 0.0}, {x1, 4.0});
-    scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kCeiling, {0, 0, -1}, "ceiling"), 2, 3.0, {x0, 0.0}, {x1, 4.0});
-    scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {0, 1, 0}, "south"), 1, 0.0, {0.0, x0}, {3.0, x1});
-    scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north"), 1, 4.0, {0.0, x0}, {3.0, x1});
-  }
+  const int floor = scene.AddPlane(PlaneLabel::kFloor, {0, 0, 1}, "floor");
+  const int ceiling = scene.AddPlane(PlaneLabel::kCeiling, {0, 0, -1}, "ceiling");
+  const int south = scene.AddPlane(PlaneLabel::kWall, {0, 1, 0}, "south");
+  const int north = scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north");
   const int west = scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "west");
   const int east = scene.AddPlane(PlaneLabel::kWall, {-1, 0, 0}, "east");
   const int face_a = scene.AddPlane(PlaneLabel::kWall, {-1, 0, 0}, "partition, room A side");
   const int face_b = scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "partition, room B side");
+  for (const auto& [x0, x1] : {std::pair{0.0, 3.0}, std::pair{3.1, 6.1}}) {
+    scene.AddAxisRectangle(floor, 2, 0.0, {x0, 0.0}, {x1, 4.0});
+    scene.AddAxisRectangle(ceiling, 2, 3.0, {x0, 0.0}, {x1, 4.0});
+    scene.AddAxisRectangle(south, 1, 0.0, {0.0, x0}, {3.0, x1});
+    scene.AddAxisRectangle(north, 1, 4.0, {0.0, x0}, {3.0, x1});
+  }
   scene.AddAxisRectangle(west, 0, 0.0, {0.0, 0.0}, {4.0, 3.0});
   scene.AddAxisRectangle(east, 0, 6.1, {0.0, 0.0}, {4.0, 3.0});
   scene.AddAxisRectangle(face_a, 0, 3.0, {0.0, 0.0}, {4.0, 3.0});
@@ -79,9 +83,8 @@ TEST(ThermalPlanesWalls, APartitionWallsTwoFacesSeenFromTwoRoomsAreTwoPlanes) {
   EXPECT_NE(matches[static_cast<std::size_t>(face_a)], matches[static_cast<std::size_t>(face_b)]);
   EXPECT_NEAR(matches[static_cast<std::size_t>(face_a)]->offset_m, -3.0, 0.005);
   EXPECT_NEAR(matches[static_cast<std::size_t>(face_b)]->offset_m, 3.1, 0.005);
-  // Each room's floor, ceiling, south and north walls are its own (the partition stands between them), and the
-  // partition's two faces: 12 planes.
-  EXPECT_EQ(planes.size(), 12U) << test::Describe(planes);
+  // The shared floor, ceiling, south and north walls are one plane each across the partition: 8 planes.
+  EXPECT_EQ(planes.size(), 8U) << test::Describe(planes);
 }
 
 }  // namespace

@@ -25,7 +25,6 @@ std::optional<std::string> PlaneMapSettings::Validate() const {
       .Count("ransac_iterations", static_cast<std::uint64_t>(std::max(ransac_iterations, 0)), 1, 100'000, "iterations")
       .Range("merge_angle_deg", merge_angle_deg, 0.0, 45.0, "deg")
       .Range("merge_offset_m", merge_offset_m, 0.0, 1.0, "m")
-      .Range("merge_gap_m", merge_gap_m, 0.0, 1.0, "m")
       .Above("hull_cell_m", hull_cell_m, 0.0, 1.0, "m")
       .Range("closing_gap_m", closing_gap_m, 0.0, 5.0, "m")
       .Range("simplify_tolerance_m", simplify_tolerance_m, 0.0, 1.0, "m")

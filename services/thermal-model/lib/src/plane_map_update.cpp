@@ -78,7 +78,7 @@ std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> v
 }
 
 MergeSettings MergeSettingsOf(const PlaneMapSettings& settings) {
-  return {settings.merge_angle_deg, settings.merge_offset_m, settings.merge_gap_m};
+  return {settings.merge_angle_deg, settings.merge_offset_m, settings.closing_gap_m};
 }
 
 std::size_t Overlap(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {

@@ -23,10 +23,6 @@ struct PlaneMapSettings {
   // Merging coplanar regions into one plane.
   double merge_angle_deg = 2.0;
   double merge_offset_m = 0.04;
-  // Coplanar regions join when their supports come this close: the same surface broken by a shadow or a normal bend.
-  // A wall standing between two rooms' floors (or ceilings, or a partition between two outer-wall pieces) is at least
-  // 10 cm thick, and keeps them two planes, as the building's model has them.
-  double merge_gap_m = 0.08;
   // Concave hull (of the points projected onto the plane) and Douglas–Peucker.
   double hull_cell_m = 0.05;
   double closing_gap_m = 0.15;  // sampling gaps narrower than this are closed; openings wider stay holes

@@ -25,7 +25,7 @@ struct PlaneRegion {
 struct MergeSettings {
   double angle_deg = 2.0;
   double offset_m = 0.04;
-  double gap_m = 0.08;
+  double gap_m = 0.15;
 };
 
 // Coplanar: normals within angle_deg and on the same side (a partition wall's two faces never are), and each
@@ -36,10 +36,9 @@ bool Coplanar(const PlaneRegion& a, const PlaneRegion& b, const MergeSettings& s
 bool Touching(const PlaneRegion& a, const PlaneRegion& b, const MergeSettings& settings);
 
 // Groups of regions to merge into one plane (wall-climbing paper III.B's regions of one surface): the connected
-// components of "coplanar and touching", so the same wall seen from two rooms' scans (through a door), or split by a
-// normal bend or a pipe's shadow, is one plane. Coplanar regions joined by nothing stay apart: one plane is one
-// connected polygon (plane.hpp); so do two rooms' floors on either side of a wall (gap_m is below a wall's thickness),
-// and the wall pieces either side of a full-height column or pilaster in front of them. Each group's indexes ascending, groups by their first index.
+// components of "coplanar and touching", so the same wall seen from two rooms' scans, or split by a column's normal
+// bend or a pipe in front of it, is one plane. Coplanar regions joined by nothing stay apart: one plane is one
+// connected polygon (plane.hpp). Each group's indexes ascending, groups by their first index.
 std::vector<std::vector<std::size_t>> MergeGroups(const std::vector<const PlaneRegion*>& regions,
                                                   const MergeSettings& settings);
 
