@@ -9,6 +9,9 @@ add_library(vantage_nbv STATIC
   lib/src/candidates.cpp
   lib/src/gain.cpp
   lib/src/surface_gain.cpp
+  lib/src/structural_surface.cpp
+  lib/src/thermal_view.cpp
+  lib/src/rooms.cpp
   lib/src/candidate_scoring.cpp
   lib/src/stopping.cpp
   lib/src/path.cpp
@@ -17,7 +20,8 @@ add_library(vantage_nbv STATIC
   lib/src/strategies/registry.cpp
   lib/src/strategies/vantage_strategy.cpp
   lib/src/strategies/bimbot_strategy.cpp
-  lib/src/strategies/random_strategy.cpp)
+  lib/src/strategies/random_strategy.cpp
+  lib/src/strategies/nbts_strategy.cpp)
 target_include_directories(vantage_nbv PUBLIC lib/include ${OCTOMAP_INCLUDE_DIRS} PRIVATE lib/src)
 target_link_libraries(vantage_nbv PUBLIC vantage_geometry ${OCTOMAP_LIBRARIES} TBB::tbb Eigen3::Eigen PRIVATE zstd::libzstd_shared)
 vantage_warnings(vantage_nbv)
@@ -34,6 +38,8 @@ vantage_unit_test(nbv_map_snapshot_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_settings_test vantage_nbv)
 # The strategies alone, without a planning run.
 vantage_unit_test(nbv_strategy_test vantage_nbv vantage_test_support)
+# NBTS's parts on small analytic maps: the structural surface, the thermal camera's view, rooms and doors.
+vantage_unit_test(nbv_nbts_test vantage_nbv)
 
 # The service binding, driven over loopback.
 vantage_unit_test(nbv_server_test vantage_rpc vantage_test_support)

@@ -33,7 +33,6 @@ TEST(MissionSettings, ThePhaseSetsTheScannerAndPlanner) {
   EXPECT_EQ(filled.planner().stop_unknown_voxels(), 20u);
 }
 
-
 TEST(MissionSettingsValidate, TheDefaultsValidate) {
   EXPECT_EQ(MissionDefaults{}.Validate(), std::nullopt);
   EXPECT_EQ(Validate(WithDefaults({})), std::nullopt);
@@ -69,7 +68,7 @@ TEST(MissionSettingsRestWords, TheRestApiSpeaksWordsAndProtoJsonEnumNames) {
     EnumNamesFromRestWords(R"({"settings": {"planner_strategy": "greedy"}})");
     FAIL() << "an unknown word is refused";
   } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(), "unknown planner_strategy 'greedy' (known: vantage, bimbot, random)");
+    EXPECT_STREQ(error.what(), "unknown planner_strategy 'greedy' (known: vantage, bimbot, random, nbts)");
   }
   EXPECT_EQ(EnumNamesFromRestWords(R"({"robot_id": )"), R"({"robot_id": )") << "not JSON: left for the parser";
   EXPECT_EQ(

@@ -28,8 +28,8 @@ NbvSettings With(Strategy strategy) {
 }
 
 TEST(StrategyRegistry, NamesEveryStrategyOnceAndTheEmptyNameIsTheDefault) {
-  EXPECT_EQ(KnownStrategyNames(), "vantage, bimbot, random");
-  for (Strategy strategy : {Strategy::kVantage, Strategy::kBimbot, Strategy::kRandom}) {
+  EXPECT_EQ(KnownStrategyNames(), "vantage, bimbot, random, nbts");
+  for (Strategy strategy : {Strategy::kVantage, Strategy::kBimbot, Strategy::kRandom, Strategy::kNbts}) {
     EXPECT_EQ(ParseStrategy(StrategyName(strategy)), strategy);
     const NbvSettings settings = With(strategy);
     EXPECT_NE(MakeStrategy(settings), nullptr);

@@ -42,7 +42,19 @@ std::optional<std::string> NbvSettings::Validate() const {
       .Range("stop_window_m", stop_window_m, 0.0, 10'000.0, "m (0: the whole building)")
       .Range("revisit_radius_m", revisit_radius_m, 0.0, 100.0, "m")
       .Range("blocked_radius_m", blocked_radius_m, 0.0, 100.0, "m")
-      .Count("blocked_targets", blocked_targets.size(), 0, 10'000, "targets");
+      .Count("blocked_targets", blocked_targets.size(), 0, 10'000, "targets")
+      .Count("thermal_shots", thermal_shots, 1, 360, "shots")
+      .Above("thermal_horizontal_fov_deg", thermal_horizontal_fov_deg, 0.0, 170.0, "deg")
+      .Above("thermal_vertical_fov_deg", thermal_vertical_fov_deg, 0.0, 170.0, "deg")
+      .Range("thermal_tilt_deg", thermal_tilt_deg, -90.0, 90.0, "deg")
+      .Above("thermal_max_range_m", thermal_max_range_m, 0.0, 1000.0, "m")
+      .Above("thermal_ray_spacing_range_m", thermal_ray_spacing_range_m, 0.0, 1000.0, "m")
+      .Require(thermal_shots * thermal_horizontal_fov_deg >= 360.0 - 1e-9,
+               "the thermal shots must cover 360 deg: thermal_shots * thermal_horizontal_fov_deg >= 360")
+      .Range("room_sensed_share", room_sensed_share, 0.0, 1.0, "(a share of a room's structural area)")
+      .Range("room_min_gain_share", room_min_gain_share, 0.0, 1.0, "(a share of a room's structural area)")
+      .Range("wall_min_occupied_share", wall_min_occupied_share, 0.0, 1.0, "(a share of a column's voxels)")
+      .Range("min_room_area_m2", min_room_area_m2, 0.0, 1e6, "m²");
   for (std::size_t i = 0; i < blocked_targets.size(); ++i) {
     check.Range(fmt::format("blocked_targets[{}].x", i), blocked_targets[i].x(), -1e6, 1e6, "m")
         .Range(fmt::format("blocked_targets[{}].y", i), blocked_targets[i].y(), -1e6, 1e6, "m");

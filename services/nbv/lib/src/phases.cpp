@@ -1,6 +1,7 @@
 #include "vantage/nbv/phases.hpp"
 
 #include "vantage/geometry/settings_check.hpp"
+#include "vantage/nbv/strategy.hpp"
 
 namespace vantage::nbv {
 
@@ -31,10 +32,12 @@ PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase pha
   phased.phase = phase;
   NbvSettings nbv = SettingsFor(settings, phase);
   map.SetResolution(nbv.resolution_m);
-  if (phase == Phase::kStructural && settings.prepare_mep_map) map.PrepareResolution(settings.mep.resolution_m);
+  const bool mep_phase = settings.mep_phase && PlansMepPhase(settings.common.strategy);
+  if (phase == Phase::kStructural && settings.prepare_mep_map && mep_phase)
+    map.PrepareResolution(settings.mep.resolution_m);
   phased.plan = PlanNextView(map, robot_pose, nbv);
   const bool capped = nbv.max_scans > 0 && map.scan_count() >= nbv.max_scans;
-  if (phased.plan.stop && phase == Phase::kStructural && settings.mep_phase && !capped) {
+  if (phased.plan.stop && phase == Phase::kStructural && mep_phase && !capped) {
     const double structural_time_s = phased.plan.planning_time_s;
     nbv = SettingsFor(settings, Phase::kMep);
     map.SetResolution(nbv.resolution_m);

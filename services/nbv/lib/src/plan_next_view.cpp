@@ -82,6 +82,7 @@ NbvPlan PlanNextView(const OccupancyMap& map, const PlanarPose& robot_pose, cons
   strategy->Prepare(voxels, map.Viewpoints(), plan);
   plan.timings.surface_field_s = SecondsSince(lap);
   const ScoringContext context{voxels, grid, field, Eigen::Vector2d(robot_pose.x, robot_pose.y), settings};
+  strategy->Locate(context, plan);
 
   // Lines 6-11: the gain of each candidate, coarse to fine: a sub-grid of the reachable roofed cells first, then
   // the fine cells around the best few.

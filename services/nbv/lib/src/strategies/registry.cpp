@@ -10,6 +10,7 @@ namespace vantage::nbv {
 std::unique_ptr<PlanningStrategy> MakeVantageStrategy(const NbvSettings& settings);
 std::unique_ptr<PlanningStrategy> MakeBimbotStrategy(const NbvSettings& settings);
 std::unique_ptr<PlanningStrategy> MakeRandomStrategy(const NbvSettings& settings);
+std::unique_ptr<PlanningStrategy> MakeNbtsStrategy(const NbvSettings& settings);
 
 namespace {
 
@@ -17,13 +18,15 @@ struct RegisteredStrategy {
   Strategy strategy;
   std::string_view name;
   std::unique_ptr<PlanningStrategy> (*make)(const NbvSettings&);
+  bool mep_phase;
 };
 
 // The first is the default.
 constexpr std::array kStrategies = {
-    RegisteredStrategy{Strategy::kVantage, "vantage", &MakeVantageStrategy},
-    RegisteredStrategy{Strategy::kBimbot, "bimbot", &MakeBimbotStrategy},
-    RegisteredStrategy{Strategy::kRandom, "random", &MakeRandomStrategy},
+    RegisteredStrategy{Strategy::kVantage, "vantage", &MakeVantageStrategy, true},
+    RegisteredStrategy{Strategy::kBimbot, "bimbot", &MakeBimbotStrategy, true},
+    RegisteredStrategy{Strategy::kRandom, "random", &MakeRandomStrategy, true},
+    RegisteredStrategy{Strategy::kNbts, "nbts", &MakeNbtsStrategy, false},
 };
 
 const RegisteredStrategy& Registered(Strategy strategy) {
@@ -35,6 +38,8 @@ const RegisteredStrategy& Registered(Strategy strategy) {
 }  // namespace
 
 void PlanningStrategy::Prepare(const VoxelGrid&, const std::vector<ScanViewpoint>&, NbvPlan&) {}
+
+void PlanningStrategy::Locate(const ScoringContext&, NbvPlan&) {}
 
 bool PlanningStrategy::Admits(const Eigen::Vector2d&) const { return true; }
 
@@ -62,6 +67,8 @@ std::string KnownStrategyNames() {
   }
   return names;
 }
+
+bool PlansMepPhase(Strategy strategy) { return Registered(strategy).mep_phase; }
 
 std::unique_ptr<PlanningStrategy> MakeStrategy(const NbvSettings& settings) {
   return Registered(settings.strategy).make(settings);

@@ -16,8 +16,10 @@ namespace vantage::nbv {
 // kVantage values what a scan adds to the captured surface (sampling density from range and incidence, faces seen
 // poorly or not at all, frontier voxels next to surfaces), decays it by the driven path length and penalizes views
 // that could not be registered. kRandom goes to a random reachable candidate: the baseline any planner must beat.
-// Each is a PlanningStrategy of its own (strategy.hpp, src/strategies/), registered by name in one place.
-enum class Strategy : std::uint8_t { kVantage, kBimbot, kRandom };
+// kNbts is MoPATD's next best thermal scan: the structural area (walls, floor, ceiling) a view's thermal shots would
+// sense for the first time, room by room (nbts_strategy.cpp). Each is a PlanningStrategy of its own (strategy.hpp,
+// src/strategies/), registered by name in one place.
+enum class Strategy : std::uint8_t { kVantage, kBimbot, kRandom, kNbts };
 
 // BIMBot Algorithm 2's parameters (paper defaults) plus the robot and scanner limits Vantage respects. The caller
 // chooses the phase through these: structural = 0.4 m and -60..90 deg, MEP = 0.1 m and 30..90 deg.
@@ -68,6 +70,25 @@ struct NbvSettings {
   // candidate within blocked_radius_m of one, so a goal the real world does not let the base reach is not chosen again.
   std::vector<Eigen::Vector2d> blocked_targets;
   double blocked_radius_m = 0.6;
+
+  // kNbts: the thermal camera the next scan's shots are taken with (the simulated FLIR A65's defaults,
+  // sim::SimThermalCameraSettings): m shots at pans 0, 360/m, ... deg about the scanner's axis, each a pinhole of these
+  // fields of view tilted up by thermal_tilt_deg. 8 shots of 45 deg cover 360 deg.
+  std::uint32_t thermal_shots = 8;
+  double thermal_horizontal_fov_deg = 45.0;
+  double thermal_vertical_fov_deg = 37.0;
+  double thermal_tilt_deg = 0.0;
+  double thermal_max_range_m = 100.0;
+  double thermal_ray_spacing_range_m = 24.0;  // thermal gain rays lie a voxel apart at this range (a room's length)
+  // A room is finished when this share of its structural area is sensed, or when its best view would sense less than
+  // room_min_gain_share of it (MoPATD: 90 %, 1 %).
+  double room_sensed_share = 0.9;
+  double room_min_gain_share = 0.01;
+  // A voxel column is a wall (or a column) when at least this share of its known voxels between the floor and the
+  // ceiling layers is occupied: furniture and ducts leave free space above or below them.
+  double wall_min_occupied_share = 0.75;
+  // Regions where the robot can turn that are smaller than this are not rooms (a nook between shelves).
+  double min_room_area_m2 = 2.0;
 
   // Empty when every field is within its range; else the first field that is not (with its value, range and unit).
   std::optional<std::string> Validate() const;

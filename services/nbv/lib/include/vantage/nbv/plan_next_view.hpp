@@ -9,6 +9,7 @@
 #include "vantage/nbv/down_projection.hpp"
 #include "vantage/nbv/nbv_settings.hpp"
 #include "vantage/nbv/occupancy_map.hpp"
+#include "vantage/nbv/rooms.hpp"
 
 namespace vantage::nbv {
 
@@ -64,6 +65,13 @@ struct NbvPlan {
   double stop_threshold = 0.0;     // ... and the threshold it was compared with
   double captured_faces = 0.0;     // kVantage: surface captured so far, in voxel faces
   double best_unknown_gain = 0.0;  // kVantage: the most unexplored surface any view would open, in voxel faces
+  // kNbts: the rooms and doors found in the map (rooms.hpp), per room its structural surface and what of it the
+  // thermal scans so far have sensed (m²), the robot's room and the room planned in (-1: none, every room finished).
+  std::vector<Door> doors;
+  std::vector<double> room_structural_m2;
+  std::vector<double> room_sensed_m2;
+  int robot_room = -1;
+  int target_room = -1;
   PlanTimings timings;
 };
 

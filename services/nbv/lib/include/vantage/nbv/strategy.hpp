@@ -28,6 +28,8 @@ class PlanningStrategy {
   // Before any candidate is judged, with the region of interest's dense snapshot and the scans' viewpoints; may
   // record what it derived in `plan` (kVantage: the surface captured so far).
   virtual void Prepare(const VoxelGrid& voxels, const std::vector<ScanViewpoint>& viewpoints, NbvPlan& plan);
+  // Then, once the down-projection and the path lengths from the robot are known (kNbts: its rooms and doors).
+  virtual void Locate(const ScoringContext& context, NbvPlan& plan);
   // Whether a reachable, clear, roofed cell away from the blocked goals may be a candidate.
   virtual bool Admits(const Eigen::Vector2d& xy) const;
   // Whether the fine cells around the best coarse candidates are judged too.
@@ -44,11 +46,14 @@ class PlanningStrategy {
                                         std::size_t scans_taken) const;
 };
 
-// The registry of strategies, by name ("vantage", "bimbot", "random"); an empty name is the default, kVantage.
+// The registry of strategies, by name ("vantage", "bimbot", "random", "nbts"); an empty name is the default, kVantage.
 std::optional<Strategy> ParseStrategy(std::string_view name);
 std::string_view StrategyName(Strategy strategy);
-// "vantage, bimbot, random": for messages that list what is known.
+// "vantage, bimbot, random, nbts": for messages that list what is known.
 std::string KnownStrategyNames();
+// Whether the strategy's mission goes on to BIMBot's MEP phase when the structural one stops (kNbts plans the thermal
+// survey of the structure: its mission ends there).
+bool PlansMepPhase(Strategy strategy);
 // A fresh strategy for one plan with `settings` (which must outlive it).
 std::unique_ptr<PlanningStrategy> MakeStrategy(const NbvSettings& settings);
 
