@@ -40,4 +40,38 @@ inline std::vector<RoomOutline> CorridorBuildingRooms(const sim::CorridorBuildin
   return rooms;
 }
 
+// An open door of the same building, as the generator places it (BuildingBuilder::AddDoor: `offset` from the side's
+// lower end, door_width_m wide, through the wall): the rectangle of the opening in plan, wall face to wall face.
+struct DoorOutline {
+  std::string name;
+  double min_x_m = 0.0, min_y_m = 0.0, max_x_m = 0.0, max_y_m = 0.0;
+  bool Contains(double x_m, double y_m) const {
+    return x_m >= min_x_m && x_m <= max_x_m && y_m >= min_y_m && y_m <= max_y_m;
+  }
+};
+
+// The open doors: each room's onto the corridor, and the one between the two rooms of the south side (the north
+// side's is closed).
+inline std::vector<DoorOutline> CorridorBuildingOpenDoors(const sim::CorridorBuildingSettings& c = {},
+                                                          double door_width_m = 1.0) {
+  const double t = c.wall_thickness_m;
+  const double corridor_y0 = c.room_depth_m + t, corridor_y1 = corridor_y0 + c.corridor_width_m;
+  std::vector<DoorOutline> doors;
+  for (int side = 0; side < 2; ++side) {
+    const double y0 = side == 0 ? 0.0 : corridor_y1 + t;
+    for (int i = 0; i < c.rooms_per_side; ++i) {
+      const double x0 = i * (c.room_length_m + t) + c.room_length_m / 3 - 0.5;
+      const double wall_y0 = side == 0 ? c.room_depth_m : corridor_y1;
+      doors.push_back({fmt::format("room {}{} - corridor", side == 0 ? 'S' : 'N', i + 1), x0, wall_y0,
+                       x0 + door_width_m, wall_y0 + t});
+      if (side == 0 && i > 0) {
+        const double wall_x0 = i * (c.room_length_m + t) - t, door_y0 = y0 + c.room_depth_m / 2 - 0.5;
+        doors.push_back(
+            {fmt::format("room S{} - room S{}", i, i + 1), wall_x0, door_y0, wall_x0 + t, door_y0 + door_width_m});
+      }
+    }
+  }
+  return doors;
+}
+
 }  // namespace vantage::nbv::bench

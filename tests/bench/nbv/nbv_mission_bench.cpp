@@ -2,6 +2,9 @@
 // -> drive the planned path -> ...), per world, planner strategy and seed. Prints the headline table (scans, coverage
 // of the visible surface per class group, path length, planning and insertion times per phase) and writes a CSV of
 // coverage against scans. Run by hand: nbv_mission_bench --worlds=lab --strategies=vantage,bimbot,random --seeds=1,2,3
+// On basement it also measures what the simulated thermal camera's shots of each scan sensed of every room's
+// structural surface and which doors the robot drove through, and sets the planners beside MoPATD's figures:
+// nbv_mission_bench --worlds=basement --strategies=nbts,vantage --seeds=1
 
 #include <algorithm>
 #include <cstdio>
@@ -18,6 +21,7 @@
 #include "eval/visibility.hpp"
 #include "sim/mesh_io/surface_sampling.hpp"
 #include "support/sim_mission.hpp"
+#include "thermal_coverage.hpp"
 #include "vantage/nbv/candidate_scoring.hpp"
 #include "vantage/nbv/connectivity.hpp"
 #include "vantage/nbv/strategy.hpp"
@@ -65,6 +69,12 @@ struct RunSummary {
   std::vector<int> room_scans;
   std::vector<std::uint8_t> room_entered;
   int rooms_target_scan = 0;  // first scan with >= 90 % structural in every room; 0 = never
+  // Thermal: per room the share of its visible structural surface the thermal camera's shots sensed, the first scan
+  // with >= 90 % in every room, and per open door of the world whether the driven path went through it.
+  std::vector<double> room_thermal;
+  int rooms_thermal_scan = 0;
+  std::vector<std::uint8_t> door_passed;
+  double plan_total_s = 0.0;
 };
 
 std::string CandidateText(const nbv::ScoredCandidate& c) {
@@ -88,6 +98,7 @@ void PrintProbe(const nbv::OccupancyMap& map, const nbv::NbvPlan& plan, const nb
   nbv::NbvPlan prepared;
   strategy->Prepare(voxels, map.Viewpoints(), prepared);
   const nbv::ScoringContext context{voxels, grid, field, {pose.x, pose.y}, settings};
+  strategy->Locate(context, prepared);
   std::vector<std::size_t> cells;
   std::size_t traversable = 0;
   for (std::size_t i = 0; i < grid.cell_count(); ++i) {
@@ -115,19 +126,22 @@ int RoomOf(const std::vector<nbv::bench::RoomOutline>& rooms, double x_m, double
 int main(int argc, char** argv) {
   using namespace vantage;
   using vantage::FlagSpec;
-  const Flags flags(argc, argv, "nbv_mission_bench: whole simulated NBV missions per world, strategy and seed",
-                    {
-                        FlagSpec{"worlds", "lab", "comma-separated sim worlds", ""},
-                        FlagSpec{"strategies", "vantage,bimbot,random", "comma-separated planner strategies", ""},
-                        FlagSpec{"seeds", "1,2,3", "comma-separated world seeds", ""},
-                        FlagSpec{"max-scans", "30", "scan cap per mission", ""},
-                        FlagSpec{"step-deg", "0.25", "scanner angular step (horizontal and vertical)", ""},
-                        FlagSpec{"sample-spacing", "0.03", "ground-truth surface sample spacing, m", ""},
-                        FlagSpec{"mep", "1", "run the MEP phase after the structural one", ""},
-                        FlagSpec{"csv", "nbv_coverage.csv", "coverage-vs-scans CSV to write", ""},
-                        FlagSpec{"detail", "0", "per step: where the planning time went and the top candidates", ""},
-                        FlagSpec{"probe", "", "x0,y0,x1,y1: per step, the best candidate in this rectangle", ""},
-                    });
+  const Flags flags(
+      argc, argv, "nbv_mission_bench: whole simulated NBV missions per world, strategy and seed",
+      {
+          FlagSpec{"worlds", "lab", "comma-separated sim worlds", ""},
+          FlagSpec{"strategies", "vantage,bimbot,random", "comma-separated planner strategies", ""},
+          FlagSpec{"seeds", "1,2,3", "comma-separated world seeds", ""},
+          FlagSpec{"max-scans", "30", "scan cap per mission", ""},
+          FlagSpec{"step-deg", "0.25", "scanner angular step (horizontal and vertical)", ""},
+          FlagSpec{"sample-spacing", "0.03", "ground-truth surface sample spacing, m", ""},
+          FlagSpec{"mep", "1", "run the MEP phase after the structural one", ""},
+          FlagSpec{"csv", "nbv_coverage.csv", "coverage-vs-scans CSV to write", ""},
+          FlagSpec{"detail", "0", "per step: where the planning time went and the top candidates", ""},
+          FlagSpec{"probe", "", "x0,y0,x1,y1: per step, the best candidate in this rectangle", ""},
+          FlagSpec{"thermal-stride", "4",
+                   "basement: every n-th visible structural sample is checked against the thermal shots", ""},
+      });
   nbv::testing::SimMissionSettings settings;
   settings.max_scans = static_cast<std::uint32_t>(flags.GetInt("max-scans"));
   settings.scan.horizontal_step_deg = settings.scan.vertical_step_deg = flags.GetDouble("step-deg");
@@ -158,6 +172,21 @@ int main(int argc, char** argv) {
       for (std::size_t r = 0; r < rooms.size(); ++r)
         for (std::size_t i = 0; i < samples.size(); ++i)
           room_masks[r][i] = visible.visible[i] && rooms[r].Contains(samples[i].point.x(), samples[i].point.y(), 0.05);
+      // The thermal ground truth on a thinned set of each room's visible structural samples (area-weighted shares).
+      const std::size_t thermal_stride = static_cast<std::size_t>(std::max(1L, flags.GetInt("thermal-stride")));
+      std::vector<std::vector<std::uint8_t>> thermal_masks(rooms.size(), std::vector<std::uint8_t>(samples.size(), 0));
+      std::vector<std::size_t> thermal_candidates;
+      for (std::size_t i = 0; i < samples.size() && !rooms.empty(); i += thermal_stride) {
+        if (sim::GroupOf(samples[i].surface_class) != sim::ClassGroup::kStructural) continue;
+        bool any = false;
+        for (std::size_t r = 0; r < rooms.size(); ++r) {
+          thermal_masks[r][i] = room_masks[r][i];
+          any = any || room_masks[r][i] != 0;
+        }
+        if (any) thermal_candidates.push_back(i);
+      }
+      const std::vector<nbv::bench::DoorOutline> doors =
+          world_name == "basement" ? nbv::bench::CorridorBuildingOpenDoors() : std::vector<nbv::bench::DoorOutline>{};
       for (const std::string& strategy_name : Split(flags.Get("strategies"))) {
         const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(strategy_name);
         if (!strategy) {
@@ -174,7 +203,9 @@ int main(int argc, char** argv) {
         run.room_coverage.resize(rooms.size());
         run.room_scans.assign(rooms.size(), 0);
         run.room_entered.assign(rooms.size(), 0);
-        std::vector<std::uint8_t> covered(samples.size(), 0);
+        run.room_thermal.assign(rooms.size(), 0.0);
+        run.door_passed.assign(doors.size(), 0);
+        std::vector<std::uint8_t> covered(samples.size(), 0), thermal_sensed(samples.size(), 0);
         nbv::testing::RunSimMission(world, caster, settings, [&](nbv::testing::SimStep& step) {
           const std::vector<std::uint8_t> now = eval::CoveredSamples(samples, step.world_points.points);
           for (std::size_t i = 0; i < covered.size(); ++i) covered[i] |= now[i];
@@ -187,6 +218,7 @@ int main(int argc, char** argv) {
           run.scans = step.scan;
           if (step.phase == nbv::Phase::kStructural) run.structural_scans = step.scan;
           run.path_m += step.leg_length_m;
+          run.plan_total_s += step.plan_time_s;
           if (run.target_scan == 0 && run.visible.by_group[kStructural].share() >= 0.95 &&
               run.visible.by_group[kMep].share() >= 0.90)
             run.target_scan = step.scan;
@@ -207,6 +239,24 @@ int main(int argc, char** argv) {
               all_rooms = all_rooms && run.room_coverage[r].by_group[kStructural].share() >= 0.90;
             }
             if (run.rooms_target_scan == 0 && all_rooms) run.rooms_target_scan = step.scan;
+            // What the thermal camera's shots of this scan saw, from the true scanner pose.
+            const Eigen::Isometry3d base = Eigen::Translation3d(step.pose.x, step.pose.y, 0.0) *
+                                           Eigen::AngleAxisd(step.pose.yaw_rad, Eigen::Vector3d::UnitZ());
+            const nbv::NbvSettings& planner = settings.planner.common;
+            nbv::bench::MarkThermallySensed(caster, drivers::ScannerPoseOnBase(base, settings.scan.scanner_height_m),
+                                            sim::SimThermalCameraSettings{}, static_cast<int>(planner.thermal_shots),
+                                            planner.thermal_tilt_deg, samples, thermal_candidates, thermal_sensed);
+            bool all_thermal = true;
+            for (std::size_t r = 0; r < rooms.size(); ++r) {
+              run.room_thermal[r] =
+                  eval::TallyCoverage(samples, thermal_sensed, thermal_masks[r]).by_group[kStructural].share();
+              all_thermal = all_thermal && run.room_thermal[r] >= 0.90;
+            }
+            if (run.rooms_thermal_scan == 0 && all_thermal) run.rooms_thermal_scan = step.scan;
+            if (!step.plan.plan.stop)
+              for (const auto& sample : nbv::testing::SamplePath(step.plan.plan.path, 0.05))
+                for (std::size_t d = 0; d < doors.size(); ++d)
+                  if (doors[d].Contains(sample.xy.x(), sample.xy.y())) run.door_passed[d] = 1;
             const int scan_room = RoomOf(rooms, step.pose.x, step.pose.y);
             if (scan_room >= 0) {
               ++run.room_scans[scan_room];
@@ -298,17 +348,50 @@ int main(int argc, char** argv) {
     if (run.room_coverage.empty()) continue;
     std::printf(
         "\nper room, %s %s seed %lu (visible surface; every room >= 90 %% structural at scan %s):\n"
-        "| room | structural | MEP | furniture | scans inside | entered |\n|---|---|---|---|---|---|\n",
+        "| room | structural | MEP | furniture | thermal structural | scans inside | entered |\n"
+        "|---|---|---|---|---|---|---|\n",
         run.world.c_str(), run.strategy.c_str(), static_cast<unsigned long>(run.seed),
         run.rooms_target_scan > 0 ? std::to_string(run.rooms_target_scan).c_str() : "never");
     const std::vector<nbv::bench::RoomOutline> rooms = nbv::bench::CorridorBuildingRooms();
     for (std::size_t r = 0; r < run.room_coverage.size(); ++r) {
       const eval::CoverageResult& room = run.room_coverage[r];
-      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %d | %s |\n", rooms[r].name.c_str(),
+      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %.1f %% | %d | %s |\n", rooms[r].name.c_str(),
                   100 * room.by_group[kStructural].share(), room.by_group[kStructural].total_m2,
-                  100 * room.by_group[kMep].share(), 100 * room.by_group[kFurniture].share(), run.room_scans[r],
-                  run.room_entered[r] ? "yes" : "no");
+                  100 * room.by_group[kMep].share(), 100 * room.by_group[kFurniture].share(), 100 * run.room_thermal[r],
+                  run.room_scans[r], run.room_entered[r] ? "yes" : "no");
     }
+    const std::vector<nbv::bench::DoorOutline> doors = nbv::bench::CorridorBuildingOpenDoors();
+    for (std::size_t d = 0; d < run.door_passed.size(); ++d)
+      std::printf("  door %s: %s\n", doors[d].name.c_str(), run.door_passed[d] ? "passed" : "NOT passed");
+  }
+  // The thermal survey beside MoPATD's (58.5: 14 positions for the 858 m² basement; NBTS took 15.3 % of the 1.29 h
+  // scanning session). The thermal camera: the simulated FLIR A65's fields of view, the planner's shots and tilt.
+  bool any_rooms = false;
+  for (const RunSummary& run : runs) any_rooms = any_rooms || !run.room_thermal.empty();
+  if (any_rooms) {
+    const nbv::NbvSettings& planner = settings.planner.common;
+    std::printf(
+        "\nthermal survey (%u shots of %.0f x %.0f deg, tilt %.0f deg; a room is covered at >= 90 %% of its visible "
+        "structural surface sensed):\n| planner | world | seed | scans | path m | planning s (total) | rooms >= 90 %% "
+        "thermal | least room thermal | scans to every room >= 90 %% | doors passed |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n",
+        planner.thermal_shots, planner.thermal_horizontal_fov_deg, planner.thermal_vertical_fov_deg,
+        planner.thermal_tilt_deg);
+    for (const RunSummary& run : runs) {
+      if (run.room_thermal.empty()) continue;
+      int covered_rooms = 0, passed = 0;
+      for (double share : run.room_thermal) covered_rooms += share >= 0.90 ? 1 : 0;
+      for (std::uint8_t door : run.door_passed) passed += door;
+      std::printf("| %s | %s | %lu | %d | %.1f | %.0f | %d of %zu | %.1f %% | %s | %d of %zu |\n", run.strategy.c_str(),
+                  run.world.c_str(), static_cast<unsigned long>(run.seed), run.scans, run.path_m, run.plan_total_s,
+                  covered_rooms, run.room_thermal.size(),
+                  100 * *std::min_element(run.room_thermal.begin(), run.room_thermal.end()),
+                  run.rooms_thermal_scan > 0 ? std::to_string(run.rooms_thermal_scan).c_str() : "never", passed,
+                  run.door_passed.size());
+    }
+    std::printf(
+        "| MoPATD NBTS (paper, 58.5) | 858 m² basement, 4 rooms | - | 14 | - | 711 (15.3 %% of 1.29 h) | - | - | - "
+        "| - |\n");
   }
   std::printf("\nCSV: %s\n", flags.Get("csv").c_str());
   return 0;
