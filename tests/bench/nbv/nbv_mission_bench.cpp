@@ -291,6 +291,13 @@ int main(int argc, char** argv) {
                 "%zu reachable cells; %s\n",
                 t.snapshot_s, t.grid_s, t.surface_field_s, t.captured_s, t.stale_s, t.coarse_s, t.refine_s,
                 plan.candidates_evaluated, plan.reachable_cells, plan.stop_reason.c_str());
+            if (!plan.room_structural_m2.empty()) {
+              std::printf("    rooms: %zu, doors: %zu, robot in %d, planned in %d; sensed / structural m2:",
+                          plan.room_structural_m2.size(), plan.doors.size(), plan.robot_room, plan.target_room);
+              for (std::size_t r = 0; r < plan.room_structural_m2.size(); ++r)
+                std::printf(" %zu: %.0f/%.0f", r, plan.room_sensed_m2[r], plan.room_structural_m2[r]);
+              std::printf("\n");
+            }
             for (std::size_t i = 0; i < std::min<std::size_t>(plan.top_candidates.size(), flags.GetInt("detail")); ++i)
               std::printf("    top %zu: %s\n", i + 1, CandidateText(plan.top_candidates[i]).c_str());
           }

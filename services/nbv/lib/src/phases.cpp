@@ -33,8 +33,8 @@ PhasedPlan PlanPhased(OccupancyMap& map, const PlanarPose& robot_pose, Phase pha
   NbvSettings nbv = SettingsFor(settings, phase);
   map.SetResolution(nbv.resolution_m);
   const bool mep_phase = settings.mep_phase && PlansMepPhase(settings.common.strategy);
-  if (phase == Phase::kStructural && settings.prepare_mep_map && mep_phase)
-    map.PrepareResolution(settings.mep.resolution_m);
+  // The finer map serves the down-projection's free space too, so it is kept whatever phase comes next.
+  if (phase == Phase::kStructural && settings.prepare_mep_map) map.PrepareResolution(settings.mep.resolution_m);
   phased.plan = PlanNextView(map, robot_pose, nbv);
   const bool capped = nbv.max_scans > 0 && map.scan_count() >= nbv.max_scans;
   if (phased.plan.stop && phase == Phase::kStructural && mep_phase && !capped) {

@@ -62,6 +62,15 @@ StructuralSurface ClassifyStructuralSurface(const VoxelGrid& grid, double wall_m
       for (int z = 0; z < layers; ++z) {
         const Eigen::Vector3i voxel(x, y, z);
         const std::size_t index = grid.Index(voxel);
+        if (grid.states[index] == VoxelState::kUnknown && z >= surface.floor_layer && z <= surface.ceiling_layer) {
+          // The edge of the explored space: surface may lie there (a room seen only through its door).
+          unsigned faces = 0;
+          for (int side = 0; side < 6; ++side)
+            if (IsFree(grid, voxel, side)) faces |= 1u << side;
+          surface.faces[index] = static_cast<std::uint8_t>(faces);
+          surface.frontier_face_count += static_cast<std::size_t>(std::popcount(faces));
+          continue;
+        }
         if (grid.states[index] != VoxelState::kOccupied) continue;
         unsigned faces = 0;
         if ((z == surface.floor_layer || z == surface.floor_layer + 1) && IsFree(grid, voxel, kUp)) faces |= 1u << kUp;

@@ -38,20 +38,20 @@ int EntrySide(const VoxelGrid& grid, std::size_t previous, std::size_t index) {
   return 2 * axis + (step > 0 ? 1 : 0);
 }
 
-// Calls `sensed(voxel, side)` for the structural face a ray meets first, if it meets one.
+// Calls `sensed(voxel, side)` for the structural (or explored-edge) face a ray meets first, if it meets one.
 template <typename Sensed>
 void TraceThermalRay(const VoxelGrid& grid, const StructuralSurface& surface, const Eigen::Vector3d& origin,
                      const Eigen::Vector3f& direction, double max_range_m, Sensed&& sensed) {
   std::size_t previous = grid.states.size();
   TraverseRay(grid, origin, direction, max_range_m, [&](std::size_t index, double) {
-    if (grid.states[index] != VoxelState::kOccupied) {
+    const VoxelState state = grid.states[index];
+    const int side = previous < grid.states.size() ? EntrySide(grid, previous, index) : -1;
+    // Free space and unknown space away from the explored edge let the ray on; a surface or that edge ends it.
+    if (state == VoxelState::kFree || (state == VoxelState::kUnknown && (side < 0 || !surface.Has(index, side)))) {
       previous = index;
       return true;
     }
-    if (previous < grid.states.size()) {
-      const int side = EntrySide(grid, previous, index);
-      if (surface.Has(index, side)) sensed(index, side);
-    }
+    if (side >= 0 && surface.Has(index, side)) sensed(index, side);
     return false;
   });
 }

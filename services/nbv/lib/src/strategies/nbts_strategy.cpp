@@ -106,7 +106,6 @@ class NbtsStrategy final : public PlanningStrategy {
                                      const std::vector<std::size_t>& cells) const override {
     PlacedCandidates placed = PlaceCandidates(context, cells);
     for (ScoredCandidate& candidate : placed.candidates) candidate.score = -1.0;  // not in the room planned in
-    target_room_ = -1;
     // Room by room in order: the first whose best view still senses enough is the one planned in; the views of the
     // rooms after it need not be judged.
     for (int room : order_) {
@@ -175,7 +174,9 @@ class NbtsStrategy final : public PlanningStrategy {
   std::vector<double> structural_faces_, sensed_faces_;  // per room, in faces
   int robot_room_ = -1;
   std::vector<int> order_;
-  mutable int target_room_ = -1;  // set by Score: the strategy is one object per plan
+  // Set by Score once a room is found (a later call, such as the refinement's with no cells, keeps it): the strategy
+  // is one object per plan.
+  mutable int target_room_ = -1;
 };
 
 }  // namespace
