@@ -1,6 +1,7 @@
 # Module unit tests are registered by each module's CMakeLists; shared ones and the integration tests live here.
 add_subdirectory(support/database)
 vantage_unit_test(codec_test vantage_wire)
+vantage_unit_test(codec_thermal_test vantage_wire)
 
 # The whole stack on loopback with a real PostgreSQL (see the script's header for what it asserts).
 add_test(NAME integration_mission
