@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,10 +24,12 @@ struct StoredScanStatus {
   v1::ScanHeader header;
   bool complete = false;
   std::uint32_t chunks_stored = 0;
+  std::uint32_t thermal_shots_stored = 0;
 };
 
 struct StoreScanResult {
   std::uint32_t chunks_stored = 0;
+  std::uint32_t thermal_shots_stored = 0;
   bool complete = false;
   bool newly_complete = false;  // this call's commit completed the scan
 };
@@ -42,8 +45,8 @@ class ConnectionPool;
 
 // All SQL of the project. Plain structs and proto messages in and out; each method is one transaction. Errors leave
 // as the types in store_errors.hpp (and TransitionError), never as the database library's. The methods are defined
-// one aggregate a file: robots.cpp, missions.cpp, scans.cpp, registrations.cpp, plans.cpp, planes.cpp,
-// events.cpp.
+// one aggregate a file: robots.cpp, missions.cpp, scans.cpp, thermal_shots.cpp, registrations.cpp, plans.cpp,
+// planes.cpp, events.cpp.
 class Store : public ChunkSource {
  public:
   explicit Store(ConnectionPool& pool);
@@ -73,10 +76,20 @@ class Store : public ChunkSource {
   // Scans.
   std::optional<StoredScanStatus> FindScan(const std::string& scan_id);
   std::uint32_t ExpectedSequence(const std::string& mission_id);
-  // Stores validated chunks of one scan in one transaction (re-sent chunks are ignored), and marks the scan
-  // complete once every chunk is stored; completion records `scan.stored` and moves the mission to scanning.
-  StoreScanResult StoreScan(const v1::ScanHeader& header, const std::map<std::uint32_t, v1::PackedCloud>& chunks);
+  // Stores validated chunks and thermal shots of one scan in one transaction (re-sent ones are ignored), and marks
+  // the scan complete once every chunk and every shot (header.thermal_shot_count) is stored; completion records
+  // `scan.stored` and moves the mission to scanning. A shot index at or past the header's count is store::Invalid.
+  StoreScanResult StoreScan(const v1::ScanHeader& header, const std::map<std::uint32_t, v1::PackedCloud>& chunks,
+                            const std::map<std::uint32_t, v1::ThermalShot>& thermal_shots = {});
   std::vector<v1::PackedCloud> LoadChunks(const std::string& scan_id) override;
+  // Thermal shots (thermal_shots.cpp). Saves one validated shot of a scan already stored (complete or not), in
+  // its own transaction; idempotent: returns false when that index was stored already. Saving does not complete a
+  // scan (StoreScan does); store::Conflict for an unknown scan, store::Invalid for an index past its shot count.
+  bool SaveThermalShot(const std::string& scan_id, std::uint32_t shot_index, const v1::ThermalShot& encoded);
+  // The stored shots of a scan, ordered by index (the encoded messages; vantage/wire/thermal_shot_codec.hpp decodes
+  // them); empty for an unknown scan or one without shots.
+  std::vector<std::pair<std::uint32_t, v1::ThermalShot>> LoadThermalShots(const std::string& scan_id);
+  std::uint32_t CountThermalShots(const std::string& scan_id);
   std::vector<v1::ScanRecord> ListScans(const std::string& mission_id);
   // The lowest-sequence complete scan with no registration yet.
   std::optional<v1::ScanHeader> NextUnregisteredScan(const std::string& mission_id);
