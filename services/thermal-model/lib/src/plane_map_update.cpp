@@ -28,6 +28,7 @@ namespace {
 using KeySet = absl::flat_hash_set<std::uint64_t>;
 
 constexpr double kOutlierSearchRings = 2.0;
+constexpr double kSameOrientationCos = 0.9;
 
 KeySet Dilate(const KeySet& blocks) {
   KeySet dilated;
@@ -50,7 +51,7 @@ bool Touches(const PlaneRegion& region, const KeySet& blocks) {
 
 // A grown region's plane: RANSAC, the least-squares refit, the support; nullopt when too little of it is planar.
 std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> voxels, const PlaneMapSettings& settings,
-                                     int support_rings) {
+                                     int support_rings, std::uint64_t inlier_tag) {
   PlaneRegion region;
   region.id = voxels.front();
   region.voxels = std::move(voxels);
@@ -58,11 +59,17 @@ std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> v
       RansacPlane(map, region.voxels, settings.ransac_distance_m, settings.ransac_iterations, region.inliers);
   if (!fit || static_cast<int>(region.inliers.size()) < settings.min_region_voxels) return std::nullopt;
   region.fit = *fit;
-  region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings);
   VoxelLookup lookup(map);
+  for (const std::uint64_t key : region.inliers) lookup.Find(key)->inlier_tag = inlier_tag;
+  region.support = PlaneSupport(map, region.inliers, region.fit, settings.ransac_distance_m, support_rings, inlier_tag);
   region.support_centroids.reserve(region.support.size());
   for (const std::uint64_t key : region.support) {
     region.support_centroids.push_back(lookup.Find(key)->attributes.centroid);
+  }
+  region.box_min = region.box_max = region.support_centroids.front();
+  for (const Eigen::Vector3d& p : region.support_centroids) {
+    region.box_min = region.box_min.cwiseMin(p);
+    region.box_max = region.box_max.cwiseMax(p);
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const std::uint64_t key : region.inliers) sum += lookup.Find(key)->attributes.centroid;
@@ -71,7 +78,7 @@ std::optional<PlaneRegion> FitRegion(VoxelMap& map, std::vector<std::uint64_t> v
 }
 
 MergeSettings MergeSettingsOf(const PlaneMapSettings& settings) {
-  return {settings.merge_angle_deg, settings.merge_offset_m, settings.closing_gap_m};
+  return {settings.merge_angle_deg, settings.merge_offset_m, settings.merge_gap_m};
 }
 
 std::size_t Overlap(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
@@ -106,6 +113,12 @@ void CarryIds(const std::vector<PlaneGroup>& dissolved, std::vector<PlaneGroup>&
   std::vector<Candidate> candidates;
   for (std::size_t g = 0; g < created.size(); ++g) {
     for (std::size_t og = 0; og < dissolved.size(); ++og) {
+      // Only a plane of about the same orientation can be the same plane: the rest share at most an edge's voxels,
+      // and skipping them spares merging every pair of inlier lists.
+      if (created[g].planes.empty() || dissolved[og].planes.empty() ||
+          created[g].planes.front().normal.dot(dissolved[og].planes.front().normal) < kSameOrientationCos) {
+        continue;
+      }
       const std::size_t overlap = Overlap(created[g].inliers, dissolved[og].inliers);
       if (overlap == 0) continue;
       for (std::size_t p = 0; p < created[g].planes.size(); ++p) {
@@ -162,10 +175,10 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
   RefreshCentroids(map, changed);
   {
     const OutlierSettings outliers{settings.outlier_neighbours, settings.outlier_stddev, kOutlierSearchRings};
-    const VoxelNeighbourhoods neighbourhoods(
-        map, derive, std::max(kOutlierSearchRings, settings.normal_radius_m / settings.voxel_size_m));
-    RemoveStatisticalOutliers(neighbourhoods, map.voxel_m(), outliers);
-    EstimateNormals(neighbourhoods, map.voxel_m(), settings.normal_radius_m);
+    state.neighbourhoods.Gather(map, derive,
+                                std::max(kOutlierSearchRings, settings.normal_radius_m / settings.voxel_size_m));
+    RemoveStatisticalOutliers(state.neighbourhoods, map.voxel_m(), outliers);
+    EstimateNormals(state.neighbourhoods, map.voxel_m(), settings.normal_radius_m);
   }
 
   // 3. Region growing from the re-derived voxels and the voxels of the regions near them; RANSAC per region.
@@ -181,8 +194,10 @@ PlaneUpdateStats UpdateSegmentation(PlaneMapState& state, std::vector<std::uint6
       GrowRegions(map, starts, {settings.smoothness_angle_deg, settings.max_curvature, settings.min_region_voxels},
                   ++state.growth_pass);
   std::vector<std::optional<PlaneRegion>> fitted(grown.size());
-  tbb::parallel_for(std::size_t{0}, grown.size(),
-                    [&](std::size_t i) { fitted[i] = FitRegion(map, std::move(grown[i]), settings, support_rings); });
+  tbb::parallel_for(std::size_t{0}, grown.size(), [&](std::size_t i) {
+    fitted[i] =
+        FitRegion(map, std::move(grown[i]), settings, support_rings, std::uint64_t{state.growth_pass} << 32 | i);
+  });
   std::vector<std::uint64_t> new_regions;
   for (auto& region : fitted) {
     if (!region) continue;
