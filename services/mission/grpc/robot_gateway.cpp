@@ -7,6 +7,7 @@
 #include "mission/lib/state_machine.hpp"
 #include "mission/lib/task_pose.hpp"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -55,6 +56,7 @@ grpc::Status RobotGateway::CheckHeader(const v1::ScanHeader& header, bool& alrea
       already_complete = true;
       response.set_scan_id(header.scan_id());
       response.set_chunks_stored(stored->chunks_stored);
+      response.set_thermal_shots_stored(stored->thermal_shots_stored);
       response.set_complete(true);
       return grpc::Status::OK;
     }
@@ -81,6 +83,28 @@ grpc::Status RobotGateway::CheckHeader(const v1::ScanHeader& header, bool& alrea
     return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.point_count()) +
                                                            " points, the limit is " +
                                                            std::to_string(limits.max_points_per_scan));
+  }
+  if (header.thermal_shot_count() > limits.max_thermal_shots_per_scan) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.thermal_shot_count()) +
+                                                           " thermal shots, the limit is " +
+                                                           std::to_string(limits.max_thermal_shots_per_scan));
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::CheckThermalShot(const v1::ScanHeader& header, const v1::UploadScanRequest& message) const {
+  const std::string where = "thermal shot " + std::to_string(message.shot_index()) + " of scan " + header.scan_id();
+  if (message.has_chunk()) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, where + ": a message carries a chunk or a thermal shot, not both");
+  }
+  if (message.shot_index() >= header.thermal_shot_count()) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, where + ": index out of range, the scan has " +
+                                                         std::to_string(header.thermal_shot_count()) + " shots");
+  }
+  try {
+    DecodeThermalShot(message.thermal_shot(), settings_.limits.max_pixels_per_thermal_shot);
+  } catch (const CodecError& error) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, where + ": " + error.what());
   }
   return grpc::Status::OK;
 }
@@ -133,10 +157,21 @@ grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::Server
     return grpc::Status::OK;
   }
 
-  // Every chunk is decoded and checked before anything of the stream is written (bad input changes nothing).
+  // Every chunk and shot is decoded and checked before anything of the stream is written (bad input changes
+  // nothing).
   std::map<std::uint32_t, v1::PackedCloud> chunks;
+  std::map<std::uint32_t, v1::ThermalShot> shots;
   std::uint64_t points = 0;
   do {
+    if (message.has_thermal_shot()) {
+      if (grpc::Status status = CheckThermalShot(header, message); !status.ok()) {
+        spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
+                     header.scan_id(), static_cast<int>(status.error_code()), status.error_message());
+        return status;
+      }
+      shots.emplace(message.shot_index(), std::move(*message.mutable_thermal_shot()));
+      continue;
+    }
     if (!message.has_chunk()) continue;
     if (grpc::Status status = CheckChunk(header, message, points); !status.ok()) {
       spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
@@ -148,14 +183,16 @@ grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::Server
   if (context->IsCancelled()) return Error(grpc::StatusCode::CANCELLED, "upload cancelled; nothing stored");
 
   try {
-    const StoreScanResult result = store_.StoreScan(header, chunks);
+    const StoreScanResult result = store_.StoreScan(header, chunks, shots);
     response->set_scan_id(header.scan_id());
     response->set_chunks_stored(result.chunks_stored);
+    response->set_thermal_shots_stored(result.thermal_shots_stored);
     response->set_complete(result.complete);
     if (result.newly_complete) notifier_.Notify();
-    spdlog::info("event=scan_upload mission={} scan={} sequence={} chunks_stored={}/{} complete={}",
-                 header.mission_id(), header.scan_id(), header.sequence(), result.chunks_stored, header.chunk_count(),
-                 result.complete);
+    spdlog::info(
+        "event=scan_upload mission={} scan={} sequence={} chunks_stored={}/{} thermal_shots_stored={}/{} complete={}",
+        header.mission_id(), header.scan_id(), header.sequence(), result.chunks_stored, header.chunk_count(),
+        result.thermal_shots_stored, header.thermal_shot_count(), result.complete);
   } catch (const store::Conflict& error) {
     return Error(grpc::StatusCode::FAILED_PRECONDITION, error.what());
   } catch (const store::Invalid& error) {

@@ -15,6 +15,8 @@ struct UploadLimits {
   std::uint32_t max_points_per_chunk = 1u << 20;
   std::uint32_t max_chunks_per_scan = 4096;
   std::uint64_t max_points_per_scan = 1ull << 25;
+  std::uint32_t max_thermal_shots_per_scan = 360;        // a shot per degree of pan
+  std::uint64_t max_pixels_per_thermal_shot = 1u << 21;  // 2 Mpx; a FLIR A65 is 0.33 Mpx
 };
 
 struct RobotGatewaySettings {
@@ -43,6 +45,8 @@ class RobotGateway final : public v1::RobotGateway::Service {
   // Decodes one chunk fully (CRC, size, finite coordinates) and checks it against the limits.
   grpc::Status CheckChunk(const v1::ScanHeader& header, const v1::UploadScanRequest& message,
                           std::uint64_t& points_so_far) const;
+  // Decodes one thermal shot fully (size, CRC, every value) and checks it against the header and the limits.
+  grpc::Status CheckThermalShot(const v1::ScanHeader& header, const v1::UploadScanRequest& message) const;
   // What the robot should do now, without waiting; KIND_WAIT when the mission is busy.
   v1::Task CurrentTask(const std::string& robot_id);
 

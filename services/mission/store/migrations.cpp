@@ -113,6 +113,24 @@ CREATE TABLE plane_models (
 );
 )sql";
 
+// The thermal camera's shots of each scan (MoPATD's 360° sweep), the encoded ThermalShot message as sent; a scan is
+// complete only once every one of its `thermal_shot_count` shots is stored, like its chunks.
+const char* kThermalShots = R"sql(
+ALTER TABLE scans ADD COLUMN thermal_shot_count integer NOT NULL DEFAULT 0;
+CREATE TABLE thermal_shots (
+  scan_id    text NOT NULL REFERENCES scans(scan_id) ON DELETE CASCADE,
+  shot_index integer NOT NULL,
+  pan_deg    double precision NOT NULL,
+  tilt_deg   double precision NOT NULL,
+  time_s     double precision NOT NULL,
+  width_px   integer NOT NULL,
+  height_px  integer NOT NULL,
+  data       bytea NOT NULL,
+  stored_at  timestamptz NOT NULL DEFAULT now(),
+  PRIMARY KEY (scan_id, shot_index)
+);
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& Migrations() {
@@ -126,6 +144,7 @@ const std::vector<Migration>& Migrations() {
       {5, "scans carry the motion the robot's IMU measured since its previous scan",
        "ALTER TABLE scans ADD COLUMN imu_motion jsonb, ADD COLUMN imu_motion_from_scan_id text;"},
       {6, "the latest plane model (the thermal-model service's structural planes) per mission", kPlaneModels},
+      {7, "the thermal shots of each scan, and how many a scan has", kThermalShots},
   };
   return migrations;
 }

@@ -3,6 +3,7 @@
 #include "mission/store/proto_json.hpp"
 #include "mission/store/store.hpp"
 #include "mission/store/store_sql.hpp"
+#include "mission/store/thermal_shots_sql.hpp"
 
 namespace vantage::mission {
 
@@ -17,7 +18,8 @@ std::optional<StoredScanStatus> Store::FindScan(const std::string& scan_id) {
                       scan_id);
     if (!row) return std::nullopt;
     return StoredScanStatus{sql::HeaderFromRow(*row), (*row)[sql::kHeaderColumnCount].as<bool>(),
-                            (*row)[sql::kHeaderColumnCount + 1].as<std::uint32_t>()};
+                            (*row)[sql::kHeaderColumnCount + 1].as<std::uint32_t>(),
+                            sql::CountThermalShotsIn(tx, scan_id)};
   });
 }
 
@@ -29,7 +31,8 @@ std::uint32_t Store::ExpectedSequence(const std::string& mission_id) {
   });
 }
 
-StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<std::uint32_t, v1::PackedCloud>& chunks) {
+StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<std::uint32_t, v1::PackedCloud>& chunks,
+                                 const std::map<std::uint32_t, v1::ThermalShot>& thermal_shots) {
   return pool_.Run([&](pqxx::connection& connection) {
     pqxx::work tx(connection);
     const std::string& mission_id = header.mission_id();
@@ -38,12 +41,14 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
     if (!mission) throw store::Conflict("mission " + mission_id + " does not exist");
 
     const pqxx::result existing = tx.exec_params(
-        "SELECT mission_id::text, sequence, chunk_count, point_count, complete FROM scans WHERE scan_id = $1 "
+        "SELECT mission_id::text, sequence, chunk_count, point_count, complete, thermal_shot_count FROM scans "
+        "WHERE scan_id = $1 "
         "FOR UPDATE",
         scan_id);
     std::uint32_t sequence = header.sequence();
     std::uint32_t chunk_count = header.chunk_count();
     std::uint64_t point_count = header.point_count();
+    std::uint32_t shot_count = header.thermal_shot_count();
     if (!existing.empty()) {
       const pqxx::row row = existing[0];
       if (row[0].as<std::string>() != mission_id) {
@@ -52,10 +57,15 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
       sequence = row[1].as<std::uint32_t>();
       chunk_count = row[2].as<std::uint32_t>();
       point_count = row[3].as<std::uint64_t>();
-      if (row[4].as<bool>()) return StoreScanResult{chunk_count, true, false};
+      shot_count = row[5].as<std::uint32_t>();
+      if (row[4].as<bool>()) return StoreScanResult{chunk_count, shot_count, true, false};
       if (header.chunk_count() != chunk_count) {
         throw store::Conflict("scan " + scan_id + " was started with " + std::to_string(chunk_count) +
                               " chunks, this upload says " + std::to_string(header.chunk_count()));
+      }
+      if (header.thermal_shot_count() != shot_count) {
+        throw store::Conflict("scan " + scan_id + " was started with " + std::to_string(shot_count) +
+                              " thermal shots, this upload says " + std::to_string(header.thermal_shot_count()));
       }
     }
     if (!AcceptsUploads(mission->state)) {
@@ -69,14 +79,15 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
     if (existing.empty()) {
       tx.exec_params(
           "INSERT INTO scans (scan_id, mission_id, robot_id, sequence, odometry_pose, true_pose, scanner, "
-          "chunk_count, point_count, imu_motion, imu_motion_from_scan_id) "
-          "VALUES ($1, $2, $3, $4, $5::jsonb, $6::jsonb, $7::jsonb, $8, $9, $10::jsonb, $11)",
+          "chunk_count, point_count, imu_motion, imu_motion_from_scan_id, thermal_shot_count) "
+          "VALUES ($1, $2, $3, $4, $5::jsonb, $6::jsonb, $7::jsonb, $8, $9, $10::jsonb, $11, $12)",
           scan_id, mission_id, header.robot_id(), sequence, ToJson(header.odometry_pose()),
           header.has_true_pose() ? std::optional<std::string>(ToJson(header.true_pose())) : std::nullopt,
           ToJson(header.scanner()), chunk_count, point_count,
           header.has_imu_motion() ? std::optional<std::string>(ToJson(header.imu_motion())) : std::nullopt,
           header.imu_motion_from_scan_id().empty() ? std::nullopt
-                                                   : std::optional<std::string>(header.imu_motion_from_scan_id()));
+                                                   : std::optional<std::string>(header.imu_motion_from_scan_id()),
+          shot_count);
     }
     for (const auto& [index, chunk] : chunks) {
       const std::string bytes = chunk.SerializeAsString();
@@ -87,8 +98,9 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
     }
     const pqxx::row stored =
         tx.exec_params1("SELECT count(*), coalesce(sum(point_count), 0) FROM scan_chunks WHERE scan_id = $1", scan_id);
-    StoreScanResult result{stored[0].as<std::uint32_t>(), false, false};
-    if (result.chunks_stored == chunk_count) {
+    sql::InsertThermalShots(tx, scan_id, shot_count, thermal_shots);
+    StoreScanResult result{stored[0].as<std::uint32_t>(), sql::CountThermalShotsIn(tx, scan_id), false, false};
+    if (result.chunks_stored == chunk_count && result.thermal_shots_stored == shot_count) {
       const auto points = stored[1].as<std::uint64_t>();
       if (point_count != 0 && points != point_count) {
         throw store::Invalid("scan " + scan_id + " header says " + std::to_string(point_count) +
@@ -98,9 +110,10 @@ StoreScanResult Store::StoreScan(const v1::ScanHeader& header, const std::map<st
                      scan_id, points);
       sql::TransitionLocked(tx, mission_id, *mission, v1::MISSION_STATE_SCANNING, "scan " + scan_id + " uploaded",
                             std::nullopt);
-      sql::InsertEvent(
-          tx, mission_id, "scan.stored",
-          {{"scan_id", scan_id}, {"sequence", sequence}, {"point_count", points}, {"chunk_count", chunk_count}});
+      nlohmann::json payload = {
+          {"scan_id", scan_id}, {"sequence", sequence}, {"point_count", points}, {"chunk_count", chunk_count}};
+      if (shot_count > 0) payload["thermal_shot_count"] = shot_count;  // a scan without a camera reads as before
+      sql::InsertEvent(tx, mission_id, "scan.stored", payload);
       result.complete = true;
       result.newly_complete = true;
     }

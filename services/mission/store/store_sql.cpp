@@ -47,7 +47,7 @@ v1::Mission MissionFromRow(const pqxx::row& row) {
 const std::string kHeaderColumns =
     "s.scan_id, s.robot_id::text, s.mission_id::text, s.sequence, s.odometry_pose::text, s.scanner::text, "
     "s.chunk_count, s.point_count, coalesce(s.true_pose::text, ''), coalesce(s.imu_motion::text, ''), "
-    "coalesce(s.imu_motion_from_scan_id, '')";
+    "coalesce(s.imu_motion_from_scan_id, ''), s.thermal_shot_count";
 
 v1::ScanHeader HeaderFromRow(const pqxx::row& row) {
   v1::ScanHeader header;
@@ -64,6 +64,7 @@ v1::ScanHeader HeaderFromRow(const pqxx::row& row) {
   const std::string imu_motion = row[9].as<std::string>();
   if (!imu_motion.empty()) *header.mutable_imu_motion() = FromJson<v1::Pose>(imu_motion);
   header.set_imu_motion_from_scan_id(row[10].as<std::string>());
+  header.set_thermal_shot_count(row[11].as<std::uint32_t>());
   return header;
 }
 

@@ -26,7 +26,7 @@ v1::Mission MissionFromRow(const pqxx::row& row);
 
 // The columns of `scans s` that make a ScanHeader, in the order HeaderFromRow reads them.
 extern const std::string kHeaderColumns;
-constexpr int kHeaderColumnCount = 11;
+constexpr int kHeaderColumnCount = 12;
 v1::ScanHeader HeaderFromRow(const pqxx::row& row);
 
 // The first row of a query, if there is one.
