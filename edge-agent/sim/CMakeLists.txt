@@ -9,6 +9,7 @@ add_library(vantage_sim STATIC
   worlds/floor_grid.cpp worlds/world.cpp worlds/two_rooms.cpp worlds/thermal_field.cpp worlds/box_model.cpp
   worlds/building.cpp worlds/corridor_building.cpp worlds/lab.cpp worlds/basement.cpp worlds/narrow.cpp worlds/hall.cpp
   worlds/mesh_world.cpp worlds/calibration_target.cpp
+  worlds/thermal_side_file.cpp
   sensors/sweep.cpp sensors/huge_pages.cpp sensors/ray_caster.cpp sensors/sim_scanner.cpp sensors/sim_lidar.cpp
   sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
   base/motion.cpp base/sim_base.cpp)
@@ -26,3 +27,4 @@ vantage_unit_test(sim_base_test vantage_sim)
 vantage_unit_test(sim_thermal_camera_test vantage_sim TBB::tbb)
 vantage_unit_test(sim_imu_test vantage_sim)
 vantage_unit_test(sim_lidar_test vantage_sim TBB::tbb)
+vantage_unit_test(sim_thermal_patches_test vantage_sim)

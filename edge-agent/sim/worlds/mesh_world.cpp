@@ -83,6 +83,8 @@ MeshClassMap ReadMeshClassMap(const std::string& json_path) {
         if (axis != "y" && axis != "z")
           throw MeshFileError(where + "up_axis must be \"y\" or \"z\", not \"" + axis + "\"");
         map.y_up = axis == "y";
+      } else if (key == "thermal") {
+        map.thermal = ParseThermalSection(value, where);
       } else if (key == "scale") {
         map.scale = value.get<double>();
         if (!(map.scale > 0)) throw MeshFileError(where + "scale must be positive");
@@ -136,8 +138,12 @@ World MeshWorld(const std::string& name, NamedMesh named, const MeshClassMap& ma
                                                                           : SurfaceClass::kCeiling;
     }
     mesh.classes[t] = *surface_class;
-    world.thermal.base_k[t] = static_cast<float>(temperature.value_or(map.default_temperature_k));
+    if (!temperature && map.thermal.by_class_k.count(*surface_class))
+      temperature = map.thermal.by_class_k.at(*surface_class);
+    world.thermal.base_k[t] =
+        static_cast<float>(temperature.value_or(map.thermal.ambient_k.value_or(map.default_temperature_k)));
   }
+  world.thermal.patches = map.thermal.patches;
 
   // Free floor: from below the model, the first surface up is horizontal floor and the next is above the clearance.
   double min_x = std::numeric_limits<double>::max(), min_y = min_x, max_x = std::numeric_limits<double>::lowest(),
@@ -206,7 +212,9 @@ World LoadMeshWorld(const std::string& path, const MeshWorldSettings& settings) 
   NamedMesh mesh = ReadMeshFile(path);
   const std::string side_file = path + ".json";
   const MeshClassMap map = std::filesystem::exists(side_file) ? ReadMeshClassMap(side_file) : MeshClassMap{};
-  return MeshWorld(path, std::move(mesh), map, settings);
+  World world = MeshWorld(path, std::move(mesh), map, settings);
+  CheckPatchesLieOnSurfaces(world.mesh, world.thermal.patches, side_file + ": ");
+  return world;
 }
 
 }  // namespace vantage::sim

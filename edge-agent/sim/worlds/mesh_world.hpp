@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/mesh_io/mesh_file.hpp"
+#include "sim/worlds/thermal_side_file.hpp"
 #include "sim/worlds/world.hpp"
 
 namespace vantage::sim {
@@ -21,8 +22,9 @@ struct MeshClassMap {
   std::map<std::string, double> temperatures_k;
   std::optional<SurfaceClass> default_class;
   double default_temperature_k = 293.15;
-  bool y_up = false;   // many modelling tools write y up; worlds are z up
-  double scale = 1.0;  // to metres
+  bool y_up = false;           // many modelling tools write y up; worlds are z up
+  double scale = 1.0;          // to metres
+  MeshThermalSection thermal;  // the side file's "thermal" section
 };
 
 // Throws MeshFileError naming the file (and JSON's error position) on a bad side file.
