@@ -1,5 +1,6 @@
 # The robot-side loop: register, scan, upload (spooled), drive, repeat.
-add_library(vantage_agent STATIC agent.cpp agent_settings.cpp imu_leg.cpp spool.cpp state_file.cpp uuid.cpp)
+add_library(vantage_agent STATIC agent.cpp agent_settings.cpp imu_leg.cpp spool.cpp state_file.cpp thermal_sweep.cpp
+                          uuid.cpp)
 target_include_directories(vantage_agent PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_agent PUBLIC vantage_geometry vantage_rpc spdlog::spdlog)
 vantage_warnings(vantage_agent)
@@ -13,3 +14,4 @@ vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
 vantage_unit_test(agent_replay_test vantage_agent vantage_replay)
 vantage_unit_test(agent_imu_leg_test vantage_agent vantage_sim)
 vantage_unit_test(agent_settings_test vantage_agent)
+vantage_unit_test(agent_thermal_sweep_test vantage_agent)

@@ -40,7 +40,7 @@ void SleepSeconds(double seconds) {
 
 Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base,
              drivers::Scanner& scanner, Spool& spool, StateFile& state, std::function<void()> after_drive,
-             drivers::Imu* imu)
+             drivers::Imu* imu, drivers::ThermalCamera* camera)
     : settings_(std::move(settings)),
       stub_(v1::RobotGateway::NewStub(channel)),
       fleet_(v1::Fleet::NewStub(channel)),
@@ -49,6 +49,7 @@ Agent::Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, dri
       spool_(spool),
       state_(state),
       after_drive_(std::move(after_drive)),
+      camera_(camera),
       uuid_rng_(std::random_device{}()),
       last_progress_(Clock::now()),
       odometry_pose_(base.OdometryPose()) {
@@ -189,11 +190,17 @@ bool Agent::ExecuteScan(const v1::Task& task) {
     return false;
   }
   const double scan_wall_s = Seconds(Clock::now() - scan_start);
-  base_.StandStill(scan.duration_s);
-  if (settings_.realtime) SleepSeconds(scan.duration_s);
 
-  // 3. Header and chunks, spooled before the first byte goes out.
+  // 3. MoPATD's 360° thermal sweep, the robot standing where it scanned.
   SpooledScan spooled;
+  const ThermalSweep sweep = camera_ != nullptr && settings_.thermal.enabled
+                                 ? TakeThermalSweep(*camera_, settings_.thermal, scan.duration_s)
+                                 : ThermalSweep{};
+  spooled.thermal_shots = sweep.shots;
+  base_.StandStill(scan.duration_s + sweep.duration_s);
+  if (settings_.realtime) SleepSeconds(scan.duration_s + sweep.duration_s);
+
+  // 4. Header, chunks and shots, spooled before the first byte goes out.
   spooled.chunks = PackChunks(scan.points);
   v1::ScanHeader& header = spooled.header;
   header.set_scan_id(RandomUuid(uuid_rng_));
@@ -219,6 +226,7 @@ bool Agent::ExecuteScan(const v1::Task& task) {
   scanner.set_scanner_height_m(scan_settings.scanner_height_m);
   header.set_chunk_count(static_cast<std::uint32_t>(spooled.chunks.size()));
   header.set_point_count(scan.points.size());
+  header.set_thermal_shot_count(static_cast<std::uint32_t>(spooled.thermal_shots.size()));
   const std::filesystem::path path_on_disk = spool_.Write(spooled);
   // Durations: *_s are the drivers' simulated times (what the robot would spend), *_wall_s what the computer took.
   spdlog::info(
@@ -226,9 +234,11 @@ bool Agent::ExecuteScan(const v1::Task& task) {
       "scan_s={:.1f} drive_wall_s={:.3f} scan_wall_s={:.3f}",
       header.scan_id(), header.mission_id(), header.sequence(), header.point_count(), drive.distance_m, drive.reached,
       drive.duration_s, scan.duration_s, drive_wall_s, scan_wall_s);
-  std::printf("scan %u: %zu points, %.1f s simulated (%.2f s computed); drove %.2f m, %.1f s simulated%s\n",
-              task.scan_sequence(), scan.points.size(), scan.duration_s, scan_wall_s, drive.distance_m,
-              drive.duration_s, drive.reached ? "" : " (stopped short)");
+  std::printf(
+      "scan %u: %zu points, %.1f s simulated (%.2f s computed); %zu thermal shots, %.1f s simulated (%.2f s "
+      "computed); drove %.2f m, %.1f s simulated%s\n",
+      task.scan_sequence(), scan.points.size(), scan.duration_s, scan_wall_s, sweep.shots.size(), sweep.duration_s,
+      sweep.wall_s, drive.distance_m, drive.duration_s, drive.reached ? "" : " (stopped short)");
   std::fflush(stdout);
   if (!settings_.step_times_path.empty()) {
     try {
@@ -240,7 +250,7 @@ bool Agent::ExecuteScan(const v1::Task& task) {
     }
   }
 
-  // 4. Upload until acknowledged.
+  // 5. Upload until acknowledged.
   UploadUntilAcknowledged(path_on_disk);
   return true;
 }
@@ -322,20 +332,17 @@ Agent::UploadOutcome Agent::TryUpload(const SpooledScan& scan, std::string& erro
   context.set_deadline(DeadlineIn(settings_.upload_deadline_s));
   v1::UploadScanResponse response;
   auto writer = stub_->UploadScan(&context, &response);
-  const std::size_t messages = std::max<std::size_t>(1, scan.chunks.size());
-  for (std::size_t i = 0; i < messages; ++i) {
-    v1::UploadScanRequest request;
-    if (i == 0) *request.mutable_header() = scan.header;
-    request.set_chunk_index(static_cast<std::uint32_t>(i));
-    if (i < scan.chunks.size()) *request.mutable_chunk() = scan.chunks[i];
-    if (!writer->Write(request)) break;  // the stream broke; Finish says why
+  for (std::size_t i = 0; i < UploadMessageCount(scan); ++i) {
+    if (!writer->Write(UploadMessage(scan, i))) break;  // the stream broke; Finish says why
   }
   writer->WritesDone();
   const grpc::Status status = writer->Finish();
   if (status.ok()) {
     if (response.complete()) return UploadOutcome::kComplete;
     error = "acknowledged " + std::to_string(response.chunks_stored()) + " of " +
-            std::to_string(scan.header.chunk_count()) + " chunks, not complete";
+            std::to_string(scan.header.chunk_count()) + " chunks and " +
+            std::to_string(response.thermal_shots_stored()) + " of " +
+            std::to_string(scan.header.thermal_shot_count()) + " thermal shots, not complete";
     return UploadOutcome::kRetry;
   }
   error = status.error_message() + " (code " + std::to_string(static_cast<int>(status.error_code())) + ")";

@@ -16,10 +16,13 @@
 #include "agent/imu_leg.hpp"
 #include "agent/spool.hpp"
 #include "agent/state_file.hpp"
+#include "agent/thermal_sweep.hpp"
 #include "drivers/base.hpp"
 #include "drivers/imu.hpp"
 #include "drivers/scan_presets.hpp"
 #include "drivers/scanner.hpp"
+#include "drivers/thermal_camera.hpp"
+#include "sim/sensors/sim_thermal_camera_settings.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/v1/robot_gateway.grpc.pb.h"
 
@@ -44,17 +47,23 @@ struct AgentSettings {
   bool realtime = false;
   // Simulated step durations, one CSV row per scan taken (agent/step_times.hpp); empty: not written.
   std::filesystem::path step_times_path;
+  // The thermal sweep after each scan, when the robot has a camera.
+  ThermalSweepSettings thermal;
+  // The simulated camera's sensor, intrinsics (fields of view), vignetting and noise; only the sim driver uses it.
+  sim::SimThermalCameraSettings sim_camera;
 
   // Empty when every field is within its range; else the first one that is not, with its range and unit.
   std::optional<std::string> Validate() const;
 };
 
-// The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans, spools, uploads.
+// The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans (and, with a thermal
+// camera, takes MoPATD's thermal sweep), spools, uploads.
 // Every call may fail while the cloud restarts; the agent retries with backoff and carries on.
 class Agent {
  public:
   Agent(AgentSettings settings, std::shared_ptr<grpc::Channel> channel, drivers::Base& base, drivers::Scanner& scanner,
-        Spool& spool, StateFile& state, std::function<void()> after_drive = {}, drivers::Imu* imu = nullptr);
+        Spool& spool, StateFile& state, std::function<void()> after_drive = {}, drivers::Imu* imu = nullptr,
+        drivers::ThermalCamera* camera = nullptr);
   ~Agent();
 
   // Runs until the mission is done (returns 0), the scanner has nothing left to scan (ends the mission, returns 0) or
@@ -86,6 +95,7 @@ class Agent {
   Spool& spool_;
   StateFile& state_;
   std::function<void()> after_drive_;
+  drivers::ThermalCamera* camera_;  // null: the robot has no thermal camera
   std::mt19937_64 uuid_rng_;
   // With an IMU, each scan carries the motion it measured since the robot's previous scan of the same mission.
   std::optional<ImuLeg> imu_leg_;

@@ -31,6 +31,10 @@ std::optional<std::string> AgentSettings::Validate() const {
       .Above("default_scan.max_range_m", default_scan.max_range_m, default_scan.min_range_m, 1000.0,
              "m (above min_range_m)")
       .Above("default_scan.scanner_height_m", default_scan.scanner_height_m, 0.0, 10.0, "m");
+  check.Count("thermal.shots", static_cast<std::uint64_t>(std::max(thermal.shots, 0)), 1, 360, "shots")
+      .Range("thermal.tilt_deg", thermal.tilt_deg, -90.0, 90.0, "deg")
+      .Range("thermal.seconds_per_shot_s", thermal.seconds_per_shot_s, 0.0, 600.0, "s")
+      .Nested("sim_camera", sim::Validate(sim_camera));
   if (scanner_height_m) check.Above("scanner_height_m", *scanner_height_m, 0.0, 10.0, "m");
   return check.error();
 }

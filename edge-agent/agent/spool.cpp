@@ -45,6 +45,8 @@ std::filesystem::path Spool::Write(const SpooledScan& scan) const {
     out.write(kMagic, sizeof kMagic - 1);
     WriteMessage(out, scan.header);
     for (const v1::PackedCloud& chunk : scan.chunks) WriteMessage(out, chunk);
+    // After the chunks, so a spool file of a scan without a camera reads as before.
+    for (const v1::ThermalShot& shot : scan.thermal_shots) WriteMessage(out, shot);
     out.flush();
     if (!out) throw std::runtime_error("cannot write the spool file " + temporary.string());
   }
@@ -60,10 +62,16 @@ SpooledScan Spool::Read(const std::filesystem::path& path) const {
   }
   SpooledScan scan;
   if (!ReadMessage(in, scan.header)) throw std::runtime_error(path.string() + " has no header");
-  for (v1::PackedCloud chunk; ReadMessage(in, chunk);) scan.chunks.push_back(chunk);
+  for (v1::PackedCloud chunk; scan.chunks.size() < scan.header.chunk_count() && ReadMessage(in, chunk);)
+    scan.chunks.push_back(chunk);
   if (scan.chunks.size() != scan.header.chunk_count()) {
     throw std::runtime_error(path.string() + " holds " + std::to_string(scan.chunks.size()) + " chunks, expected " +
                              std::to_string(scan.header.chunk_count()));
+  }
+  for (v1::ThermalShot shot; ReadMessage(in, shot);) scan.thermal_shots.push_back(shot);
+  if (scan.thermal_shots.size() != scan.header.thermal_shot_count()) {
+    throw std::runtime_error(path.string() + " holds " + std::to_string(scan.thermal_shots.size()) +
+                             " thermal shots, expected " + std::to_string(scan.header.thermal_shot_count()));
   }
   return scan;
 }
@@ -75,6 +83,24 @@ std::vector<std::filesystem::path> Spool::Pending() const {
   }
   std::sort(paths.begin(), paths.end());  // names start with the zero-padded sequence
   return paths;
+}
+
+std::size_t UploadMessageCount(const SpooledScan& scan) {
+  return std::max<std::size_t>(1, scan.chunks.size() + scan.thermal_shots.size());
+}
+
+v1::UploadScanRequest UploadMessage(const SpooledScan& scan, std::size_t index) {
+  v1::UploadScanRequest request;
+  if (index == 0) *request.mutable_header() = scan.header;
+  if (index < scan.chunks.size()) {
+    request.set_chunk_index(static_cast<std::uint32_t>(index));
+    *request.mutable_chunk() = scan.chunks[index];
+  } else if (index - scan.chunks.size() < scan.thermal_shots.size()) {
+    const std::size_t shot = index - scan.chunks.size();
+    request.set_shot_index(static_cast<std::uint32_t>(shot));
+    *request.mutable_thermal_shot() = scan.thermal_shots[shot];
+  }
+  return request;
 }
 
 void Spool::Remove(const std::filesystem::path& path) const { std::filesystem::remove(path); }

@@ -5,15 +5,22 @@
 #include <vector>
 
 #include "vantage/v1/geometry.pb.h"
+#include "vantage/v1/robot_gateway.pb.h"
 #include "vantage/v1/scan.pb.h"
 
 namespace vantage::agent {
 
-// A scan ready to upload: its header and its packed chunks.
+// A scan ready to upload: its header, its packed chunks and its encoded thermal shots (header.thermal_shot_count).
 struct SpooledScan {
   v1::ScanHeader header;
   std::vector<v1::PackedCloud> chunks;
+  std::vector<v1::ThermalShot> thermal_shots;
 };
+
+// The UploadScan stream of a spooled scan: the header on the first message, every chunk, then every thermal shot; at
+// least one message (the header alone for a scan without points).
+std::size_t UploadMessageCount(const SpooledScan& scan);
+v1::UploadScanRequest UploadMessage(const SpooledScan& scan, std::size_t index);
 
 // Scans on disk until the cloud has acknowledged them, so neither an agent restart nor an unreachable cloud loses one.
 class Spool {

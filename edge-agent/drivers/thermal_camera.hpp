@@ -26,6 +26,8 @@ struct ThermalImage {
   // Ground truth, only a simulator knows it: the camera's optical frame (x right, y down, z along the view) in the
   // scanner frame at this pan and tilt.
   std::optional<Eigen::Isometry3d> true_pose_in_scanner;
+  // When a recording says when it was taken (seconds since its scan started); unset: the agent times the sweep.
+  std::optional<double> time_s;
 
   float At(int u, int v) const { return kelvin[static_cast<std::size_t>(v) * width + u]; }
 };
@@ -35,6 +37,9 @@ class ThermalCamera {
  public:
   virtual ~ThermalCamera() = default;
   virtual ThermalImage Shoot(double pan_deg, double tilt_deg) = 0;
+  // The sweep after a scan (ShootAround below); a camera that cannot be steered, a recording, returns the shots it
+  // has for the current position instead, whatever their number (none: no shot recorded there).
+  virtual std::vector<ThermalImage> Sweep(int shots, double tilt_deg);
 };
 
 // MoPATD's 360° thermal sweep: m shots at pans 0, 360/m, … with the same tilt.
@@ -42,6 +47,10 @@ inline std::vector<ThermalImage> ShootAround(ThermalCamera& camera, int shots, d
   std::vector<ThermalImage> images;
   for (int k = 0; k < shots; ++k) images.push_back(camera.Shoot(360.0 * k / shots, tilt_deg));
   return images;
+}
+
+inline std::vector<ThermalImage> ThermalCamera::Sweep(int shots, double tilt_deg) {
+  return ShootAround(*this, shots, tilt_deg);
 }
 
 }  // namespace vantage::drivers

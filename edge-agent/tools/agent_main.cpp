@@ -15,9 +15,12 @@
 #include "drivers/scan_presets.hpp"
 #include "replay/replay_drivers.hpp"
 #include "sim/base/sim_base.hpp"
+#include "sim/sensors/pose_keeping_scanner.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_imu.hpp"
 #include "sim/sensors/sim_scanner.hpp"
+#include "sim/sensors/sim_thermal_camera.hpp"
+#include "sim/worlds/calibration_target.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/rpc/flags.hpp"
@@ -65,6 +68,16 @@ vantage::agent::AgentSettings SettingsFrom(const vantage::Flags& flags, const va
       throw UsageError(error.what());
     }
   }
+  settings.thermal.enabled = flags.GetBool("thermal");
+  settings.thermal.shots = static_cast<int>(flags.GetInt("thermal-shots"));
+  settings.thermal.tilt_deg = flags.GetDouble("thermal-tilt-deg");
+  settings.thermal.seconds_per_shot_s = flags.GetDouble("thermal-seconds-per-shot");
+  settings.sim_camera.horizontal_fov_deg = flags.GetDouble("thermal-hfov-deg");
+  settings.sim_camera.vertical_fov_deg = flags.GetDouble("thermal-vfov-deg");
+  settings.sim_camera.width_px = static_cast<int>(flags.GetInt("thermal-width-px"));
+  settings.sim_camera.height_px = static_cast<int>(flags.GetInt("thermal-height-px"));
+  settings.sim_camera.noise_sigma_k = flags.GetDouble("thermal-noise-k");
+  settings.sim_camera.vignetting_corner_loss_k = flags.GetDouble("thermal-vignetting-k");
   settings.step_times_path = flags.Get("step-times").empty() ? spool.directory() / "step_times.csv"
                                                              : std::filesystem::path(flags.Get("step-times"));
   return settings;
@@ -114,12 +127,25 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
     state.Save();
   }
 
-  const vantage::sim::RayCaster caster(world.mesh);
-  vantage::sim::SimScanner scanner(
-      caster, [&base] { return base.TruePose(); }, seed ^ 0x5ca11e5ull);
-
   const vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
   CheckSettings(settings);
+  if (flags.GetBool("calibration-targets")) {
+    // MoPATD's calibration set-up: cold reflective targets at several depths in the camera's view at pan 0 from the
+    // start pose, placed before the ray caster is built so the scanner and the camera both see them.
+    vantage::sim::TargetLayout layout;
+    layout.pan_deg = start.yaw_rad * 180.0 / 3.14159265358979323846;
+    layout.horizontal_fov_deg = settings.sim_camera.horizontal_fov_deg;
+    layout.vertical_fov_deg = settings.sim_camera.vertical_fov_deg;
+    const Eigen::Vector3d eye(start.x, start.y, settings.default_scan.scanner_height_m);
+    const auto targets = vantage::sim::PlaceTargetsInView(world, eye, layout);
+    std::printf("%zu calibration targets placed in view of the start pose\n", targets.size());
+  }
+  const vantage::sim::RayCaster caster(world.mesh);
+  vantage::sim::SimScanner sim_scanner(
+      caster, [&base] { return base.TruePose(); }, seed ^ 0x5ca11e5ull);
+  vantage::sim::PoseKeepingScanner scanner(sim_scanner);
+  vantage::sim::SimThermalCamera camera(
+      world, caster, [&scanner] { return scanner.LastPoseWorld(); }, seed ^ 0x7e3a1ull, settings.sim_camera);
   std::printf("world %s seed %llu (%zu triangles), start (%.2f, %.2f, %.2f rad), gateway %s\n", world.name.c_str(),
               static_cast<unsigned long long>(seed), world.mesh.triangles.size(), start.x, start.y, start.yaw_rad,
               flags.Get("gateway").c_str());
@@ -132,7 +158,7 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
         SaveBaseState(state, base.GetState());
         state.Save();
       },
-      &imu);
+      &imu, &camera);
   return agent.Run();
 }
 
@@ -214,6 +240,17 @@ int main(int argc, char** argv) {
        {"replay-dir", "", "replay: folder of scans (.ply, .pcd, .xyz ...) with a .pose file each or a poses.csv", ""},
        {"replay-poses", "", "replay: a CSV of pose priors that also orders the scans; empty: see --replay-dir", ""},
        {"replay-scanner-height-m", "1.4", "replay: mast height the priors are lowered by to give the base pose", ""},
+       {"thermal", "true", "take MoPATD's 360 deg thermal sweep after each scan when the driver has a camera", ""},
+       {"thermal-shots", "10", "thermal shots per sweep (m), at pans 0, 360/m, ...", ""},
+       {"thermal-tilt-deg", "0", "tilt of the thermal camera for the sweep, up positive (deg)", ""},
+       {"thermal-seconds-per-shot", "1", "the robot's time per shot: the head turns and the camera settles (s)", ""},
+       {"thermal-hfov-deg", "45", "sim: thermal camera horizontal field of view (deg)", ""},
+       {"thermal-vfov-deg", "37", "sim: thermal camera vertical field of view (deg)", ""},
+       {"thermal-width-px", "640", "sim: thermal image width (px)", ""},
+       {"thermal-height-px", "512", "sim: thermal image height (px)", ""},
+       {"thermal-noise-k", "0.4", "sim: thermal noise sigma (K)", ""},
+       {"thermal-vignetting-k", "1.5", "sim: vignetting loss at the image corners (K)", ""},
+       {"calibration-targets", "false", "sim: place MoPATD's calibration targets in view of the start pose", ""},
        {"realtime", "false", "sleep the simulated drive and scan durations instead of only reporting them", ""},
        {"step-times", "", "CSV of simulated drive and scan durations, a row per scan; empty: in --spool-dir", ""},
        {"spool-dir", "agent-spool", "directory for spooled scans and the agent's state", "VANTAGE_SPOOL_DIR"},

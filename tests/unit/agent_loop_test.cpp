@@ -9,12 +9,15 @@
 #include "agent/agent.hpp"
 #include "agent/step_times.hpp"
 #include "sim/base/sim_base.hpp"
+#include "sim/sensors/pose_keeping_scanner.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_scanner.hpp"
+#include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"
+#include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage::agent {
 namespace {
@@ -24,6 +27,7 @@ class FlakyGateway final : public v1::RobotGateway::Service {
   struct Received {
     v1::ScanHeader header;
     PointCloud cloud;
+    std::vector<v1::ThermalShot> shots;  // in the order they came
   };
 
   grpc::Status RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest* request,
@@ -41,20 +45,29 @@ class FlakyGateway final : public v1::RobotGateway::Service {
     v1::UploadScanRequest request;
     v1::ScanHeader header;
     google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
+    std::vector<v1::ThermalShot> shots;
     bool first = true;
     while (reader->Read(&request)) {
       if (first) header = request.header();
       first = false;
-      *chunks.Add() = request.chunk();
+      if (request.has_thermal_shot()) {
+        shots.push_back(request.thermal_shot());
+      } else {
+        *chunks.Add() = request.chunk();
+      }
     }
     std::lock_guard lock(mutex_);
     if (upload_attempts_++ == 0) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "restarting");
     if (header.chunk_count() != static_cast<std::uint32_t>(chunks.size())) {
       return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "chunk count mismatch");
     }
-    received_.push_back({header, UnpackChunks(chunks)});
+    if (header.thermal_shot_count() != shots.size()) {
+      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "thermal shot count mismatch");
+    }
+    received_.push_back({header, UnpackChunks(chunks), shots});
     response->set_scan_id(header.scan_id());
     response->set_chunks_stored(header.chunk_count());
+    response->set_thermal_shots_stored(header.thermal_shot_count());
     response->set_complete(true);
     return grpc::Status::OK;
   }
@@ -91,6 +104,17 @@ class FlakyGateway final : public v1::RobotGateway::Service {
   int next_task_calls_ = 0;
 };
 
+// A small shot whose pixel i reads 290 + k + 0.01·i K.
+thermal_model::ThermalShot TestShot(int k) {
+  thermal_model::ThermalShot shot;
+  shot.width_px = 8;
+  shot.height_px = 6;
+  shot.pan_deg = 90.0 * k;
+  shot.time_s = 31.0 + k;
+  for (int i = 0; i < 48; ++i) shot.kelvin.push_back(static_cast<float>(290.0 + k + 0.01 * i));
+  return shot;
+}
+
 TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   FlakyGateway gateway;
   grpc::ServerBuilder builder;
@@ -123,7 +147,7 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   ASSERT_EQ(gateway.received_.size(), 2u);
   EXPECT_EQ(gateway.names_, std::vector<std::string>{"sim-1"});
   for (std::uint32_t i = 0; i < 2; ++i) {
-    const auto& [header, cloud] = gateway.received_[i];
+    const auto& [header, cloud, shots] = gateway.received_[i];
     EXPECT_EQ(header.sequence(), i + 1);
     EXPECT_EQ(header.robot_id(), "robot-1");
     EXPECT_EQ(header.mission_id(), "mission-1");
@@ -180,6 +204,8 @@ TEST(AgentLoop, RestartUploadsTheSpooledScanFirstAndKeepsTheRobotId) {
   pending.header.set_sequence(1);
   pending.header.set_chunk_count(static_cast<std::uint32_t>(pending.chunks.size()));
   pending.header.set_point_count(cloud.size());
+  for (int k = 0; k < 2; ++k) pending.thermal_shots.push_back(EncodeThermalShot(TestShot(k)));
+  pending.header.set_thermal_shot_count(2);
   spool.Write(pending);
 
   const sim::World world = sim::MakeTwoRooms(1);
@@ -201,7 +227,18 @@ TEST(AgentLoop, RestartUploadsTheSpooledScanFirstAndKeepsTheRobotId) {
   ASSERT_EQ(gateway.received_.size(), 2u);
   EXPECT_EQ(gateway.received_[0].header.scan_id(), "spooled-before-the-restart");
   EXPECT_EQ(gateway.received_[0].cloud.size(), 500u);
+  // Its thermal shots came back from the disk with it, value for value.
+  ASSERT_EQ(gateway.received_[0].shots.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const thermal_model::ThermalShot sent = TestShot(k);
+    const thermal_model::ThermalShot shot = DecodeThermalShot(gateway.received_[0].shots[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(shot.pan_deg, sent.pan_deg);
+    EXPECT_EQ(shot.time_s, sent.time_s);
+    ASSERT_EQ(shot.kelvin.size(), sent.kelvin.size());
+    for (std::size_t i = 0; i < sent.kelvin.size(); ++i) EXPECT_NEAR(shot.kelvin[i], sent.kelvin[i], 0.006);
+  }
   EXPECT_EQ(gateway.received_[1].header.sequence(), 2u);
+  EXPECT_TRUE(gateway.received_[1].shots.empty());  // this robot has no camera
   EXPECT_TRUE(spool.Pending().empty());
   std::filesystem::remove_all(directory);
 }
@@ -238,7 +275,7 @@ TEST(AgentLoop, APresetReplacesTheTaskStepsAndStepTimesAreTheSimulatedOnes) {
 
   drivers::ScanSettings expected = drivers::WithPreset({}, drivers::ResolutionPreset::kOneThirtySecond);
   ASSERT_EQ(gateway.received_.size(), 2u);
-  for (const auto& [header, cloud] : gateway.received_) {
+  for (const auto& [header, cloud, shots] : gateway.received_) {
     EXPECT_DOUBLE_EQ(header.scanner().horizontal_step_deg(), 0.28125);
     EXPECT_DOUBLE_EQ(header.scanner().vertical_step_deg(), 0.28125);
     EXPECT_EQ(cloud.size(), sim::SweepDirections(expected).size());  // every ray hits inside the rooms
@@ -253,6 +290,80 @@ TEST(AgentLoop, APresetReplacesTheTaskStepsAndStepTimesAreTheSimulatedOnes) {
   EXPECT_GT(steps[1].drive_s, 0.0);
   EXPECT_LE(steps[1].drive_s, 2.0 / 0.4 + 2 * 90.0 / 30.0);
   EXPECT_EQ(steps[1].scan_id, gateway.received_[1].header.scan_id());
+  std::filesystem::remove_all(directory);
+}
+
+TEST(AgentLoop, EachScanCarriesItsThermalSweepThroughAFailedUpload) {
+  FlakyGateway gateway;  // the first upload fails: the scan and its shots are re-sent from the spool
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&gateway);
+  const auto server = builder.BuildAndStart();
+
+  const sim::World world = sim::MakeTwoRooms(1);
+  const sim::RayCaster caster(world.mesh);
+  sim::SimBase base(world, world.default_start, 1);
+  sim::SimScanner sim_scanner(
+      caster, [&] { return base.TruePose(); }, 1);
+  sim::PoseKeepingScanner scanner(sim_scanner);
+  sim::SimThermalCameraSettings camera_settings;
+  camera_settings.width_px = 32;
+  camera_settings.height_px = 24;
+  camera_settings.noise_sigma_k = 0.0;  // so a second camera renders the same pixels from the header's true pose
+  sim::SimThermalCamera camera(
+      world, caster, [&] { return scanner.LastPoseWorld(); }, 1, camera_settings);
+  const auto directory =
+      std::filesystem::temp_directory_path() / ("vantage_agent_thermal_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  Spool spool(directory);
+  StateFile state(directory / "state.txt");
+  AgentSettings settings;
+  settings.backoff_initial_s = 0.01;
+  settings.max_idle_s = 20;
+  settings.thermal.shots = 4;
+  settings.thermal.tilt_deg = 10.0;
+  settings.thermal.seconds_per_shot_s = 2.0;
+  settings.sim_camera = camera_settings;
+  settings.step_times_path = directory / "step_times.csv";
+  {
+    Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
+                base, scanner, spool, state, {}, nullptr, &camera);
+    EXPECT_EQ(agent.Run(), 0);
+  }
+  server->Shutdown();
+
+  EXPECT_EQ(gateway.upload_attempts_, 3);
+  ASSERT_EQ(gateway.received_.size(), 2u);
+  const std::vector<StepTimes> steps = ReadStepTimes(settings.step_times_path);
+  ASSERT_EQ(steps.size(), 2u);
+  sim::SimThermalCamera reference(
+      world, caster, [] { return Eigen::Isometry3d::Identity(); }, 1, camera_settings);
+  for (std::size_t s = 0; s < 2; ++s) {
+    const auto& [header, cloud, shots] = gateway.received_[s];
+    EXPECT_EQ(header.thermal_shot_count(), 4u);
+    ASSERT_EQ(shots.size(), 4u);
+    const Eigen::Isometry3d scanner_pose = ToIsometry(header.true_pose());
+    for (std::size_t k = 0; k < 4; ++k) {
+      const thermal_model::ThermalShot shot = DecodeThermalShot(shots[k]);
+      EXPECT_DOUBLE_EQ(shot.pan_deg, 90.0 * static_cast<double>(k));
+      EXPECT_DOUBLE_EQ(shot.tilt_deg, 10.0);
+      // After the scan, the head turns and settles before each shot.
+      EXPECT_NEAR(shot.time_s, steps[s].scan_s + 2.0 * static_cast<double>(k + 1), 1e-3);
+      ASSERT_EQ(shot.width_px, 32);
+      ASSERT_EQ(shot.height_px, 24);
+      // The pixels are the camera's at the scan's true pose, to the codec's 0.01 K steps.
+      const drivers::ThermalImage truth = reference.ShootAt(scanner_pose, shot.pan_deg, shot.tilt_deg);
+      double largest_error_k = 0.0;
+      for (std::size_t i = 0; i < shot.kelvin.size(); ++i)
+        largest_error_k = std::max(largest_error_k, std::abs(double{shot.kelvin[i]} - double{truth.kelvin[i]}));
+      EXPECT_LE(largest_error_k, 0.0051);
+      const auto pose = TruePoseInScanner(shots[k]);
+      ASSERT_TRUE(pose.has_value());
+      EXPECT_LT((pose->matrix() - truth.true_pose_in_scanner->matrix()).norm(), 1e-9);
+    }
+  }
+  EXPECT_TRUE(spool.Pending().empty());
   std::filesystem::remove_all(directory);
 }
 

@@ -46,5 +46,40 @@ TEST(AgentSettings, EveryRefusalNamesTheFieldValueAndRange) {
   EXPECT_NE(ErrorOf(settings).find("permanent_failure_attempts is 0"), std::string::npos) << ErrorOf(settings);
 }
 
+TEST(AgentSettings, TheThermalSweepAndTheSimulatedCameraAreChecked) {
+  AgentSettings settings;
+  settings.thermal.shots = 0;
+  EXPECT_NE(ErrorOf(settings).find("thermal.shots is 0"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.thermal.tilt_deg = 120.0;
+  EXPECT_NE(ErrorOf(settings).find("thermal.tilt_deg is 120"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.thermal.seconds_per_shot_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(ErrorOf(settings).find("thermal.seconds_per_shot_s is nan"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.sim_camera.horizontal_fov_deg = std::numeric_limits<double>::infinity();
+  EXPECT_NE(ErrorOf(settings).find("sim_camera.horizontal_fov_deg is inf"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.sim_camera.width_px = 100000;  // 100000 × 512 floats per shot
+  EXPECT_NE(ErrorOf(settings).find("sim_camera.width_px is 100000"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.sim_camera.noise_sigma_k = -0.1;
+  EXPECT_NE(ErrorOf(settings).find("sim_camera.noise_sigma_k is -0.1"), std::string::npos) << ErrorOf(settings);
+
+  settings = {};
+  settings.sim_camera.vignetting_corner_loss_k = 25.0;
+  EXPECT_NE(ErrorOf(settings).find("sim_camera.vignetting_corner_loss_k is 25"), std::string::npos)
+      << ErrorOf(settings);
+
+  settings = {};
+  settings.sim_camera.mount_offset_m.y() = 3.0;
+  EXPECT_NE(ErrorOf(settings).find("sim_camera.mount_offset_m is 3"), std::string::npos) << ErrorOf(settings);
+}
+
 }  // namespace
 }  // namespace vantage::agent

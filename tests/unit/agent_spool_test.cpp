@@ -8,6 +8,7 @@
 #include "agent/state_file.hpp"
 #include "agent/uuid.hpp"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage::agent {
 namespace {
@@ -68,6 +69,86 @@ TEST(Spool, TruncatedFileIsDetected) {
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 10);
   EXPECT_THROW(spool.Read(path), std::runtime_error);
   std::filesystem::remove_all(directory);
+}
+
+// A scan of `chunk_count` chunks (100 points each) and `shot_count` 4 × 3 shots whose pixel i of shot k reads
+// 280 + k + 0.5·i K.
+SpooledScan ScanWithShots(std::uint32_t chunk_count, std::uint32_t shot_count) {
+  SpooledScan scan;
+  for (std::uint32_t c = 0; c < chunk_count; ++c) {
+    PointCloud cloud;
+    for (int i = 0; i < 100; ++i) cloud.points.emplace_back(c, i * 0.01, 0.5);
+    scan.chunks.push_back(PackChunks(cloud).front());
+  }
+  for (std::uint32_t k = 0; k < shot_count; ++k) {
+    thermal_model::ThermalShot shot;
+    shot.width_px = 4;
+    shot.height_px = 3;
+    shot.pan_deg = 120.0 * k;
+    shot.time_s = 30.0 + k;
+    for (int i = 0; i < 12; ++i) shot.kelvin.push_back(static_cast<float>(280.0 + k + 0.5 * i));
+    scan.thermal_shots.push_back(EncodeThermalShot(shot));
+  }
+  scan.header.set_scan_id("t");
+  scan.header.set_chunk_count(chunk_count);
+  scan.header.set_thermal_shot_count(shot_count);
+  return scan;
+}
+
+TEST(Spool, ThermalShotsSurviveOnDiskAfterTheChunks) {
+  const auto directory = FreshDirectory("spool_thermal");
+  const SpooledScan scan = ScanWithShots(2, 3);
+  std::filesystem::path path;
+  {
+    const Spool spool(directory);
+    path = spool.Write(scan);
+  }
+  const Spool after_restart(directory);
+  ASSERT_EQ(after_restart.Pending(), std::vector<std::filesystem::path>{path});
+  const SpooledScan back = after_restart.Read(path);
+  ASSERT_EQ(back.chunks.size(), 2u);
+  ASSERT_EQ(back.thermal_shots.size(), 3u);
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const thermal_model::ThermalShot shot = DecodeThermalShot(back.thermal_shots[k]);
+    EXPECT_EQ(shot.pan_deg, 120.0 * k);
+    EXPECT_EQ(shot.time_s, 30.0 + k);
+    ASSERT_EQ(shot.kelvin.size(), 12u);
+    for (int i = 0; i < 12; ++i) EXPECT_NEAR(shot.kelvin[static_cast<std::size_t>(i)], 280.0 + k + 0.5 * i, 0.006);
+  }
+
+  // A file cut inside its shots is not a scan to send.
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 5);
+  EXPECT_THROW(after_restart.Read(path), std::runtime_error);
+  std::filesystem::remove_all(directory);
+}
+
+TEST(Spool, TheUploadStreamCarriesTheHeaderFirstThenEveryChunkThenEveryShot) {
+  const SpooledScan scan = ScanWithShots(2, 3);
+  ASSERT_EQ(UploadMessageCount(scan), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const v1::UploadScanRequest message = UploadMessage(scan, i);
+    EXPECT_EQ(message.has_header(), i == 0) << i;
+    EXPECT_EQ(message.has_chunk(), i < 2) << i;
+    EXPECT_EQ(message.has_thermal_shot(), i >= 2) << i;
+    if (i < 2) {
+      EXPECT_EQ(message.chunk_index(), i);
+      EXPECT_EQ(message.chunk().SerializeAsString(), scan.chunks[i].SerializeAsString());
+    } else {
+      EXPECT_EQ(message.shot_index(), i - 2);
+      EXPECT_EQ(message.thermal_shot().SerializeAsString(), scan.thermal_shots[i - 2].SerializeAsString());
+    }
+  }
+  // Without points the header still goes out, and the shots follow it.
+  const SpooledScan no_points = ScanWithShots(0, 2);
+  ASSERT_EQ(UploadMessageCount(no_points), 2u);
+  EXPECT_TRUE(UploadMessage(no_points, 0).has_header());
+  EXPECT_EQ(UploadMessage(no_points, 0).shot_index(), 0u);
+  EXPECT_TRUE(UploadMessage(no_points, 0).has_thermal_shot());
+  EXPECT_EQ(UploadMessage(no_points, 1).shot_index(), 1u);
+  const SpooledScan empty = ScanWithShots(0, 0);
+  ASSERT_EQ(UploadMessageCount(empty), 1u);
+  EXPECT_TRUE(UploadMessage(empty, 0).has_header());
+  EXPECT_FALSE(UploadMessage(empty, 0).has_chunk());
 }
 
 TEST(StateFile, SurvivesAReload) {
