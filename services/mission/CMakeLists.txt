@@ -86,7 +86,7 @@ vantage_unit_test(mission_http_static_files_test vantage_mission_http)
 # Over a real PostgreSQL (the test binaries start a throwaway cluster, tests/support/database).
 vantage_unit_test(mission_store_test vantage_test_database vantage_wire)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
-vantage_unit_test(mission_store_thermal_test vantage_mission_grpc vantage_test_database vantage_wire)
+vantage_unit_test(mission_store_thermal_test vantage_mission_grpc vantage_test_database vantage_wire vantage_agent)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
 
 # The orchestrator against the real registration, planner and thermal-model binaries, with simulated scans.

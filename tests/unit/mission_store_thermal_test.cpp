@@ -2,6 +2,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "agent/spool.hpp"
 #include "mission/grpc/fleet_service.hpp"
 #include "mission/grpc/robot_gateway.hpp"
 #include "support/database/store_fixture.hpp"
@@ -198,6 +199,42 @@ TEST_F(MissionStoreThermalTest, SaveThermalShotIsIdempotentAndChecksTheScan) {
   EXPECT_THROW(store_->SaveThermalShot("scan-s", 2, Shot(2)), store::Invalid);
   EXPECT_THROW(store_->SaveThermalShot("no-such-scan", 0, Shot(0)), store::Conflict);
   EXPECT_EQ(store_->CountThermalShots("scan-s"), 1u);
+}
+
+TEST_F(MissionStoreThermalTest, TheAgentsUploadStreamIsStoredWhole) {
+  // What the edge agent sends from its spool (agent::UploadMessage): the header, the chunks, then the shots; for a
+  // scan of two chunks and one that saw nothing (one empty chunk, as PackChunks gives).
+  for (const std::uint32_t points : {200u, 0u}) {
+    agent::SpooledScan scan;
+    if (points > 0) {
+      scan.chunks = {Chunk(), Chunk()};
+    } else {
+      scan.chunks = PackChunks(PointCloud{});
+    }
+    for (std::uint32_t k = 0; k < 3; ++k) scan.thermal_shots.push_back(Shot(k));
+    scan.header = Header("scan-agent-" + std::to_string(points), 3);
+    scan.header.set_sequence(points > 0 ? 1 : 2);
+    scan.header.set_chunk_count(static_cast<std::uint32_t>(scan.chunks.size()));
+    scan.header.set_point_count(points);
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    v1::UploadScanResponse response;
+    auto writer = robot_api_->UploadScan(&context, &response);
+    for (std::size_t i = 0; i < agent::UploadMessageCount(scan); ++i)
+      ASSERT_TRUE(writer->Write(agent::UploadMessage(scan, i)));
+    writer->WritesDone();
+    const grpc::Status status = writer->Finish();
+    ASSERT_TRUE(status.ok()) << status.error_message();
+    EXPECT_TRUE(response.complete());
+    EXPECT_EQ(response.chunks_stored(), scan.chunks.size());
+    EXPECT_EQ(response.thermal_shots_stored(), 3u);
+    const auto stored = store_->LoadThermalShots(scan.header.scan_id());
+    ASSERT_EQ(stored.size(), 3u);
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(stored[k].first, k);
+      EXPECT_EQ(stored[k].second.SerializeAsString(), scan.thermal_shots[k].SerializeAsString());
+    }
+  }
 }
 
 TEST_F(MissionStoreThermalTest, AScanWithoutACameraCompletesWithItsChunks) {
