@@ -57,3 +57,48 @@ vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage
 target_compile_definitions(thermal_model_server_test PRIVATE
   VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
 add_dependencies(thermal_model_server_test vantage-thermal-model)
+
+# --- the thermal voxel model, orthoimages, anomalies and doors (issue 11, h-thermal). libpng (Debian's libpng-dev)
+# --- writes the orthoimages: the one PNG encoder every Debian has, its simplified png_image API needs no setjmp.
+find_package(PNG REQUIRED)
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/thermal_voxel_model.cpp
+  lib/src/orthoimage.cpp
+  lib/src/orthoimage_font.cpp
+  lib/src/png_writer.cpp
+  lib/src/anomalies_baseline.cpp
+  lib/src/anomalies.cpp
+  lib/src/doors.cpp
+  lib/src/doors_rooms.cpp
+  lib/src/doors_room_coverage.cpp)
+target_link_libraries(vantage_thermal_model PUBLIC PNG::PNG)
+foreach(module model)
+  vantage_unit_test(thermal_voxels_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module render)
+  vantage_unit_test(thermal_orthoimage_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module planted)
+  vantage_unit_test(thermal_anomalies_${module}_test vantage_thermal_model)
+endforeach()
+foreach(module openings)
+  vantage_unit_test(thermal_doors_${module}_test vantage_thermal_model)
+endforeach()
+
+# --- calibration and the 360° thermal point cloud (issue 11): the head's rotation, target detection, normalized DLT
+# --- with Levenberg–Marquardt refinement, vignetting estimation, z-buffered projection of scans into shots and fusion
+target_sources(vantage_thermal_model PRIVATE
+  lib/src/thermal_shot.cpp
+  lib/src/target_detection.cpp
+  lib/src/calibration.cpp
+  lib/src/calibration_refinement.cpp
+  lib/src/vignetting_estimation.cpp
+  lib/src/thermal_cloud_zbuffer.cpp
+  lib/src/thermal_cloud_normals.cpp
+  lib/src/thermal_cloud.cpp)
+
+# --- unit tests of the calibration and the thermal cloud (on the simulator's worlds, scanner and camera)
+vantage_unit_test(thermal_calibration_degenerate_test vantage_thermal_model)
+foreach(test thermal_calibration_targets_test thermal_vignetting_flat_test thermal_cloud_occlusion_test)
+  vantage_unit_test(${test} vantage_thermal_model vantage_sim)
+endforeach()
