@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
        {"replay-dir", "", "replay: folder of scans (.ply, .pcd, .xyz ...) with a .pose file each or a poses.csv", ""},
        {"replay-poses", "", "replay: a CSV of pose priors that also orders the scans; empty: see --replay-dir", ""},
        {"replay-scanner-height-m", "1.4", "replay: mast height the priors are lowered by to give the base pose", ""},
-       {"thermal", "true", "take MoPATD's 360 deg thermal sweep after each scan when the driver has a camera", ""},
+       {"thermal", "false", "take MoPATD's 360 deg thermal sweep after each scan (a simulated shot renders ~1 s)", ""},
        {"thermal-shots", "10", "thermal shots per sweep (m), at pans 0, 360/m, ...", ""},
        {"thermal-tilt-deg", "0", "tilt of the thermal camera for the sweep, up positive (deg)", ""},
        {"thermal-seconds-per-shot", "1", "the robot's time per shot: the head turns and the camera settles (s)", ""},
