@@ -18,6 +18,12 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(VANTAGE_WERROR "Treat warnings as errors" ON)
+# A library's sources compile in batches of eight, one translation unit each: most of a file's compile time is parsing
+# Eigen, the standard library and the generated messages, which a batch parses once (thermal-model's first eight files:
+# 85 s of CPU one by one, 30 s as one batch). Test binaries have one source each, so this changes only the libraries.
+option(VANTAGE_UNITY_BUILD "Compile each library's sources in batches (faster clean builds)" ON)
+set(CMAKE_UNITY_BUILD ${VANTAGE_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -46,13 +52,58 @@ endfunction()
 enable_testing()
 include(tests/test_kinds.cmake)
 
-# One test file = one test binary: tests/unit/<name>.cpp, registered by the module it tests; labelled `unit` unless
-# tests/test_kinds.cmake lists it as needing a database, a process or a socket.
+# One test file = one ctest test, tests/unit/<name>.cpp, registered by the module it tests; labelled `unit` unless
+# tests/test_kinds.cmake lists it as needing a database, a process or a socket. The files of one folder compile into
+# one binary, vantage_<folder>_tests, in unity batches (a test file is mostly parsing gtest and Eigen, which a batch
+# parses once), and each file's test runs that binary on its own tests only (--gtest_filter, the names read from the
+# file here), so a test's name, labels and outcome are its file's alone. A file declaring no test stops the
+# configuration.
+#   vantage_unit_test(name library... [DEFINITIONS definition...] [RUNS target...] [SYSTEM_INCLUDES dir...])
+# DEFINITIONS and SYSTEM_INCLUDES apply to the folder's binary; RUNS names the binaries the test starts.
 function(vantage_unit_test name)
-  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/unit/${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
-  vantage_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
+  cmake_parse_arguments(PARSE_ARGV 1 test "" "" "DEFINITIONS;RUNS;SYSTEM_INCLUDES")
+  set(source ${PROJECT_SOURCE_DIR}/tests/unit/${name}.cpp)
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  string(REPLACE "-" "_" folder ${folder})
+  set(binary vantage_${folder}_tests)
+  if(NOT TARGET ${binary})
+    add_executable(${binary})
+    target_link_libraries(${binary} PRIVATE GTest::gtest_main)
+    vantage_warnings(${binary})
+  endif()
+  target_sources(${binary} PRIVATE ${source})
+  target_link_libraries(${binary} PRIVATE ${test_UNPARSED_ARGUMENTS})
+  target_compile_definitions(${binary} PRIVATE ${test_DEFINITIONS})
+  target_include_directories(${binary} SYSTEM PRIVATE ${test_SYSTEM_INCLUDES})
+  if(test_RUNS)
+    add_dependencies(${binary} ${test_RUNS})
+  endif()
+
+  # The file's tests, as gtest names them: Suite.Test, typed Suite/0.Test, value-parameterized Prefix/Suite.Test/0.
+  file(READ ${source} text)
+  set(space "[ \t\r\n]*")
+  string(REGEX MATCHALL "(TEST|TEST_F|TEST_P|TYPED_TEST|TYPED_TEST_P)\\(${space}[A-Za-z0-9_]+${space},${space}[A-Za-z0-9_]+"
+         declarations "${text}")
+  set(filter "")
+  foreach(declaration ${declarations})
+    string(REGEX REPLACE "^([A-Z_]+)\\(${space}([A-Za-z0-9_]+)${space},${space}([A-Za-z0-9_]+)$" "\\1;\\2;\\3" parts
+           "${declaration}")
+    list(GET parts 0 kind)
+    list(GET parts 1 suite)
+    list(GET parts 2 test)
+    if(kind MATCHES "^TYPED_TEST")
+      string(APPEND filter "${suite}/*.${test}:")
+    elseif(kind STREQUAL "TEST_P")
+      string(APPEND filter "*/${suite}.${test}/*:")
+    else()
+      string(APPEND filter "${suite}.${test}:")
+    endif()
+  endforeach()
+  if(NOT filter)
+    message(FATAL_ERROR "${source}: no TEST, TEST_F or TEST_P found")
+  endif()
+
+  add_test(NAME ${name} COMMAND ${binary} --gtest_filter=${filter})
   vantage_test_labels(${name} labels)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600 LABELS "${labels}")
 endfunction()

@@ -42,8 +42,9 @@ web/dist/index.html: web/node_modules/.package-lock.json $(WEB_SOURCES)
 
 web: deps web/dist/index.html
 
+# Tests run $(JOBS) at a time: each picks its own free loopback ports and starts its own PostgreSQL cluster.
 test: build node-deps web
-	@cd $(BUILD) && ctest --output-on-failure --timeout 1800
+	@cd $(BUILD) && ctest --output-on-failure --timeout 1800 -j$(JOBS)
 
 # The tests that need no database, process or socket (tests/test_kinds.cmake): under a minute.
 unit-test: build

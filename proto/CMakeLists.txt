@@ -25,6 +25,9 @@ endforeach()
 # Two libraries from the one generation: the messages (protobuf only: what services/common/wire and the mission's lib/
 # may see) and the service stubs (gRPC: what services/common/rpc, the servers and the clients add).
 add_library(vantage_proto STATIC ${VANTAGE_PROTO_SRCS})
+# protoc names each file's descriptor tables alike (schemas, file_default_instances), so its files cannot share a
+# translation unit.
+set_target_properties(vantage_proto PROPERTIES UNITY_BUILD OFF)
 target_include_directories(vantage_proto PUBLIC ${VANTAGE_PROTO_OUT})
 target_link_libraries(vantage_proto PUBLIC protobuf::libprotobuf)
 add_library(vantage_grpc STATIC ${VANTAGE_GRPC_SRCS})

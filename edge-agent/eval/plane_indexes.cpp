@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "vantage/geometry/kdtree.hpp"
+#include "vantage/geometry/statistics.hpp"
 #include "vantage/thermal_model/plane_projection.hpp"
 #include "vantage/thermal_model/polygon_measures.hpp"
 
@@ -266,14 +267,6 @@ PlaneIndexes Index(const GroundTruthPlane& truth, const Overlaps& overlaps, cons
   indexes.centre_distance_m = area > 0.0 ? (moment / area - truth.visible_centroid).norm() : INFINITY;
   indexes.boundary_error_m = BoundaryError(truth, piece_planes, settings.boundary_step_m);
   return indexes;
-}
-
-// The median of the values (the mean of the middle two for an even count); 0 for none.
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 == 1 ? values[middle] : (values[middle - 1] + values[middle]) / 2.0;
 }
 
 void Summarise(PlaneMapScore& score) {

@@ -9,6 +9,5 @@ target_include_directories(vantage_replay SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(vantage_replay PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire pcl_io pcl_common)
 vantage_warnings(vantage_replay)
 
-vantage_unit_test(replay_formats_test vantage_replay pcl_io pcl_common)
-target_include_directories(replay_formats_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-vantage_unit_test(replay_drivers_test vantage_replay vantage_wire)
+vantage_unit_test(replay_formats_test vantage_replay vantage_test_support pcl_io pcl_common SYSTEM_INCLUDES ${PCL_INCLUDE_DIRS})
+vantage_unit_test(replay_drivers_test vantage_replay vantage_wire vantage_test_support)

@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "vantage/geometry/angles.hpp"
+
 namespace vantage::replay {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 std::vector<double> Numbers(std::string text, const std::string& where) {
   std::replace(text.begin(), text.end(), ',', ' ');
@@ -52,7 +51,7 @@ Eigen::Isometry3d FromQuaternion(double x, double y, double z, double qw, double
 
 Eigen::Isometry3d FromYaw(double x, double y, double yaw_deg) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.linear() = Eigen::AngleAxisd(Radians(yaw_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   pose.translation() = Eigen::Vector3d(x, y, 0.0);
   return pose;
 }
@@ -75,9 +74,9 @@ Eigen::Isometry3d ParsePose(const std::string& text, const std::string& where) {
     case 7:
       return FromQuaternion(v[0], v[1], v[2], v[3], v[4], v[5], v[6], where);
     case 6: {
-      const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(v[5] * kDegToRad, Eigen::Vector3d::UnitZ()) *
-                                        Eigen::AngleAxisd(v[4] * kDegToRad, Eigen::Vector3d::UnitY()) *
-                                        Eigen::AngleAxisd(v[3] * kDegToRad, Eigen::Vector3d::UnitX()))
+      const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(Radians(v[5]), Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(Radians(v[4]), Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(Radians(v[3]), Eigen::Vector3d::UnitX()))
                                            .toRotationMatrix();
       return FromRotation(rotation, Eigen::Vector3d(v[0], v[1], v[2]), where);
     }

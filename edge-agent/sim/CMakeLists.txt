@@ -18,9 +18,9 @@ target_link_libraries(vantage_sim PUBLIC vantage_geometry Eigen3::Eigen PRIVATE 
                                                                nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)
 
-vantage_unit_test(sim_world_test vantage_sim)
-vantage_unit_test(sim_building_test vantage_sim)
-vantage_unit_test(sim_mesh_file_test vantage_sim)
+vantage_unit_test(sim_world_test vantage_sim vantage_test_support)
+vantage_unit_test(sim_building_test vantage_sim vantage_test_support)
+vantage_unit_test(sim_mesh_file_test vantage_sim vantage_test_support)
 vantage_unit_test(sim_ray_caster_test vantage_sim)
 vantage_unit_test(sim_scanner_test vantage_sim TBB::tbb)
 vantage_unit_test(sim_base_test vantage_sim)

@@ -90,8 +90,8 @@ vantage_unit_test(mission_store_thermal_test vantage_mission_grpc vantage_test_d
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
 
 # The orchestrator against the real registration, planner and thermal-model binaries, with simulated scans.
-vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support)
-target_compile_definitions(mission_orchestrator_test PRIVATE
-  VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
-  VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
-add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv vantage-thermal-model)
+vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support
+  DEFINITIONS VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>"
+              VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
+              VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>"
+  RUNS vantage-registration vantage-nbv vantage-thermal-model)

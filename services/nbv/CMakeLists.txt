@@ -42,9 +42,8 @@ vantage_unit_test(nbv_strategy_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_nbts_test vantage_nbv)
 
 # The service binding, driven over loopback.
-vantage_unit_test(nbv_server_test vantage_rpc vantage_test_support)
-target_compile_definitions(nbv_server_test PRIVATE VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>")
-add_dependencies(nbv_server_test vantage-nbv)
+vantage_unit_test(nbv_server_test vantage_rpc vantage_test_support
+                  DEFINITIONS VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>" RUNS vantage-nbv)
 
 # Short simulated missions against the ground-truth world (reachability and collision-free paths).
 vantage_unit_test(nbv_sim_mission_test vantage_nbv vantage_sim vantage_test_support)

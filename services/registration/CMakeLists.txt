@@ -51,7 +51,6 @@ vantage_unit_test(registration_imu_test vantage_registration vantage_sim vantage
 vantage_unit_test(registration_narrow_test vantage_registration vantage_sim vantage_agent vantage_test_support)
 
 # The service binding, driven over loopback with simulated scans.
-vantage_unit_test(registration_server_test vantage_rpc vantage_registration vantage_sim vantage_test_support)
-target_compile_definitions(registration_server_test
-                           PRIVATE VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>")
-add_dependencies(registration_server_test vantage-registration)
+vantage_unit_test(registration_server_test vantage_rpc vantage_registration vantage_sim vantage_test_support
+                  DEFINITIONS VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>"
+                  RUNS vantage-registration)

@@ -53,10 +53,8 @@ target_link_libraries(vantage-thermal-model PRIVATE vantage_thermal_model_server
 vantage_warnings(vantage-thermal-model)
 
 # The service binding, driven over loopback (label process), and the conversion alone.
-vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage_test_support)
-target_compile_definitions(thermal_model_server_test PRIVATE
-  VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
-add_dependencies(thermal_model_server_test vantage-thermal-model)
+vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage_test_support
+  DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)
 
 # --- the thermal voxel model, orthoimages, anomalies and doors (issue 11, h-thermal). libpng (Debian's libpng-dev)
 # --- writes the orthoimages: the one PNG encoder every Debian has, its simplified png_image API needs no setjmp.

@@ -6,6 +6,7 @@
 
 #include "replay/pose_prior.hpp"
 #include "replay/replay_drivers.hpp"
+#include "support/error_of.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/wire/ply.hpp"
 
@@ -111,15 +112,7 @@ TEST(Replay, BunnyFolderWithPoseFilesAndTruth) {
   fs::remove_all(folder);
 }
 
-template <class F>
-std::string ErrorOf(F&& run) {
-  try {
-    run();
-  } catch (const std::runtime_error& error) {
-    return error.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(Replay, BadFoldersAndFilesNameTheProblem) {
   EXPECT_NE(ErrorOf([] { ReplaySession({"/nonexistent/scans", "", 1.4}); }).find("not a folder"), std::string::npos);

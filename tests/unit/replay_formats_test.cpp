@@ -14,6 +14,7 @@
 #include "replay/replay_folder.hpp"
 #include "replay/scan_file.hpp"
 #include "replay/xyz_text.hpp"
+#include "support/error_of.hpp"
 
 namespace vantage::replay {
 namespace {
@@ -27,15 +28,7 @@ fs::path TempFile(const std::string& name, const std::string& bytes) {
   return path;
 }
 
-template <class F>
-std::string ErrorOf(F&& read) {
-  try {
-    read();
-  } catch (const std::runtime_error& error) {
-    return error.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(Pcd, ReadsTheBunnyScans) {
   const PointCloud bun0 = ReadPcd("../shared/data/bunny/bun0.pcd");  // 0.7, seven fields

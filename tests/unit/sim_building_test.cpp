@@ -8,17 +8,14 @@
 #include "sim/worlds/box_model.hpp"
 #include "sim/worlds/building.hpp"
 #include "sim/worlds/world.hpp"
+#include "support/mesh_areas.hpp"
 
 namespace vantage::sim {
 namespace {
 
 using V = Eigen::Vector3d;
 
-std::map<SurfaceClass, double> AreaByClass(const TriangleMesh& mesh) {
-  std::map<SurfaceClass, double> area;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) area[mesh.classes[t]] += TriangleArea(mesh, t);
-  return area;
-}
+using testing::AreaByClass;
 
 V Normal(const TriangleMesh& mesh, std::size_t t) {
   const auto& tri = mesh.triangles[t];

@@ -9,6 +9,7 @@
 #include "sim/mesh_io/mesh_file.hpp"
 #include "sim/worlds/mesh_world.hpp"
 #include "sim/worlds/world.hpp"
+#include "support/mesh_areas.hpp"
 
 namespace vantage::sim {
 namespace {
@@ -31,11 +32,7 @@ class MeshFileTest : public ::testing::Test {
   fs::path dir_;
 };
 
-std::map<SurfaceClass, double> AreaByClass(const TriangleMesh& mesh) {
-  std::map<SurfaceClass, double> area;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) area[mesh.classes[t]] += TriangleArea(mesh, t);
-  return area;
-}
+using testing::AreaByClass;
 
 // The error a call throws, or "" when it does not.
 template <typename F>
@@ -114,10 +111,9 @@ TEST_F(MeshFileTest, ObjFacesGroupsMaterialsAndIndexForms) {
 
 TEST_F(MeshFileTest, AssimpScenesGiveNodesAsGroupsAndMaterials) {
   // An OBJ read through Assimp stands for the formats only Assimp reads (IFC, glTF, ...): the same classification.
-  const std::string path =
-      Write("room.obj",
-            "mtllib room.mtl\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 2.5\nv 4 0 2.5\n"
-            "g Slab\nusemtl Concrete_Floor\nf 1 2 3 4\ng Wall.001\nusemtl Plaster\nf 1 6 2\n");
+  const std::string path = Write("room.obj",
+                                 "mtllib room.mtl\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 2.5\nv 4 0 2.5\n"
+                                 "g Slab\nusemtl Concrete_Floor\nf 1 2 3 4\ng Wall.001\nusemtl Plaster\nf 1 6 2\n");
   Write("room.mtl", "newmtl Concrete_Floor\nKd 0.5 0.5 0.5\nnewmtl Plaster\nKd 0.9 0.9 0.9\n");
   const NamedMesh mesh = ReadWithAssimp(path);
   ASSERT_EQ(mesh.mesh.triangle_count(), 3u);

@@ -6,15 +6,12 @@
 #include "sim/mesh_io/surface_sampling.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/worlds/world.hpp"
+#include "support/mesh_areas.hpp"
 
 namespace vantage::sim {
 namespace {
 
-std::map<SurfaceClass, double> AreaByClass(const TriangleMesh& mesh) {
-  std::map<SurfaceClass, double> area;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) area[mesh.classes[t]] += TriangleArea(mesh, t);
-  return area;
-}
+using testing::AreaByClass;
 
 TEST(TwoRooms, ExposedAreaMatchesTheLayout) {
   const World world = MakeWorld("two_rooms", 3);

@@ -60,7 +60,7 @@ TEST(ThermalDoors, AHoleReachingTheFloorIsADoorAndTooNarrowOrLowOnesAreNot) {
 }
 
 // Two 4 × 6 m rooms side by side, the partition at x = 4 (faces at 3.95 and 4.05) with the doorway through both.
-std::vector<Plane> TwoRooms() {
+std::vector<Plane> TwoRoomPlanes() {
   return {
       synthetic::FloorRect(1, 0.0, 8.0, 0.0, 6.0),
       synthetic::WallAtX(2, 0.0, 0.0, 6.0, kHeight),
@@ -75,7 +75,7 @@ std::vector<Plane> TwoRooms() {
 }
 
 TEST(ThermalDoors, TheDoorwayThroughBothFacesIsOneDoorJoiningTwoRooms) {
-  const std::vector<Plane> planes = TwoRooms();
+  const std::vector<Plane> planes = TwoRoomPlanes();
   const RoomMap rooms = FindRooms(planes, DoorSettings{});
   EXPECT_EQ(rooms.room_count, 2u);
   const std::uint32_t west = rooms.At({2.0, 3.0, 0.0});
@@ -96,7 +96,7 @@ TEST(ThermalDoors, TheDoorwayThroughBothFacesIsOneDoorJoiningTwoRooms) {
 }
 
 TEST(ThermalDoors, ARoomsCoverageCountsItsFloorAndTheWallsFacingIntoIt) {
-  const std::vector<Plane> planes = TwoRooms();
+  const std::vector<Plane> planes = TwoRoomPlanes();
   ThermalVoxelModel model;
   model.SetPlanes(planes);
   // One scan in the west room: every point of its floor and walls, none beyond the partition's west face.

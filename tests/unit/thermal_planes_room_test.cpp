@@ -13,16 +13,6 @@ namespace {
 using test::ScannerPose;
 using test::Scene;
 
-std::vector<Plane> Build(const Scene& scene, const std::vector<Eigen::Isometry3d>& poses) {
-  PlaneMap map;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    test::ScannerSettings scanner;
-    scanner.seed = i + 1;
-    map.AddScan("scan" + std::to_string(i), poses[i], test::ScanScene(scene, poses[i], scanner));
-  }
-  return map.Planes();
-}
-
 std::size_t Count(const std::vector<Plane>& planes, PlaneLabel label) {
   return static_cast<std::size_t>(
       std::count_if(planes.begin(), planes.end(), [&](const Plane& p) { return p.label == label; }));
@@ -32,7 +22,7 @@ TEST(ThermalPlanesRoom, ABoxRoomFromItsCentreIsSixPlanesWithTheirLabels) {
   Scene scene;
   test::AddBoxRoom(scene, {0, 0, 0}, {6, 4, 3});
   const std::vector<Eigen::Isometry3d> poses = {ScannerPose(3.0, 2.0, 1.4, 20.0)};
-  const std::vector<Plane> planes = Build(scene, poses);
+  const std::vector<Plane> planes = test::BuildPlanes(scene, poses, 1);
   ASSERT_EQ(planes.size(), 6U);
   EXPECT_EQ(Count(planes, PlaneLabel::kWall), 4U);
   EXPECT_EQ(Count(planes, PlaneLabel::kFloor), 1U);
@@ -62,7 +52,7 @@ TEST(ThermalPlanesRoom, AnLShapedRoomFromTwoScansIsSixWallsAFloorAndACeiling) {
   scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {0, -1, 0}, "north"), 1, 7.0, {0, 0}, {2.8, 3});
   scene.AddAxisRectangle(scene.AddPlane(PlaneLabel::kWall, {1, 0, 0}, "west"), 0, 0.0, {0, 0}, {7, 2.8});
   const std::vector<Eigen::Isometry3d> poses = {ScannerPose(5.0, 1.5, 1.4, 0.0), ScannerPose(1.5, 5.0, 1.4, 90.0)};
-  const std::vector<Plane> planes = Build(scene, poses);
+  const std::vector<Plane> planes = test::BuildPlanes(scene, poses, 1);
   EXPECT_EQ(planes.size(), 8U) << test::Describe(planes);
   EXPECT_EQ(Count(planes, PlaneLabel::kWall), 6U);
   EXPECT_EQ(Count(planes, PlaneLabel::kFloor), 1U);
@@ -85,7 +75,7 @@ TEST(ThermalPlanesRoom, AWallWithADoorAndAWindowIsOnePlaneWithTheWindowAsAHole) 
   scene.AddAxisRectangle(wall, 0, 5.0, {2.3, 2.0}, {3.5, 3.0});
   scene.AddAxisRectangle(wall, 0, 5.0, {3.5, 0.0}, {4.0, 3.0});
   const std::vector<Eigen::Isometry3d> poses = {ScannerPose(2.0, 2.0, 1.4, 0.0)};
-  const std::vector<Plane> planes = Build(scene, poses);
+  const std::vector<Plane> planes = test::BuildPlanes(scene, poses, 1);
   EXPECT_EQ(planes.size(), 6U) << test::Describe(planes);
   const std::vector<const Plane*> matches = test::ExpectPlanesFound(scene, planes, poses, 0.05, 0.02, 0.3);
   ASSERT_NE(matches[static_cast<std::size_t>(wall)], nullptr);

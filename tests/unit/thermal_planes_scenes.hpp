@@ -20,6 +20,7 @@
 #include "vantage/geometry/angles.hpp"
 #include "vantage/geometry/point_cloud.hpp"
 #include "vantage/thermal_model/plane.hpp"
+#include "vantage/thermal_model/plane_map.hpp"
 
 namespace vantage::thermal_model::test {
 
@@ -265,6 +266,18 @@ inline std::string Describe(const std::vector<Plane>& planes) {
     text += line;
   }
   return text;
+}
+
+// The planes of a map built from scans of `scene` at `poses`, scan i's noise seeded first_seed + i.
+inline std::vector<Plane> BuildPlanes(const Scene& scene, const std::vector<Eigen::Isometry3d>& poses,
+                                      std::uint64_t first_seed) {
+  PlaneMap map;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    ScannerSettings scanner;
+    scanner.seed = first_seed + i;
+    map.AddScan("scan" + std::to_string(i), poses[i], ScanScene(scene, poses[i], scanner));
+  }
+  return map.Planes();
 }
 
 }  // namespace vantage::thermal_model::test

@@ -13,16 +13,6 @@ namespace {
 using test::ScannerPose;
 using test::Scene;
 
-std::vector<Plane> Build(const Scene& scene, const std::vector<Eigen::Isometry3d>& poses) {
-  PlaneMap map;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    test::ScannerSettings scanner;
-    scanner.seed = i + 7;
-    map.AddScan("scan" + std::to_string(i), poses[i], test::ScanScene(scene, poses[i], scanner));
-  }
-  return map.Planes();
-}
-
 TEST(ThermalPlanesWalls, TwoParallelWallFaces10CmApartStayTwoPlanes) {
   // A 6 × 4 × 3 m room whose x = 6 wall steps 10 cm back for y > 2 (a recess), joined by a 10 cm return.
   Scene scene;
@@ -41,7 +31,7 @@ TEST(ThermalPlanesWalls, TwoParallelWallFaces10CmApartStayTwoPlanes) {
   scene.AddAxisRectangle(floor_strip, 2, 0.0, {6.0, 2.0}, {6.1, 4.0});
   scene.AddAxisRectangle(floor_strip + 1, 2, 3.0, {6.0, 2.0}, {6.1, 4.0});
   const std::vector<Eigen::Isometry3d> poses = {ScannerPose(3.0, 2.0, 1.4, 0.0)};
-  const std::vector<Plane> planes = Build(scene, poses);
+  const std::vector<Plane> planes = test::BuildPlanes(scene, poses, 7);
   SCOPED_TRACE(test::Describe(planes));
   const std::vector<const Plane*> matches = test::ExpectPlanesFound(scene, planes, poses, 0.05, 0.02, 0.3);
   ASSERT_NE(matches[east], nullptr);
@@ -75,7 +65,7 @@ TEST(ThermalPlanesWalls, APartitionWallsTwoFacesSeenFromTwoRoomsAreTwoPlanes) {
   scene.AddAxisRectangle(face_a, 0, 3.0, {0.0, 0.0}, {4.0, 3.0});
   scene.AddAxisRectangle(face_b, 0, 3.1, {0.0, 0.0}, {4.0, 3.0});
   const std::vector<Eigen::Isometry3d> poses = {ScannerPose(1.5, 2.0, 1.4, 10.0), ScannerPose(4.6, 2.0, 1.4, -30.0)};
-  const std::vector<Plane> planes = Build(scene, poses);
+  const std::vector<Plane> planes = test::BuildPlanes(scene, poses, 7);
   SCOPED_TRACE(test::Describe(planes));
   const std::vector<const Plane*> matches = test::ExpectPlanesFound(scene, planes, poses, 0.05, 0.02, 0.3);
   ASSERT_NE(matches[static_cast<std::size_t>(face_a)], nullptr);

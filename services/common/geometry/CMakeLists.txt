@@ -8,6 +8,7 @@ add_library(vantage_geometry STATIC
   src/logging.cpp
   src/point_cloud_ops.cpp
   src/pose.cpp
+  src/statistics.cpp
   src/voxel_key.cpp)
 target_include_directories(vantage_geometry PUBLIC include)
 # Abseil for its flat hash set (voxel sampling), nanoflann for the kd-tree; both appear in public headers' users.

@@ -6,7 +6,8 @@
 #include <string>
 
 #include <zlib.h>
-#include <zstd.h>
+
+#include "zstd_frame.hpp"
 
 namespace vantage {
 namespace {
@@ -36,32 +37,6 @@ std::vector<std::uint32_t> ReadShuffled(const std::string& raw, std::size_t offs
   return words;
 }
 
-std::string Compress(const std::string& raw, int level) {
-  std::string out(ZSTD_compressBound(raw.size()), '\0');
-  const std::size_t size = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
-  if (ZSTD_isError(size)) throw CodecError(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
-  out.resize(size);
-  return out;
-}
-
-std::string Decompress(const std::string& data, std::size_t expected_size) {
-  const unsigned long long content_size = ZSTD_getFrameContentSize(data.data(), data.size());
-  if (content_size == ZSTD_CONTENTSIZE_ERROR) throw CodecError("chunk data is not a zstd frame (corrupt or truncated)");
-  if (content_size != ZSTD_CONTENTSIZE_UNKNOWN && content_size != expected_size) {
-    throw CodecError("chunk holds " + std::to_string(content_size) + " bytes, but its point count needs " +
-                     std::to_string(expected_size));
-  }
-  std::string raw(expected_size, '\0');
-  const std::size_t size = ZSTD_decompress(raw.data(), raw.size(), data.data(), data.size());
-  if (ZSTD_isError(size))
-    throw CodecError(std::string("chunk data is truncated or corrupt: ") + ZSTD_getErrorName(size));
-  if (size != expected_size) {
-    throw CodecError("chunk decompresses to " + std::to_string(size) + " bytes, expected " +
-                     std::to_string(expected_size));
-  }
-  return raw;
-}
-
 std::size_t BytesPerPoint(v1::PackedCloud::Encoding encoding, bool has_intensity) {
   if (encoding == v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD) return 12 + (has_intensity ? 2 : 0);
   return 12 + (has_intensity ? 4 : 0);
@@ -81,7 +56,7 @@ v1::PackedCloud Finish(v1::PackedCloud::Encoding encoding, const PointCloud& clo
   packed.set_point_count(static_cast<std::uint32_t>(cloud.size()));
   packed.set_quantum_m(settings.quantum_m);
   packed.set_has_intensity(cloud.has_intensity());
-  packed.set_data(Compress(raw, settings.zstd_level));
+  packed.set_data(CompressFrame(raw, settings.zstd_level, "chunk"));
   packed.set_crc32(Crc32(packed.data()));
   return packed;
 }
@@ -150,7 +125,7 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) 
   }
   if (Crc32(packed.data()) != packed.crc32()) throw CodecError("chunk CRC mismatch: the data is truncated or corrupt");
   const bool has_intensity = packed.has_intensity();
-  const std::string raw = Decompress(packed.data(), n * BytesPerPoint(encoding, has_intensity));
+  const std::string raw = DecompressFrame(packed.data(), n * BytesPerPoint(encoding, has_intensity), "chunk");
 
   PointCloud cloud;
   cloud.points.resize(n);

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include <zstd.h>
-
 #include "vantage/wire/pose_conversion.hpp"
+#include "zstd_frame.hpp"
 
 namespace vantage {
 namespace {
@@ -21,35 +20,6 @@ void CheckAngles(double pan_deg, double tilt_deg, double time_s) {
   if (std::abs(tilt_deg) > 90.0)
     throw CodecError("thermal shot tilt_deg " + std::to_string(tilt_deg) + " is outside [-90, 90]");
   if (time_s < 0.0) throw CodecError("thermal shot time_s " + std::to_string(time_s) + " is negative");
-}
-
-std::string Compress(const std::string& raw, int level) {
-  std::string out(ZSTD_compressBound(raw.size()), '\0');
-  const std::size_t size = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
-  if (ZSTD_isError(size)) throw CodecError(std::string("thermal shot compression failed: ") + ZSTD_getErrorName(size));
-  out.resize(size);
-  return out;
-}
-
-// The declared size is read from the frame header before the buffer is allocated, so a small corrupt message cannot
-// make the decoder allocate what its header claims.
-std::string Decompress(const std::string& data, std::size_t expected_size) {
-  const unsigned long long declared = ZSTD_getFrameContentSize(data.data(), data.size());
-  if (declared == ZSTD_CONTENTSIZE_ERROR)
-    throw CodecError("thermal shot data is not a zstd frame (corrupt or truncated)");
-  if (declared == ZSTD_CONTENTSIZE_UNKNOWN) throw CodecError("thermal shot data does not declare its size");
-  if (declared != expected_size) {
-    throw CodecError("thermal shot data holds " + std::to_string(declared) + " bytes, but its size needs " +
-                     std::to_string(expected_size));
-  }
-  std::string raw(expected_size, '\0');
-  const std::size_t size = ZSTD_decompress(raw.data(), raw.size(), data.data(), data.size());
-  if (ZSTD_isError(size))
-    throw CodecError(std::string("thermal shot data is truncated or corrupt: ") + ZSTD_getErrorName(size));
-  if (size != expected_size)
-    throw CodecError("thermal shot data decompresses to " + std::to_string(size) + " bytes, expected " +
-                     std::to_string(expected_size));
-  return raw;
 }
 
 }  // namespace
@@ -89,7 +59,7 @@ v1::ThermalShot EncodeThermalShot(const thermal_model::ThermalShot& shot,
   encoded.set_time_s(shot.time_s);
   encoded.set_quantum_k(settings.quantum_k);
   encoded.set_offset_k(settings.offset_k);
-  encoded.set_data(Compress(raw, settings.zstd_level));
+  encoded.set_data(CompressFrame(raw, settings.zstd_level, "thermal shot"));
   encoded.set_crc32(Crc32(encoded.data()));
   if (true_pose_in_scanner) *encoded.mutable_true_pose_in_scanner() = ToProto(*true_pose_in_scanner, "scanner");
   return encoded;
@@ -114,7 +84,7 @@ thermal_model::ThermalShot DecodeThermalShot(const v1::ThermalShot& encoded, std
     throw CodecError("thermal shot CRC mismatch: the data is truncated or corrupt");
   if (encoded.has_true_pose_in_scanner()) TruePoseInScanner(encoded);
 
-  const std::string raw = Decompress(encoded.data(), static_cast<std::size_t>(2 * pixels));
+  const std::string raw = DecompressFrame(encoded.data(), static_cast<std::size_t>(2 * pixels), "thermal shot");
   thermal_model::ThermalShot shot;
   shot.width_px = static_cast<int>(width);
   shot.height_px = static_cast<int>(height);

@@ -7,14 +7,10 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "vantage/geometry/angles.hpp"
 #include "vantage/nbv/voxel_traversal.hpp"
 
 namespace vantage::nbv {
-namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-}  // namespace
 
 std::uint32_t NextStamp(const VoxelGrid& grid, GainScratch& scratch) {
   if (scratch.stamps.size() != grid.states.size()) {
@@ -30,9 +26,9 @@ std::uint32_t NextStamp(const VoxelGrid& grid, GainScratch& scratch) {
 
 std::vector<Eigen::Vector3f> RayDirections(const GainSettings& settings, double resolution_m) {
   const double step_rad =
-      settings.ray_step_deg > 0.0 ? settings.ray_step_deg * kDegToRad : resolution_m / settings.ray_spacing_range_m;
-  const double low = settings.fov_min_deg * kDegToRad;
-  const double high = settings.fov_max_deg * kDegToRad;
+      settings.ray_step_deg > 0.0 ? Radians(settings.ray_step_deg) : resolution_m / settings.ray_spacing_range_m;
+  const double low = Radians(settings.fov_min_deg);
+  const double high = Radians(settings.fov_max_deg);
   std::vector<Eigen::Vector3f> directions;
   const int rings = std::max(1, static_cast<int>(std::ceil((high - low) / step_rad)));
   for (int ring = 0; ring <= rings; ++ring) {

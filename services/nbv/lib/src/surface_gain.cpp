@@ -10,12 +10,11 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "vantage/geometry/angles.hpp"
 #include "vantage/nbv/voxel_traversal.hpp"
 
 namespace vantage::nbv {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 Eigen::Vector3i CoordOf(const VoxelGrid& grid, std::size_t index) {
   const std::size_t sx = static_cast<std::size_t>(grid.size.x());
@@ -88,7 +87,7 @@ double HitWeight(double projected_area_m2, double range_m, double ray_step_rad) 
 }
 
 double RayStepRad(const GainSettings& settings, double resolution_m) {
-  return settings.ray_step_deg > 0.0 ? settings.ray_step_deg * kDegToRad : resolution_m / settings.ray_spacing_range_m;
+  return settings.ray_step_deg > 0.0 ? Radians(settings.ray_step_deg) : resolution_m / settings.ray_spacing_range_m;
 }
 
 // A scan's nearest occupied voxel per direction (equirectangular azimuth x elevation bins), each voxel splatted over
@@ -160,7 +159,7 @@ void BuildRangeImage(const VoxelGrid& grid, const std::vector<std::size_t>& occu
 
 double SamplingQuality(double range_m, double incidence_cos, const SurfaceGainSettings& settings) {
   if (incidence_cos < settings.min_incidence_cos || range_m > settings.rays.max_range_m) return 0.0;
-  const double spacing = std::max(range_m, 1e-3) * settings.scan_step_deg * kDegToRad;
+  const double spacing = std::max(range_m, 1e-3) * Radians(settings.scan_step_deg);
   const double radius = settings.coverage_distance_m;
   return std::min(1.0, std::numbers::pi * radius * radius * incidence_cos / (spacing * spacing));
 }
@@ -201,7 +200,7 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
           continue;
         const Eigen::Vector3d direction = offset / range;
         const double elevation = std::asin(std::clamp(direction.z(), -1.0, 1.0));
-        if (elevation < scan.min_elevation_deg * kDegToRad || elevation > scan.max_elevation_deg * kDegToRad) continue;
+        if (elevation < Radians(scan.min_elevation_deg) || elevation > Radians(scan.max_elevation_deg)) continue;
         if (images[i].At(std::atan2(direction.y(), direction.x()), elevation) < range - neighbour_m) continue;
         const Eigen::Vector3d normal = FaceNormal(free_neighbours, -direction);
         const double quality = SamplingQuality(range, normal.dot(-direction), settings);
@@ -229,8 +228,8 @@ SurfaceField EstimateSurfaceField(const VoxelGrid& grid, const std::vector<ScanV
   tbb::parallel_for(std::size_t{0}, scans.size() * ray_count, [&](std::size_t n) {
     const ScanViewpoint& scan = scans[n / ray_count];
     const Eigen::Vector3f& direction = directions[n % ray_count];
-    const double low = std::sin(scan.min_elevation_deg * kDegToRad);
-    const double high = std::sin(scan.max_elevation_deg * kDegToRad);
+    const double low = std::sin(Radians(scan.min_elevation_deg));
+    const double high = std::sin(Radians(scan.max_elevation_deg));
     if (direction.z() < low || direction.z() > high) return;
     const double max_range = std::min(scan.max_range_m, settings.rays.max_range_m);
     TraverseRay(grid, scan.origin, direction, max_range, [&](std::size_t index, double range_m) {

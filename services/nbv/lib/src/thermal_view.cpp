@@ -10,19 +10,18 @@
 #include <tbb/parallel_for.h>
 #include <Eigen/Geometry>
 
+#include "vantage/geometry/angles.hpp"
 #include "vantage/nbv/voxel_traversal.hpp"
 
 namespace vantage::nbv {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct ShotAxes {
   Eigen::Vector3d forward, right, up;
 };
 
 ShotAxes AxesOf(const ThermalCameraSettings& camera, std::uint32_t shot) {
-  const double pan = 2.0 * std::numbers::pi * shot / camera.shots, tilt = camera.tilt_deg * kDegToRad;
+  const double pan = 2.0 * std::numbers::pi * shot / camera.shots, tilt = Radians(camera.tilt_deg);
   ShotAxes axes;
   axes.forward = {std::cos(tilt) * std::cos(pan), std::cos(tilt) * std::sin(pan), std::sin(tilt)};
   axes.right = {std::sin(pan), -std::cos(pan), 0.0};
@@ -65,7 +64,7 @@ ThermalCameraSettings ThermalCameraSettingsOf(const NbvSettings& settings) {
 
 std::vector<Eigen::Vector3f> ThermalRayDirections(const ThermalCameraSettings& camera, double resolution_m) {
   const double step = resolution_m / camera.ray_spacing_range_m;
-  const double half_h = camera.horizontal_fov_deg * kDegToRad / 2, half_v = camera.vertical_fov_deg * kDegToRad / 2;
+  const double half_h = Radians(camera.horizontal_fov_deg) / 2, half_v = Radians(camera.vertical_fov_deg) / 2;
   const int columns = std::max(1, static_cast<int>(std::ceil(2 * half_h / step)));
   const int rows = std::max(1, static_cast<int>(std::ceil(2 * half_v / step)));
   std::vector<Eigen::Vector3f> directions;
@@ -85,8 +84,8 @@ std::vector<Eigen::Vector3f> ThermalRayDirections(const ThermalCameraSettings& c
 }
 
 bool InThermalView(const ThermalCameraSettings& camera, const Eigen::Vector3d& direction) {
-  const double tan_h = std::tan(camera.horizontal_fov_deg * kDegToRad / 2);
-  const double tan_v = std::tan(camera.vertical_fov_deg * kDegToRad / 2);
+  const double tan_h = std::tan(Radians(camera.horizontal_fov_deg) / 2);
+  const double tan_v = std::tan(Radians(camera.vertical_fov_deg) / 2);
   for (std::uint32_t shot = 0; shot < camera.shots; ++shot) {
     const ShotAxes axes = AxesOf(camera, shot);
     const double depth = direction.dot(axes.forward);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vantage/geometry/settings_check.hpp"
+#include "vantage/geometry/statistics.hpp"
 #include "vantage/thermal_model/plane_projection.hpp"
 
 namespace vantage::thermal_model {
@@ -68,12 +69,6 @@ std::vector<Region> ConnectedRegions(const PlaneThermalMap& map, const std::vect
     regions.push_back(std::move(region));
   }
   return regions;
-}
-
-double Median(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 // The median deviation of the region's core (voxels whose 8 neighbours are all in it), the edge voxels straddling

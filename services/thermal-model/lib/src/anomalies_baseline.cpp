@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 
+#include "vantage/geometry/statistics.hpp"
 #include "vantage/thermal_model/anomalies.hpp"
 
 namespace vantage::thermal_model {
@@ -16,13 +17,6 @@ constexpr double kTukey = 4.685;
 constexpr int kIterations = 12;
 // A floor under σ: noise-free synthetic planes would otherwise flag every rounding difference.
 constexpr double kMinSigmaK = 0.02;
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 double RobustSigma(const std::vector<double>& residuals) {
   std::vector<double> absolute(residuals.size());
