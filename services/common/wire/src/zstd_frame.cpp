@@ -18,7 +18,7 @@ std::string DecompressFrame(const std::string& data, std::size_t expected_size, 
   const unsigned long long declared = ZSTD_getFrameContentSize(data.data(), data.size());
   if (declared == ZSTD_CONTENTSIZE_ERROR) throw CodecError(what + " data is not a zstd frame (corrupt or truncated)");
   if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != expected_size) {
-    throw CodecError(what + " holds " + std::to_string(declared) + " bytes, but its header's counts need " +
+    throw CodecError(what + " holds " + std::to_string(declared) + " bytes, but what its counts describe needs " +
                      std::to_string(expected_size));
   }
   std::string raw(expected_size, '\0');
