@@ -43,7 +43,9 @@ endforeach()
 
 # --- the gRPC server (vantage-thermal-model) and its tests
 
-add_library(vantage_thermal_model_server STATIC server/model_conversion.cpp server/settings_flags.cpp)
+add_library(vantage_thermal_model_server STATIC server/model_conversion.cpp server/settings_flags.cpp
+  server/thermal_conversion.cpp server/mission_thermal.cpp server/scan_temperatures.cpp
+  server/camera_calibration_request.cpp server/thermal_results.cpp)
 target_include_directories(vantage_thermal_model_server PUBLIC server)
 target_link_libraries(vantage_thermal_model_server PUBLIC vantage_thermal_model vantage_wire vantage_rpc)
 vantage_warnings(vantage_thermal_model_server)
