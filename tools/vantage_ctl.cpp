@@ -8,6 +8,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
+#include "thermal_commands.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/enum_words.hpp"
@@ -230,7 +231,9 @@ int main(int argc, char** argv) {
       argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
       "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
       "Commands: robots | create-mission | watch | abort (progress lines);\n"
-      "          robot | missions | mission | scans | plans | planes (one JSON line each) | export (a PLY file)",
+      "          robot | missions | mission | scans | plans | planes (one JSON line each) | export (a PLY file);\n"
+      "          calibrate (a calibration mission for --robot-name/--robot-id, prints its reprojection error) |\n"
+      "          calibration (the robot's stored calibration) | thermal (the mission's thermal files into --out-dir)",
       {
           FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
           FlagSpec{"robot-id", "", "create-mission/robot/missions: the robot's id", ""},
@@ -249,6 +252,7 @@ int main(int argc, char** argv) {
                    ""},
           FlagSpec{"mission", "", "watch/abort/mission/scans/plans/planes: the mission id", ""},
           FlagSpec{"out", "", "export: the PLY file to write", ""},
+          FlagSpec{"out-dir", "", "thermal: the directory to write thermal.ply, anomalies.json, orthoimages/ into", ""},
           FlagSpec{"voxel-m", "0.01", "export: voxel size of the exported cloud (0: every point)", ""},
           FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
       });
@@ -258,6 +262,17 @@ int main(int argc, char** argv) {
   if (command == "watch") return vantage::Watch(*fleet, flags);
   if (command == "abort") return vantage::Abort(*fleet, flags);
   if (command == "export") return vantage::Export(*fleet, flags);
+  if (command == "thermal") return vantage::WriteThermalFiles(*fleet, flags.Get("mission"), flags.Get("out-dir"));
+  if (command == "calibrate" || command == "calibration") {
+    std::string robot_id = flags.Get("robot-id");
+    if (robot_id.empty()) robot_id = vantage::WaitForRobot(*fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
+    if (robot_id.empty()) {
+      std::cerr << "vantage-ctl: no robot named '" << flags.Get("robot-name") << "' registered\n";
+      return 1;
+    }
+    return command == "calibrate" ? vantage::CalibrateRobot(*fleet, flags, robot_id)
+                                  : vantage::PrintCalibration(*fleet, robot_id);
+  }
   if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans" ||
       command == "planes") {
     return vantage::Query(*fleet, command, flags);

@@ -6,10 +6,12 @@ target_link_libraries(vantage_eval PUBLIC vantage_sim PRIVATE vantage_geometry T
 # The plane map's ground truth (planar regions of the mesh, their visible part) and the paper's indexes; the
 # building model's Plane and polygon measures come from the thermal-model library.
 target_sources(vantage_eval PRIVATE plane_ground_truth.cpp plane_indexes.cpp)
+# The thermal cloud against the true surface temperatures (issue 11).
+target_sources(vantage_eval PRIVATE thermal_score.cpp)
 target_link_libraries(vantage_eval PUBLIC vantage_thermal_model)
 vantage_warnings(vantage_eval)
 
-add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp)
+add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp eval_thermal.cpp)
 target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_rpc vantage_thermal_model_server
                       nlohmann_json::nlohmann_json)
 vantage_warnings(vantage-eval)

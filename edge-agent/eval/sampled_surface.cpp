@@ -17,6 +17,7 @@ SampledSurface SampleSurfaceWithNormals(const sim::TriangleMesh& mesh, double sp
     const Eigen::Vector3d normal = (one.vertices[1] - one.vertices[0]).cross(one.vertices[2] - one.vertices[0]);
     surface.samples.insert(surface.samples.end(), samples.begin(), samples.end());
     surface.normals.insert(surface.normals.end(), samples.size(), normal.normalized());
+    surface.triangles.insert(surface.triangles.end(), samples.size(), static_cast<std::uint32_t>(t));
   }
   return surface;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@ namespace vantage::eval {
 struct SampledSurface {
   std::vector<sim::SurfaceSample> samples;
   std::vector<Eigen::Vector3d> normals;  // unit, one per sample
+  std::vector<std::uint32_t> triangles;  // the mesh triangle each sample lies on (its true temperature's)
 };
 
 // The same samples as sim::SampleSurface (it samples each triangle on its own, so sampling one triangle at a time

@@ -20,6 +20,7 @@
 #include "agent/step_times.hpp"
 #include "eval/coverage.hpp"
 #include "eval/errors.hpp"
+#include "eval/eval_thermal.hpp"
 #include "eval/plane_ground_truth.hpp"
 #include "eval/plane_indexes.hpp"
 #include "eval/raster_coverage.hpp"
@@ -247,6 +248,10 @@ int main(int argc, char** argv) {
        "score the plane model against the world's planar regions (dc, dv, a, found and labelled shares, false "
        "planes; planes_score.json)",
        ""},
+      {"thermal", "true",
+       "write the thermal results (thermal.ply, anomalies.json, doors.json, orthoimages/) and score the temperatures "
+       "against the simulator (summary.json's \"thermal\")",
+       ""},
       {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
       {"timeout-s", "120", "deadline of each call to the fleet service", ""}};
   for (const Threshold& threshold : Thresholds()) {
@@ -295,6 +300,7 @@ int main(int argc, char** argv) {
   const vantage::eval::SampledSurface surface =
       vantage::eval::SampleSurfaceWithNormals(world.mesh, flags.GetDouble("sample-spacing-m"));
   const auto& samples = surface.samples;
+  std::vector<std::uint8_t> visible_samples;  // empty: every sample counts as visible
   std::vector<Eigen::Vector3d> points_world;
   points_world.reserve(cloud.size());
   for (const Eigen::Vector3d& point : cloud.points) points_world.push_back(report.errors.world_from_mission * point);
@@ -313,6 +319,7 @@ int main(int argc, char** argv) {
     }
     vantage::eval::VisibleCoverage visible;
     visible.coverage = vantage::eval::TallyCoverage(samples, covered, seen.visible);
+    visible_samples = seen.visible;
     visible.viewpoint_count = seen.viewpoints.size();
     visible.viewpoint_spacing_m = settings.viewpoint_spacing_m;
     visible.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -322,7 +329,18 @@ int main(int argc, char** argv) {
 
   const std::filesystem::path out_dir = flags.Get("out");
   std::filesystem::create_directories(out_dir);
-  WriteFile(out_dir / "summary.json", vantage::eval::SummaryJson(report));
+  nlohmann::json summary = nlohmann::json::parse(vantage::eval::SummaryJson(report));
+  if (flags.Get("cloud").empty() && flags.GetBool("thermal")) {
+    try {
+      auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
+      summary["thermal"] = vantage::eval::EvaluateThermal(*fleet, report.mission_id, flags.GetDouble("timeout-s"), world,
+                                                          surface, visible_samples, report.errors.world_from_mission,
+                                                          {}, out_dir);
+    } catch (const std::runtime_error& error) {
+      return Fail(error.what());
+    }
+  }
+  WriteFile(out_dir / "summary.json", summary.dump(2) + "\n");
   WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
   if (flags.Get("cloud").empty()) {
     vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");

@@ -27,6 +27,7 @@ add_library(vantage_mission_store STATIC
   store/registrations.cpp
   store/plans.cpp
   store/planes.cpp
+  store/calibrations.cpp
   store/events.cpp)
 target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::PQXX)
@@ -37,7 +38,8 @@ add_library(vantage_mission_grpc STATIC
   grpc/fleet_service.cpp
   grpc/orchestrator.cpp
   grpc/service_maps.cpp
-  grpc/thermal_model_sync.cpp)
+  grpc/thermal_model_sync.cpp
+  grpc/calibration_step.cpp)
 target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc spdlog::spdlog
                                                   Threads::Threads)
 vantage_warnings(vantage_mission_grpc)

@@ -11,3 +11,4 @@ vantage_warnings(vantage_wire)
 
 vantage_unit_test(common_ply_test vantage_wire)
 vantage_unit_test(common_planes_files_test vantage_wire nlohmann_json::nlohmann_json)
+target_sources(vantage_wire PRIVATE src/thermal_files.cpp)  # --- the thermal results files (issue 11)

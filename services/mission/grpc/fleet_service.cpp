@@ -99,6 +99,31 @@ grpc::Status FleetService::GetPlanes(grpc::ServerContext*, const v1::GetMissionR
   return grpc::Status::OK;
 }
 
+grpc::Status FleetService::GetThermal(grpc::ServerContext*, const v1::GetMissionRequest* request,
+                                      v1::ThermalResults* response) {
+  if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
+  std::optional<v1::ThermalResults> stored = store_.LatestThermalResults(request->mission_id());
+  if (stored) *response = std::move(*stored);
+  response->set_mission_id(request->mission_id());
+  response->set_frame("mission");
+  return grpc::Status::OK;
+}
+
+grpc::Status FleetService::GetCalibration(grpc::ServerContext*, const v1::GetRobotRequest* request,
+                                          v1::CameraCalibration* response) {
+  if (!store_.GetRobot(request->robot_id())) {
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' does not exist");
+  }
+  std::optional<v1::CameraCalibration> stored = store_.LatestCalibration(request->robot_id());
+  if (!stored) {
+    return grpc::Status(grpc::StatusCode::NOT_FOUND,
+                        "robot '" + request->robot_id() + "' has no thermal camera calibration (run a calibration "
+                        "mission: vantage-ctl calibrate)");
+  }
+  *response = std::move(*stored);
+  return grpc::Status::OK;
+}
+
 grpc::Status FleetService::WatchMission(grpc::ServerContext* context, const v1::WatchMissionRequest* request,
                                         grpc::ServerWriter<v1::MissionEvent>* writer) {
   if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());

@@ -42,6 +42,10 @@ class FleetService final : public v1::Fleet::Service {
                            grpc::ServerWriter<v1::PackedCloud>* writer) override;
   grpc::Status GetPlanes(grpc::ServerContext* context, const v1::GetMissionRequest* request,
                          v1::PlaneModel* response) override;
+  grpc::Status GetThermal(grpc::ServerContext* context, const v1::GetMissionRequest* request,
+                          v1::ThermalResults* response) override;
+  grpc::Status GetCalibration(grpc::ServerContext* context, const v1::GetRobotRequest* request,
+                              v1::CameraCalibration* response) override;
 
  private:
   Store& store_;

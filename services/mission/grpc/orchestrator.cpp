@@ -114,6 +114,10 @@ bool Orchestrator::Step(const std::string& mission_id) {
 bool Orchestrator::Take(const v1::Mission& /*mission*/, const step::Wait& /*wait*/) { return false; }
 
 bool Orchestrator::Take(const v1::Mission& mission, const step::RegisterScan& next) {
+  if (mission.settings().kind() == v1::MISSION_KIND_CALIBRATION) {
+    CalibrateCamera(mission, next.scan);
+    return true;
+  }
   Register(mission, next.scan);
   return true;
 }
@@ -239,7 +243,7 @@ void Orchestrator::Plan(const v1::Mission& mission, const LastRegistration& last
   const std::vector<RegisteredScan> registered = store_.RegisteredScans(mission_id);
   // The planes first: the step is retried until its plan is saved, so a thermal-model outage postpones it (and the
   // robot waits) as a planner outage does, and the planes stored when the mission completes hold every scan.
-  SyncThermalModel(mission_id, registered);
+  SyncThermalModel(mission, registered);
   const double max_range_m =
       last.header.scanner().max_range_m() > 0 ? last.header.scanner().max_range_m() : settings_.defaults.max_range_m;
   v1::Plan plan;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -22,6 +23,8 @@ struct OrchestratorSettings {
   std::chrono::milliseconds planner_deadline{120000};
   std::chrono::milliseconds map_update_deadline{60000};      // PutScan, InsertScan
   std::chrono::milliseconds thermal_model_deadline{120000};  // each call to the thermal-model service
+  // The thermal cloud stored with a mission's thermal results is downsampled to this (the REST /thermal PLY).
+  double thermal_cloud_voxel_m = 0.05;
   RetrySettings retry;
   std::chrono::milliseconds idle_poll{500};  // how often an idle worker looks at the database (other replicas)
   int max_resync_rounds = 3;                 // FAILED_PRECONDITION → re-send missing scans → retry, this often
@@ -85,8 +88,15 @@ class Orchestrator {
   void SaveMapSnapshot(const std::string& mission_id);
   // Brings the thermal-model service's map to the registered scans' current poses, sends it the scans it lacks, and
   // stores the planes it then answers (thermal_model_sync.cpp).
-  void SyncThermalModel(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
-  void AddToThermalModel(const std::string& mission_id, const RegisteredScan& scan);
+  // Each scan goes with its stored thermal shots and the robot's stored calibration (without either, planes only);
+  // the thermal results the service then answers are stored too.
+  void SyncThermalModel(const v1::Mission& mission, const std::vector<RegisteredScan>& registered);
+  void AddToThermalModel(const v1::Mission& mission, const RegisteredScan& scan,
+                         const std::optional<v1::CameraCalibration>& calibration);
+  void SaveThermalResults(const std::string& mission_id);
+  // A calibration mission's one step (calibration_step.cpp): the scan and its shots to ThermalModel.Calibrate, the
+  // calibration stored for the robot, the mission completed with the reprojection error (failed with the reason).
+  void CalibrateCamera(const v1::Mission& mission, const v1::ScanHeader& scan);
   // Loads the mission's stored map snapshot into the planner when every scan in it is registered; false otherwise.
   bool ResumePlannerFromSnapshot(const std::string& mission_id, const std::vector<RegisteredScan>& registered);
 

@@ -1,5 +1,7 @@
 #include <set>
 
+#include "mission/lib/mission_settings.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include "mission/grpc/orchestrator.hpp"
@@ -9,8 +11,9 @@
 // answers are stored, so the REST API and the fleet API read them from PostgreSQL and never wait on the service.
 namespace vantage::mission {
 
-void Orchestrator::SyncThermalModel(const std::string& mission_id, const std::vector<RegisteredScan>& registered) {
+void Orchestrator::SyncThermalModel(const v1::Mission& mission, const std::vector<RegisteredScan>& registered) {
   if (registered.empty()) return;
+  const std::string& mission_id = mission.mission_id();
   v1::SyncPosesRequest request;
   request.set_mission_id(mission_id);
   for (const RegisteredScan& scan : registered) {
@@ -30,10 +33,12 @@ void Orchestrator::SyncThermalModel(const std::string& mission_id, const std::ve
   }
   // In registration order, whatever order the service named them in.
   const std::set<std::string> missing(synced.missing_scan_ids().begin(), synced.missing_scan_ids().end());
+  const std::optional<v1::CameraCalibration> calibration =
+      missing.empty() ? std::nullopt : store_.LatestCalibration(mission.robot_id());
   std::size_t sent = 0;
   for (const RegisteredScan& scan : registered) {
     if (missing.count(scan.scan_id) == 0) continue;
-    AddToThermalModel(mission_id, scan);
+    AddToThermalModel(mission, scan, calibration);
     ++sent;
   }
   if (sent > 1) spdlog::info("mission={} event=thermal_model_resync scans={}", mission_id, sent);
@@ -53,14 +58,45 @@ void Orchestrator::SyncThermalModel(const std::string& mission_id, const std::ve
   store_.SavePlaneModel(model);
   spdlog::info("mission={} event=planes_stored planes={} scans={} moved_planes={} time_s={:.3f}", mission_id,
                model.planes_size(), model.scan_ids_size(), synced.stats().planes_changed(), synced.stats().time_s());
+  SaveThermalResults(mission_id);
 }
 
-void Orchestrator::AddToThermalModel(const std::string& mission_id, const RegisteredScan& scan) {
+void Orchestrator::SaveThermalResults(const std::string& mission_id) {
+  v1::GetThermalRequest request;
+  request.set_mission_id(mission_id);
+  request.set_cloud_voxel_m(settings_.thermal_cloud_voxel_m);
+  v1::ThermalResults results;
+  const grpc::Status status = CallWithRetry(
+      "ThermalModel.GetThermal", settings_.thermal_model_deadline, settings_.retry, calls_,
+      [&](grpc::ClientContext& context) { return thermal_model_->GetThermal(&context, request, &results); });
+  if (!status.ok()) {
+    spdlog::warn("mission={} event=thermal_not_read reason=\"{}\"", mission_id, status.error_message());
+    return;
+  }
+  results.set_mission_id(mission_id);
+  results.set_frame("mission");
+  store_.SaveThermalResults(results);
+  spdlog::info(
+      "mission={} event=thermal_stored scans={} cloud_points={} anomalies={} orthoimages={} doors={} "
+      "sensed_structural_share={:.3f}",
+      mission_id, results.scan_ids_size(), results.cloud().temperature_c_size(), results.anomalies_size(),
+      results.orthoimages_size(), results.doors_size(), results.sensed_structural_share());
+}
+
+void Orchestrator::AddToThermalModel(const v1::Mission& mission, const RegisteredScan& scan,
+                                     const std::optional<v1::CameraCalibration>& calibration) {
+  const std::string& mission_id = mission.mission_id();
   v1::AddScanRequest request;
   request.set_mission_id(mission_id);
   request.set_scan_id(scan.scan_id);
   *request.mutable_pose() = scan.estimated_pose;
   for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id)) *request.add_chunks() = std::move(chunk);
+  // Temperatures need both the shots and the robot's calibration; without either the scan still gives planes.
+  if (calibration) {
+    for (auto& [index, shot] : store_.LoadThermalShots(scan.scan_id)) *request.add_shots() = std::move(shot);
+    if (request.shots_size() > 0) *request.mutable_calibration() = *calibration;
+  }
+  request.set_scan_step_deg(WithDefaults(mission.settings(), settings_.defaults).horizontal_step_deg());
   v1::AddScanResponse response;
   const grpc::Status status = CallWithRetry(
       "ThermalModel.AddScan", settings_.thermal_model_deadline, settings_.retry, calls_,
@@ -70,8 +106,8 @@ void Orchestrator::AddToThermalModel(const std::string& mission_id, const Regist
                  status.error_message());
     return;
   }
-  spdlog::info("mission={} scan={} event=scan_modelled planes={} planes_changed={} time_s={:.3f}", mission_id,
-               scan.scan_id, response.stats().planes(), response.stats().planes_changed(), response.stats().time_s());
+  spdlog::info("mission={} scan={} event=scan_modelled shots={} calibrated={} planes={} planes_changed={} time_s={:.3f}",
+               mission_id, scan.scan_id, request.shots_size(), request.has_calibration(), response.stats().planes(), response.stats().planes_changed(), response.stats().time_s());
 }
 
 }  // namespace vantage::mission

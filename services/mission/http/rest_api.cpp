@@ -11,6 +11,7 @@
 #include "mission/lib/mission_settings.hpp"
 #include "mission/store/proto_json.hpp"
 #include "vantage/wire/planes_files.hpp"
+#include "vantage/wire/thermal_files.hpp"
 
 namespace vantage::mission::http {
 namespace {
@@ -116,6 +117,57 @@ HttpResponse Planes(FleetService& fleet, const std::string& mission_id) {
   return response;
 }
 
+// The thermal results as files: what `make demo THERMAL=1` writes into runs/<id>/ (thermal_files.hpp).
+enum class ThermalFile { kCloudPly, kAnomaliesJson, kDoorsJson };
+
+HttpResponse Thermal(FleetService& fleet, const std::string& mission_id, ThermalFile file) {
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_id);
+  grpc::ServerContext context;
+  v1::ThermalResults results;
+  const grpc::Status result = fleet.GetThermal(&context, &request, &results);
+  if (!result.ok()) return ErrorResponse(result);
+  HttpResponse response;
+  switch (file) {
+    case ThermalFile::kCloudPly:
+      response.content_type = "application/octet-stream";
+      response.body = ThermalPly(results.cloud(), "vantage thermal cloud, mission frame, temperature in degC");
+      break;
+    case ThermalFile::kAnomaliesJson:
+      response.body = AnomaliesJson(results);
+      break;
+    case ThermalFile::kDoorsJson:
+      response.body = DoorsJson(results);
+      break;
+  }
+  return response;
+}
+
+HttpResponse OrthoimagePng(FleetService& fleet, const std::string& mission_id, const std::string& file) {
+  const std::string suffix = ".png";
+  std::uint32_t plane_id = 0;
+  const bool named = file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const char* end = file.data() + file.size() - suffix.size();
+  if (!named || std::from_chars(file.data(), end, plane_id).ptr != end) {
+    return ErrorResponse(400, "INVALID_ARGUMENT", "an orthoimage is named <plane_id>.png, not '" + file + "'");
+  }
+  v1::GetMissionRequest request;
+  request.set_mission_id(mission_id);
+  grpc::ServerContext context;
+  v1::ThermalResults results;
+  const grpc::Status result = fleet.GetThermal(&context, &request, &results);
+  if (!result.ok()) return ErrorResponse(result);
+  const v1::Orthoimage* image = FindOrthoimage(results, plane_id);
+  if (image == nullptr) {
+    return ErrorResponse(404, "NOT_FOUND",
+                         "mission '" + mission_id + "' has no orthoimage of plane " + std::to_string(plane_id));
+  }
+  HttpResponse response;
+  response.content_type = "image/png";
+  response.body = image->png();
+  return response;
+}
+
 HttpResponse CreateMission(FleetService& fleet, const HttpRequest& request) {
   v1::CreateMissionRequest create;
   google::protobuf::util::JsonParseOptions options;
@@ -182,6 +234,23 @@ void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier,
              [&store](const HttpRequest&, const PathParams& params) { return Plans(store, params.at("id")); });
   router.Add("GET", "/v1/missions/{id}/planes",
              [&fleet](const HttpRequest&, const PathParams& params) { return Planes(fleet, params.at("id")); });
+  router.Add("GET", "/v1/missions/{id}/thermal", [&fleet](const HttpRequest&, const PathParams& params) {
+    return Thermal(fleet, params.at("id"), ThermalFile::kCloudPly);
+  });
+  router.Add("GET", "/v1/missions/{id}/anomalies", [&fleet](const HttpRequest&, const PathParams& params) {
+    return Thermal(fleet, params.at("id"), ThermalFile::kAnomaliesJson);
+  });
+  router.Add("GET", "/v1/missions/{id}/doors", [&fleet](const HttpRequest&, const PathParams& params) {
+    return Thermal(fleet, params.at("id"), ThermalFile::kDoorsJson);
+  });
+  router.Add("GET", "/v1/missions/{id}/orthoimages/{file}", [&fleet](const HttpRequest&, const PathParams& params) {
+    return OrthoimagePng(fleet, params.at("id"), params.at("file"));
+  });
+  router.Add("GET", "/v1/robots/{id}/calibration", [&fleet](const HttpRequest&, const PathParams& params) {
+    v1::GetRobotRequest request;
+    request.set_robot_id(params.at("id"));
+    return CallFleet<v1::GetRobotRequest, v1::CameraCalibration>(fleet, &FleetService::GetCalibration, request);
+  });
   router.Add("GET", "/v1/missions/{id}/map", [&store, &map](const HttpRequest& request, const PathParams& params) {
     return Map(store, map, request, params.at("id"));
   });

@@ -113,6 +113,28 @@ CREATE TABLE plane_models (
 );
 )sql";
 
+// Issue 11: each robot's thermal camera calibration (the latest calibration mission's; a new one replaces it) and
+// each mission's thermal results (ThermalModel.GetThermal, the latest): the serialized protos, with their figures in
+// columns for psql. The results hold PNGs and a cloud, so bytes, not JSON.
+const char* kThermal = R"sql(
+CREATE TABLE robot_calibrations (
+  robot_id            uuid PRIMARY KEY REFERENCES robots(robot_id),
+  mission_id          uuid REFERENCES missions(mission_id),
+  reprojection_rms_px double precision NOT NULL,
+  reprojection_max_px double precision NOT NULL,
+  calibration         jsonb NOT NULL,
+  saved_at            timestamptz NOT NULL DEFAULT now()
+);
+CREATE TABLE thermal_results (
+  mission_id     uuid PRIMARY KEY REFERENCES missions(mission_id),
+  scans          integer NOT NULL,
+  anomalies      integer NOT NULL,
+  sensed_share   double precision NOT NULL,
+  results        bytea NOT NULL,
+  saved_at       timestamptz NOT NULL DEFAULT now()
+);
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& Migrations() {
@@ -126,6 +148,7 @@ const std::vector<Migration>& Migrations() {
       {5, "scans carry the motion the robot's IMU measured since its previous scan",
        "ALTER TABLE scans ADD COLUMN imu_motion jsonb, ADD COLUMN imu_motion_from_scan_id text;"},
       {6, "the latest plane model (the thermal-model service's structural planes) per mission", kPlaneModels},
+      {8, "each robot's thermal camera calibration and each mission's latest thermal results", kThermal},
   };
   return migrations;
 }

@@ -121,6 +121,18 @@ class Store : public ChunkSource {
   void SavePlaneModel(const v1::PlaneModel& model);
   std::optional<v1::PlaneModel> LatestPlaneModel(const std::string& mission_id);
 
+  // Thermal (calibrations.cpp). A robot's camera calibration (ThermalModel.Calibrate of its calibration mission):
+  // saving replaces the robot's previous one and records `calibration.stored` on the mission; every later scan of
+  // the robot is modelled with it.
+  void SaveCalibration(const std::string& robot_id, const std::string& mission_id,
+                       const v1::CameraCalibration& calibration);
+  std::optional<v1::CameraCalibration> LatestCalibration(const std::string& robot_id);
+  // The mission's thermal results (ThermalModel.GetThermal), the latest: what GET /v1/missions/{id}/thermal,
+  // /anomalies, /orthoimages and /doors and Fleet.GetThermal answer. Saving replaces them and records
+  // `thermal.updated`.
+  void SaveThermalResults(const v1::ThermalResults& results);
+  std::optional<v1::ThermalResults> LatestThermalResults(const std::string& mission_id);
+
   // Null when another worker (of this or another replica) holds the mission.
   std::unique_ptr<MissionLease> TryLeaseMission(const std::string& mission_id);
 
