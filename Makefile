@@ -1,5 +1,6 @@
 # The two set-up commands of the README:
-#   make demo   — a complete autonomous scanning mission on a built-in simulated building
+#   make demo   — a complete autonomous scanning mission on a built-in simulated building (THERMAL=1: with the
+#                 thermal camera, a calibration mission first; adds thermal.ply, anomalies.json, orthoimages/)
 #   make test   — every test: unit tests, the whole stack on loopback with PostgreSQL, independent gRPC clients
 # Both install what they need (Debian packages, npm ci) when it is missing.
 BUILD ?= build
@@ -8,6 +9,7 @@ WORLD ?= two_rooms
 SEED ?= 1
 PRESET ?=
 STAY ?=
+THERMAL ?=
 BUILD_TYPE ?= Release
 
 .PHONY: all deps configure build node-deps web test unit-test demo bench format clean
@@ -50,7 +52,7 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -L '^unit$$'
 
 demo: build web
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay)
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay) $(if $(filter 1 true yes,$(THERMAL)),--thermal)
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
 bench: build

@@ -5,8 +5,11 @@
 # prints the summary.
 # The dashboard is live meanwhile: open the printed http://127.0.0.1:PORT/#token=... URL (a free port unless
 # --http-port N; --stay keeps everything up after the mission, until Ctrl-C).
+# With --thermal (make demo THERMAL=1) the robot takes MoPATD's thermal shots with every scan: a calibration mission
+# first (vantage-ctl calibrate: one scan of the calibration targets placed in the world at the start) when the robot
+# has no calibration, then the mission, whose results add thermal.ply, anomalies.json, doors.json and orthoimages/.
 # Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--registration icp|ndt]
-#                       [--realtime] [--build DIR]
+#                       [--realtime] [--thermal] [--build DIR]
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
 caller_dir=$PWD
@@ -18,8 +21,9 @@ build=build
 http_port=
 stay=false
 registration=icp
+thermal=false
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --build DIR --http-port N --stay"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --build DIR --http-port N --stay"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
@@ -27,12 +31,16 @@ while [ $# -gt 0 ]; do
     --preset) agent_options+=(--preset "$2"); shift 2 ;;
     --realtime) agent_options+=(--realtime true); shift ;;
     --registration) registration=$2; shift 2 ;;
+    --thermal) thermal=true; shift ;;
     --build) build=$2; shift 2 ;;
     --http-port) http_port=$2; shift 2 ;;
     --stay) stay=true; shift ;;
     *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
+# The simulated robot's thermal camera (its shots go up with every scan) and MoPATD's calibration targets in view of
+# its start.
+if [ "$thermal" = true ]; then agent_options+=(--thermal-camera true --calibration-targets true); fi
 # A mesh file is passed on as an absolute path: the services run from the repo root, the caller may not.
 case "$world" in
   *.obj | *.OBJ | *.ply | *.PLY | *.stl | *.STL)
@@ -92,6 +100,17 @@ for _ in $(seq 1 600); do
   fi
   sleep 0.1
 done
+if [ "$thermal" = true ]; then
+  if "$VANTAGE_BIN/vantage-ctl" calibration --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
+    --timeout-s 60 >/dev/null 2>&1; then
+    echo "demo: robot sim-$seed is calibrated already"
+  else
+    echo "demo: calibrating the thermal camera of robot sim-$seed (a calibration mission: one scan of the targets)"
+    calibration=$("$VANTAGE_BIN/vantage-ctl" calibrate --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
+      --timeout-s 600) || { echo "demo: the calibration failed" >&2; exit 1; }
+    echo "demo: calibration: $calibration"
+  fi
+fi
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
   --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60)
 echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
@@ -115,7 +134,7 @@ fi
   --out "$out" ${step_times[@]+"${step_times[@]}"}
 mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
 echo "demo: results in $out (summary.json, combined.ply, planes.json, planes.obj, planes_score.json," \
-  "scans.csv, step_times.csv, logs/)"
+  "scans.csv, step_times.csv, logs/$([ "$thermal" = true ] && echo ", thermal.ply, anomalies.json, doors.json, orthoimages/"))"
 if [ "$stay" = true ]; then
   echo "demo: the stack and the dashboard stay up until Ctrl-C: $dashboard_url"
   while kill -0 "$(cat "$RUN_DIR/pids/mission")" 2>/dev/null; do sleep 1; done
