@@ -155,6 +155,10 @@ export class Api {
     const response = await this.request(`/v1/missions/${encodeURIComponent(id)}/map?max_points=${maxPoints}`);
     return response.arrayBuffer();
   }
+  async thermal(id: string): Promise<ArrayBuffer> {
+    const response = await this.request(`/v1/missions/${encodeURIComponent(id)}/thermal`);
+    return response.arrayBuffer();
+  }
   async abort(id: string): Promise<Mission> {
     const response = await this.request(`/v1/missions/${encodeURIComponent(id)}/abort`, { method: "POST" });
     return (await response.json()) as Mission;

@@ -1,5 +1,6 @@
-// Colour ramps for the point cloud: by height (floor blue → ceiling red) or by intensity (grey scale, stretched
-// between the 2nd and 98th percentile so a few bright returns do not wash out the rest).
+// Colour ramps for the point cloud: by height (floor blue → ceiling red), by intensity (grey scale, stretched
+// between the 2nd and 98th percentile so a few bright returns do not wash out the rest) or by temperature (the
+// thermal cloud, cold blue → warm red over its 2nd to 98th percentile, the range the legend shows).
 
 function ramp(t: number, out: Float32Array, offset: number): void {
   // A perceptually even-ish blue → cyan → green → yellow → red ramp.
@@ -44,4 +45,35 @@ export function colourByIntensity(intensities: Float32Array, count: number): Flo
     colours[3 * i] = colours[3 * i + 1] = colours[3 * i + 2] = v;
   }
   return colours;
+}
+
+export interface TemperatureScale {
+  minC: number;
+  maxC: number;
+}
+
+// The thermal cloud's colour scale: its 2nd and 98th percentile, at least 1 K apart.
+export function temperatureScale(temperatures: Float32Array): TemperatureScale {
+  const low = percentile(temperatures, 1, 0, 0.02);
+  const high = percentile(temperatures, 1, 0, 0.98);
+  const middle = 0.5 * (low + high);
+  return high - low >= 1 ? { minC: low, maxC: high } : { minC: middle - 0.5, maxC: middle + 0.5 };
+}
+
+export function colourByTemperature(temperatures: Float32Array, count: number, scale: TemperatureScale): Float32Array {
+  const colours = new Float32Array(count * 3);
+  const span = scale.maxC - scale.minC;
+  for (let i = 0; i < count; i++) ramp((temperatures[i] - scale.minC) / span, colours, 3 * i);
+  return colours;
+}
+
+// The same ramp as a CSS gradient, bottom (cold) to top (warm), for the legend.
+export function temperatureGradientCss(): string {
+  const stops: string[] = [];
+  const rgb = new Float32Array(3);
+  for (let k = 0; k <= 8; k++) {
+    ramp(k / 8, rgb, 0);
+    stops.push(`rgb(${Math.round(rgb[0] * 255)}, ${Math.round(rgb[1] * 255)}, ${Math.round(rgb[2] * 255)}) ${k * 12.5}%`);
+  }
+  return `linear-gradient(to top, ${stops.join(", ")})`;
 }

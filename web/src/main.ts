@@ -5,9 +5,11 @@ import "./style.css";
 
 import { Api, ApiError, type Mission, type Plans, type ScanRecord } from "./api";
 import { followMission, type MissionEvent } from "./event_stream";
+import { temperatureGradientCss } from "./colors";
 import { decodeMap } from "./map_format";
 import { isTerminal, renderDetails, renderMissionList, renderPlaneLegend, renderRobotList } from "./panels";
 import { MissionScene, type ColourMode } from "./scene";
+import { decodeThermalPly } from "./thermal_format";
 
 // What the dashboard shows, readable by a test (window.vantageDashboard) and by a curious operator.
 interface DashboardState {
@@ -27,6 +29,10 @@ interface DashboardState {
   planesShown: number; // plane meshes in the 3D view (0 while the layer is off)
   trianglesDrawn: number; // triangles the renderer drew in its last frame
   planesError: string | null;
+  thermalPoints: number; // points of the last GET .../thermal (those with a temperature)
+  thermalLoads: number;
+  thermalMinC: number | null; // the colour scale the legend shows
+  thermalMaxC: number | null;
 }
 
 // The events after which the planes may have changed: a scan merged, the pose graph moved scans, a plan made.
@@ -88,6 +94,10 @@ class Dashboard {
     planesShown: 0,
     trianglesDrawn: 0,
     planesError: null,
+    thermalPoints: 0,
+    thermalLoads: 0,
+    thermalMinC: null,
+    thermalMaxC: null,
   };
   private missions: Mission[] = [];
   private stopFollowing: (() => void) | null = null;
@@ -120,9 +130,12 @@ class Dashboard {
       byId("plane-legend").hidden = !shown;
       if (shown && this.planesStale) this.schedulePlanes(0);
     });
-    byId<HTMLSelectElement>("colour-mode").addEventListener("change", (event) =>
-      this.scene.setColourMode((event.target as HTMLSelectElement).value as ColourMode),
-    );
+    byId<HTMLSelectElement>("colour-mode").addEventListener("change", (event) => {
+      const mode = (event.target as HTMLSelectElement).value as ColourMode;
+      byId("thermal-legend").hidden = mode !== "temperature";
+      this.scene.setColourMode(mode);
+    });
+    byId("thermal-bar").style.background = temperatureGradientCss();
     const section = byId<HTMLInputElement>("section");
     section.addEventListener("input", () => this.scene.setSection(Number(section.value) / 100));
     byId<HTMLSelectElement>("point-budget").addEventListener("change", () => {
@@ -257,6 +270,7 @@ class Dashboard {
           `${map.count.toLocaleString()} of ${map.combinedPoints.toLocaleString()} points · ` +
           `${(map.voxelM * 100).toFixed(0)} cm voxels · ${map.scans} scans`;
         status.dataset.points = String(map.count);
+        void this.loadThermal(id);
       }
     } catch (error) {
       status.textContent = `map: ${error instanceof Error ? error.message : String(error)}`;
@@ -266,6 +280,29 @@ class Dashboard {
         this.mapWanted = false;
         this.scheduleMap(0);
       }
+    }
+  }
+
+  // The thermal cloud (GET .../thermal) beside the map: "temperature" in the colour menu once it has points.
+  private async loadThermal(id: string): Promise<void> {
+    const status = byId("thermal-status");
+    try {
+      const thermal = decodeThermalPly(await this.api.thermal(id));
+      if (id !== this.state.missionId) return;
+      const scale = this.scene.setThermal(thermal);
+      this.state.thermalPoints = thermal.count;
+      this.state.thermalLoads += 1;
+      this.state.thermalMinC = scale?.minC ?? null;
+      this.state.thermalMaxC = scale?.maxC ?? null;
+      byId<HTMLOptionElement>("colour-mode").querySelector<HTMLOptionElement>("option[value=temperature]")!.disabled =
+        !this.scene.hasThermal();
+      byId("thermal-min").textContent = scale ? `${scale.minC.toFixed(1)} °C` : "";
+      byId("thermal-max").textContent = scale ? `${scale.maxC.toFixed(1)} °C` : "";
+      status.textContent = thermal.count
+        ? `${thermal.count.toLocaleString()} points with a temperature`
+        : "no temperatures (no shots or no calibration)";
+    } catch (error) {
+      status.textContent = `thermal: ${error instanceof Error ? error.message : String(error)}`;
     }
   }
 

@@ -4,12 +4,13 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
 import type { Candidate, Plan, PlaneRecord, ScanRecord } from "./api";
-import { colourByHeight, colourByIntensity } from "./colors";
+import { colourByHeight, colourByIntensity, colourByTemperature, temperatureScale, type TemperatureScale } from "./colors";
 import { disposeTree } from "./dispose";
 import type { MapCloud } from "./map_format";
 import { PlanesLayer, type PlaneCounts } from "./planes";
+import type { ThermalCloud } from "./thermal_format";
 
-export type ColourMode = "height" | "intensity";
+export type ColourMode = "height" | "intensity" | "temperature";
 
 export interface SceneStats {
   pointsDrawn: number; // points the renderer drew in its last frame (WebGLRenderer.info)
@@ -33,6 +34,8 @@ export class MissionScene {
   private readonly grid = new THREE.Group();
   private map: MapCloud | null = null;
   private colourMode: ColourMode = "height";
+  private thermal: ThermalCloud | null = null; // drawn instead of the map while colouring by temperature
+  private thermalScale: TemperatureScale | null = null;
   private framed = false;
   private sectionShare = 0.85; // of the map's height, from the floor: the ceiling is cut away to look inside
   private readonly sectionPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 0);
@@ -62,8 +65,15 @@ export class MissionScene {
   setMap(map: MapCloud): void {
     this.map = map;
     const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute("position", new THREE.BufferAttribute(map.positions, 3));
-    geometry.setAttribute("color", new THREE.BufferAttribute(this.colours(map), 3));
+    const thermal = this.colourMode === "temperature" ? this.thermal : null;
+    if (thermal && this.thermalScale) {
+      // The thermal cloud holds only the points with a temperature (the service's 5 cm voxels of them).
+      geometry.setAttribute("position", new THREE.BufferAttribute(thermal.positions, 3));
+      geometry.setAttribute("color", new THREE.BufferAttribute(colourByTemperature(thermal.temperatures, thermal.count, this.thermalScale), 3));
+    } else {
+      geometry.setAttribute("position", new THREE.BufferAttribute(map.positions, 3));
+      geometry.setAttribute("color", new THREE.BufferAttribute(this.colours(map), 3));
+    }
     geometry.computeBoundingBox();
     this.cloud.geometry.dispose();
     this.cloud.geometry = geometry;
@@ -83,6 +93,18 @@ export class MissionScene {
     const top = box ? box.min.z + this.sectionShare * (box.max.z - box.min.z) + 1e-3 : 1e9;
     this.sectionPlane.constant = this.sectionShare >= 1 ? 1e9 : top;
     this.requestRender();
+  }
+
+  // The mission's thermal cloud; its colour scale (what the legend shows) from its temperatures.
+  setThermal(thermal: ThermalCloud): TemperatureScale | null {
+    this.thermal = thermal.count > 0 ? thermal : null;
+    this.thermalScale = this.thermal ? temperatureScale(thermal.temperatures) : null;
+    if (this.map && this.colourMode === "temperature") this.setMap(this.map);
+    return this.thermalScale;
+  }
+
+  hasThermal(): boolean {
+    return this.thermal != null;
   }
 
   setColourMode(mode: ColourMode): void {
