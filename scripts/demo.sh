@@ -40,7 +40,7 @@ while [ $# -gt 0 ]; do
 done
 # The simulated robot's thermal camera (its shots go up with every scan) and MoPATD's calibration targets in view of
 # its start.
-if [ "$thermal" = true ]; then agent_options+=(--thermal-camera true --calibration-targets true); fi
+if [ "$thermal" = true ]; then agent_options+=(--thermal true --calibration-targets true); fi
 # A mesh file is passed on as an absolute path: the services run from the repo root, the caller may not.
 case "$world" in
   *.obj | *.OBJ | *.ply | *.PLY | *.stl | *.STL)

@@ -34,6 +34,11 @@ nlohmann::json EvaluateThermal(v1::Fleet::Stub& fleet, const std::string& missio
   const grpc::Status status = fleet.GetThermal(&context, request, &results);
   if (!status.ok()) throw std::runtime_error("GetThermal failed: " + status.error_message());
 
+  // A mission without temperatures (no camera, or no calibration) leaves the run folder as it always was.
+  if (results.cloud().temperature_c_size() == 0) {
+    std::printf("thermal: no temperatures (no shots, or the robot has no calibration)\n");
+    return nullptr;
+  }
   std::filesystem::create_directories(out_dir / "orthoimages");
   WriteThermalPly((out_dir / "thermal.ply").string(), results.cloud(),
                   "vantage thermal cloud, mission frame, temperature in degC");
@@ -41,10 +46,6 @@ nlohmann::json EvaluateThermal(v1::Fleet::Stub& fleet, const std::string& missio
   WriteBytes(out_dir / "doors.json", DoorsJson(results) + "\n");
   for (const v1::Orthoimage& image : results.orthoimages()) {
     WriteBytes(out_dir / "orthoimages" / (std::to_string(image.plane_id()) + ".png"), image.png());
-  }
-  if (results.cloud().temperature_c_size() == 0) {
-    std::printf("thermal: no temperatures (no shots, or the robot has no calibration)\n");
-    return nullptr;
   }
 
   const v1::ThermalCloud& cloud = results.cloud();

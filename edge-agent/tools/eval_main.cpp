@@ -329,18 +329,24 @@ int main(int argc, char** argv) {
 
   const std::filesystem::path out_dir = flags.Get("out");
   std::filesystem::create_directories(out_dir);
-  nlohmann::json summary = nlohmann::json::parse(vantage::eval::SummaryJson(report));
+  std::string summary = vantage::eval::SummaryJson(report);
   if (flags.Get("cloud").empty() && flags.GetBool("thermal")) {
+    nlohmann::json thermal;
     try {
       auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
-      summary["thermal"] = vantage::eval::EvaluateThermal(*fleet, report.mission_id, flags.GetDouble("timeout-s"), world,
-                                                          surface, visible_samples, report.errors.world_from_mission,
-                                                          {}, out_dir);
+      thermal = vantage::eval::EvaluateThermal(*fleet, report.mission_id, flags.GetDouble("timeout-s"), world, surface,
+                                               visible_samples, report.errors.world_from_mission, {}, out_dir);
     } catch (const std::runtime_error& error) {
       return Fail(error.what());
     }
+    // Without temperatures summary.json stays byte for byte what it was before the thermal work.
+    if (!thermal.is_null()) {
+      nlohmann::json with_thermal = nlohmann::json::parse(summary);
+      with_thermal["thermal"] = std::move(thermal);
+      summary = with_thermal.dump(2) + "\n";
+    }
   }
-  WriteFile(out_dir / "summary.json", summary.dump(2) + "\n");
+  WriteFile(out_dir / "summary.json", summary);
   WriteFile(out_dir / "scans.csv", vantage::eval::ScansCsv(report.scans));
   if (flags.Get("cloud").empty()) {
     vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");

@@ -202,7 +202,9 @@ TEST_F(ThermalService, TheThermalCloudAnomalyAndOrthoimageOfACalibratedScanMatch
 }
 
 TEST_F(ThermalService, AScanWithoutShotsGivesPlanesButNoTemperatures) {
-  ASSERT_TRUE(stub_->AddScan(Context().get(), ScanRequest("m2", false), nullptr).ok());
+  v1::AddScanResponse added;
+  const grpc::Status status = stub_->AddScan(Context().get(), ScanRequest("m2", false), &added);
+  ASSERT_TRUE(status.ok()) << status.error_message();
   const v1::ThermalResults results = Thermal("m2");
   EXPECT_EQ(results.cloud().temperature_c_size(), 0);
   EXPECT_EQ(results.anomalies_size(), 0);

@@ -1,10 +1,9 @@
 #include <set>
 
-#include "mission/lib/mission_settings.hpp"
-
 #include <spdlog/spdlog.h>
 
 #include "mission/grpc/orchestrator.hpp"
+#include "mission/lib/mission_settings.hpp"
 
 // The orchestrator's calls to the thermal-model service (the same cache/resync protocol as the planner's): its map
 // follows the registered scans' current poses, a restarted service is re-sent what it lacks, and the planes it
@@ -33,8 +32,8 @@ void Orchestrator::SyncThermalModel(const v1::Mission& mission, const std::vecto
   }
   // In registration order, whatever order the service named them in.
   const std::set<std::string> missing(synced.missing_scan_ids().begin(), synced.missing_scan_ids().end());
-  const std::optional<v1::CameraCalibration> calibration =
-      missing.empty() ? std::nullopt : store_.LatestCalibration(mission.robot_id());
+  // Without a calibration of the robot's camera there are no temperatures: planes only, as before issue 11.
+  const std::optional<v1::CameraCalibration> calibration = store_.LatestCalibration(mission.robot_id());
   std::size_t sent = 0;
   for (const RegisteredScan& scan : registered) {
     if (missing.count(scan.scan_id) == 0) continue;
@@ -58,7 +57,7 @@ void Orchestrator::SyncThermalModel(const v1::Mission& mission, const std::vecto
   store_.SavePlaneModel(model);
   spdlog::info("mission={} event=planes_stored planes={} scans={} moved_planes={} time_s={:.3f}", mission_id,
                model.planes_size(), model.scan_ids_size(), synced.stats().planes_changed(), synced.stats().time_s());
-  SaveThermalResults(mission_id);
+  if (calibration) SaveThermalResults(mission_id);
 }
 
 void Orchestrator::SaveThermalResults(const std::string& mission_id) {

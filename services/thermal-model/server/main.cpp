@@ -33,6 +33,7 @@
 #include "vantage/thermal_model/plane_map.hpp"
 #include "vantage/v1/thermal_model.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage {
 namespace {
