@@ -40,7 +40,12 @@ while [ $# -gt 0 ]; do
 done
 # The simulated robot's thermal camera (its shots go up with every scan) and MoPATD's calibration targets in view of
 # its start.
-if [ "$thermal" = true ]; then agent_options+=(--thermal true --calibration-targets true); fi
+# Without --thermal the robot takes no shots: the default demo is the scanning mission it always was.
+if [ "$thermal" = true ]; then
+  agent_options+=(--thermal true --calibration-targets true)
+else
+  agent_options+=(--thermal false)
+fi
 # A mesh file is passed on as an absolute path: the services run from the repo root, the caller may not.
 case "$world" in
   *.obj | *.OBJ | *.ply | *.PLY | *.stl | *.STL)
