@@ -136,6 +136,9 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
     layout.pan_deg = start.yaw_rad * 180.0 / 3.14159265358979323846;
     layout.horizontal_fov_deg = settings.sim_camera.horizontal_fov_deg;
     layout.vertical_fov_deg = settings.sim_camera.vertical_fov_deg;
+    // A 4 x 4 grid: in a small room some directions find no surface far or square enough (two_rooms: 5 of 3 x 3).
+    layout.columns = 4;
+    layout.rows = 4;
     const Eigen::Vector3d eye(start.x, start.y, settings.default_scan.scanner_height_m);
     const auto targets = vantage::sim::PlaceTargetsInView(world, eye, layout);
     std::printf("%zu calibration targets placed in view of the start pose\n", targets.size());
