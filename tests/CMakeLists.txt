@@ -20,6 +20,12 @@ set_tests_properties(integration_thermal_model_restart PROPERTIES WORKING_DIRECT
 add_test(NAME web_dashboard COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(web_dashboard PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 400
                      LABELS "browser;integration")
+# The same with the robot's thermal camera: a calibration mission, then the mission; the page colours its thermal
+# cloud by temperature with a °C legend.
+add_test(NAME web_dashboard_thermal
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/web/dashboard_test.sh ${CMAKE_BINARY_DIR}/bin --thermal)
+set_tests_properties(web_dashboard_thermal PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 600
+                     LABELS "browser;integration")
 
 add_subdirectory(support)
 add_subdirectory(bench)

@@ -11,7 +11,7 @@ set(VANTAGE_PROCESS_TESTS registration_server_test nbv_server_test thermal_model
     thermal_service_test)
 # The agent loop against a fake mission service (an in-process gRPC server on a loopback port), and the retry policy
 # against a closed loopback port.
-set(VANTAGE_INTEGRATION_TESTS agent_loop_test agent_replay_test rpc_retry_test)
+set(VANTAGE_INTEGRATION_TESTS agent_loop_test agent_missions_test agent_replay_test rpc_retry_test)
 
 # The labels of the test `name`, from the lists above.
 function(vantage_test_labels name out_variable)

@@ -11,6 +11,7 @@ vantage_warnings(vantage-agent)
 
 vantage_unit_test(agent_spool_test vantage_agent)
 vantage_unit_test(agent_loop_test vantage_agent vantage_sim)
+vantage_unit_test(agent_missions_test vantage_agent vantage_sim)
 vantage_unit_test(agent_replay_test vantage_agent vantage_replay)
 vantage_unit_test(agent_imu_leg_test vantage_agent vantage_sim)
 vantage_unit_test(agent_settings_test vantage_agent)

@@ -80,6 +80,7 @@ int Agent::Run() {
     v1::NextTaskRequest request;
     request.set_robot_id(robot_id_);
     request.set_last_scan_sequence(static_cast<std::uint32_t>(std::stoul(state_.Get("last_scan_sequence", "0"))));
+    request.set_finished_mission_id(finished_mission_id_);
     grpc::ClientContext context;
     context.set_deadline(DeadlineIn(settings_.next_task_deadline_s));
     v1::Task task;
@@ -99,10 +100,20 @@ int Agent::Run() {
     delay_s = settings_.backoff_initial_s;
     switch (task.kind()) {
       case v1::Task::KIND_DONE:
-        spdlog::info("event=mission_done mission={} reason=\"{}\"", task.mission_id(), task.reason());
+        if (task.mission_id() == finished_mission_id_) {
+          // Not news (a gateway that does not hold the poll for the next mission): ask again a little later.
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          break;
+        }
+        finished_mission_id_ = task.mission_id();
+        ++missions_done_;
+        MarkProgress();
+        spdlog::info("event=mission_done mission={} reason=\"{}\" missions_done={}", task.mission_id(), task.reason(),
+                     missions_done_);
         std::printf("mission %s done (%s)\n", task.mission_id().c_str(), task.reason().c_str());
         std::fflush(stdout);
-        return 0;
+        if (settings_.max_missions > 0 && missions_done_ >= settings_.max_missions) return 0;
+        break;
       case v1::Task::KIND_SCAN:
         MarkProgress();
         if (!ExecuteScan(task)) {

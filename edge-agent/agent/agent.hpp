@@ -35,6 +35,9 @@ struct AgentSettings {
   double upload_deadline_s = 120.0;
   double heartbeat_period_s = 3.0;
   double max_idle_s = 600.0;  // give up after this long without a task or an acknowledged upload
+  // A fleet robot serves one mission after another (a calibration mission, then the scanning mission, ...): Run()
+  // returns after this many missions are done; 0: it keeps serving until stopped or idle for max_idle_s.
+  int max_missions = 0;
   double backoff_initial_s = 0.2;
   double backoff_max_s = 5.0;
   int permanent_failure_attempts = 5;  // a scan the cloud refuses this often for a non-transient reason is set aside
@@ -66,8 +69,8 @@ class Agent {
         drivers::ThermalCamera* camera = nullptr);
   ~Agent();
 
-  // Runs until the mission is done (returns 0), the scanner has nothing left to scan (ends the mission, returns 0) or
-  // nothing happened for max_idle_s (returns 3).
+  // Serves missions: after one is done it waits for the robot's next. Returns 0 once max_missions are done or the
+  // scanner has nothing left to scan (ends that mission), 3 when nothing happened for max_idle_s.
   int Run();
 
  private:
@@ -101,6 +104,9 @@ class Agent {
   std::optional<ImuLeg> imu_leg_;
   std::string previous_scan_id_;
   std::string previous_mission_id_;
+  // The last mission whose end the agent was told: the gateway holds the long poll until a newer one comes.
+  std::string finished_mission_id_;
+  int missions_done_ = 0;
 
   std::chrono::steady_clock::time_point last_progress_;
   std::mutex mutex_;  // guards robot_id_ and odometry_pose_ for the heartbeat thread

@@ -16,6 +16,8 @@ std::optional<std::string> AgentSettings::Validate() const {
       .Above("upload_deadline_s", upload_deadline_s, 0.0, 86'400.0, "s")
       .Above("heartbeat_period_s", heartbeat_period_s, 0.0, 3600.0, "s")
       .Above("max_idle_s", max_idle_s, 0.0, 30.0 * 86'400.0, "s")
+      .Require(max_missions >= 0, "max_missions is " + std::to_string(max_missions) +
+                                      "; it must be >= 0 (0: serve missions until stopped)")
       .Above("backoff_initial_s", backoff_initial_s, 0.0, 3600.0, "s")
       .Range("backoff_max_s", backoff_max_s, backoff_initial_s, 3600.0, "s (at least backoff_initial_s)")
       .Count("permanent_failure_attempts", static_cast<std::uint64_t>(std::max(permanent_failure_attempts, 0)), 1, 1000,

@@ -59,6 +59,11 @@ vantage::agent::AgentSettings SettingsFrom(const vantage::Flags& flags, const va
   vantage::agent::AgentSettings settings;
   settings.robot_name = flags.Get("robot-name");
   settings.max_idle_s = flags.GetDouble("max-idle-s");
+  const long missions = flags.GetInt("missions");
+  if (missions < 0 || missions > 1'000'000) {
+    throw UsageError("--missions is " + std::to_string(missions) + "; it must be 0..1000000 (0: no limit)");
+  }
+  settings.max_missions = static_cast<int>(missions);
   settings.heartbeat_period_s = flags.GetDouble("heartbeat-s");
   settings.realtime = flags.GetBool("realtime");
   if (!flags.Get("preset").empty()) {
@@ -259,6 +264,7 @@ int main(int argc, char** argv) {
        {"spool-dir", "agent-spool", "directory for spooled scans and the agent's state", "VANTAGE_SPOOL_DIR"},
        {"robot-name", "sim-1", "name to register the robot under", ""},
        {"max-idle-s", "600", "exit (code 3) after this long without a task or an acknowledged upload", ""},
+       {"missions", "0", "exit (code 0) after this many missions are done; 0: serve one mission after another", ""},
        {"heartbeat-s", "3", "heartbeat period", ""},
        {"log-level", "info", "spdlog level", ""}});
   vantage::SetupLogging("vantage-agent", flags.Get("log-level"));

@@ -136,6 +136,7 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   AgentSettings settings;
   settings.backoff_initial_s = 0.01;
   settings.max_idle_s = 20;
+  settings.max_missions = 1;  // this fake serves one mission; its DONE ends the run
   settings.heartbeat_period_s = 0.2;
   {
     Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
@@ -216,6 +217,7 @@ TEST(AgentLoop, RestartUploadsTheSpooledScanFirstAndKeepsTheRobotId) {
   AgentSettings settings;
   settings.backoff_initial_s = 0.01;
   settings.max_idle_s = 20;
+  settings.max_missions = 1;  // this fake serves one mission; its DONE ends the run
   {
     Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
                 base, scanner, spool, state);
@@ -264,6 +266,7 @@ TEST(AgentLoop, APresetReplacesTheTaskStepsAndStepTimesAreTheSimulatedOnes) {
   AgentSettings settings;
   settings.backoff_initial_s = 0.01;
   settings.max_idle_s = 20;
+  settings.max_missions = 1;                                      // this fake serves one mission; its DONE ends the run
   settings.preset = drivers::ResolutionPreset::kOneThirtySecond;  // the task asks for 2° steps
   settings.step_times_path = directory / "step_times.csv";
   {
@@ -321,6 +324,7 @@ TEST(AgentLoop, EachScanCarriesItsThermalSweepThroughAFailedUpload) {
   AgentSettings settings;
   settings.backoff_initial_s = 0.01;
   settings.max_idle_s = 20;
+  settings.max_missions = 1;  // this fake serves one mission; its DONE ends the run
   settings.thermal.shots = 4;
   settings.thermal.tilt_deg = 10.0;
   settings.thermal.seconds_per_shot_s = 2.0;

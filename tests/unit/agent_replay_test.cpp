@@ -148,6 +148,7 @@ ReplayRun ReplayKitti(std::uint32_t scans_wanted, const std::string& name) {
   AgentSettings settings;
   settings.backoff_initial_s = 0.01;
   settings.max_idle_s = 20;
+  settings.max_missions = 1;  // this fake serves one mission; its DONE ends the run
   settings.heartbeat_period_s = 0.2;
   settings.scanner_height_m = kMastM;
   settings.step_times_path = directory / "step_times.csv";

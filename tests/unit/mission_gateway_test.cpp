@@ -96,11 +96,12 @@ class MissionGatewayTest : public testing::StoreFixture {
     return writer->Finish();
   }
 
-  v1::Task NextTask() {
+  v1::Task NextTask(const std::string& finished_mission_id = "") {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
     v1::NextTaskRequest request;
     request.set_robot_id(robot_id_);
+    request.set_finished_mission_id(finished_mission_id);
     v1::Task task;
     EXPECT_TRUE(robot_api_->NextTask(&context, request, &task).ok());
     return task;
@@ -289,6 +290,38 @@ TEST_F(MissionGatewayTest, NextTaskFollowsTheMission) {
   const std::vector<std::string> expected = {"mission.created", "state.changed", "scan.stored", "state.changed",
                                              "mission.aborted"};
   EXPECT_EQ(types, expected);
+}
+
+// A fleet robot serves one mission after another (the demo's calibration mission, then its scanning mission): once
+// the robot says it finished its mission, NextTask holds the poll and answers WAIT instead of repeating DONE, until
+// the robot's next mission is created; then its first scan.
+TEST_F(MissionGatewayTest, NextTaskAfterAFinishedMissionWaitsForTheNextMission) {
+  grpc::ClientContext abort_context;
+  v1::GetMissionRequest abort;
+  abort.set_mission_id(mission_.mission_id());
+  v1::Mission aborted;
+  ASSERT_TRUE(fleet_api_->AbortMission(&abort_context, abort, &aborted).ok());
+  const v1::Task done = NextTask();
+  EXPECT_EQ(done.kind(), v1::Task::KIND_DONE);
+  EXPECT_EQ(done.mission_id(), mission_.mission_id());
+
+  const auto started = std::chrono::steady_clock::now();
+  const v1::Task waiting = NextTask(mission_.mission_id());
+  EXPECT_EQ(waiting.kind(), v1::Task::KIND_WAIT);
+  EXPECT_NE(waiting.reason().find("waiting for this robot's next mission"), std::string::npos) << waiting.reason();
+  EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(250)) << "it long-polled";
+  EXPECT_EQ(NextTask("another-mission").kind(), v1::Task::KIND_DONE) << "only the mission the robot finished is old";
+
+  grpc::ClientContext create_context;
+  v1::CreateMissionRequest create;
+  create.set_robot_id(robot_id_);
+  create.set_name("lab, second mission");
+  v1::Mission next;
+  ASSERT_TRUE(fleet_api_->CreateMission(&create_context, create, &next).ok());
+  const v1::Task first = NextTask(mission_.mission_id());
+  EXPECT_EQ(first.kind(), v1::Task::KIND_SCAN);
+  EXPECT_EQ(first.mission_id(), next.mission_id());
+  EXPECT_EQ(first.scan_sequence(), 1u);
 }
 
 TEST_F(MissionGatewayTest, ExportCloudTransformsEachScanByItsPoseAndDownsamples) {

@@ -18,6 +18,9 @@ import { chromium } from "playwright-core";
 const base = process.env.VANTAGE_DASHBOARD;
 const token = process.env.VANTAGE_TOKEN;
 const missionId = process.env.VANTAGE_MISSION;
+// With MoPATD's thermal sweep after every scan (dashboard_test.sh --thermal) the mission takes longer.
+const thermal = process.env.VANTAGE_THERMAL === "1";
+const missionDeadlineMs = thermal ? 330_000 : 200_000;
 assert.ok(base && token && missionId, "VANTAGE_DASHBOARD, VANTAGE_TOKEN and VANTAGE_MISSION are set by dashboard_test.sh");
 
 const api = async (path, headers = { Authorization: `Bearer ${token}` }) => {
@@ -70,7 +73,7 @@ test("the API answers nothing without the token", async () => {
   assert.equal((await api("/healthz", {})).status, 200);
 });
 
-test("the dashboard follows the mission live and shows what the API says", { timeout: 240_000 }, async () => {
+test("the dashboard follows the mission live and shows what the API says", { timeout: missionDeadlineMs + 40_000 }, async () => {
   await page.goto(`${base}/#token=${token}`);
   // The token leaves the address bar once read.
   await page.waitForFunction(() => !location.hash.includes("token="));
@@ -82,7 +85,7 @@ test("the dashboard follows the mission live and shows what the API says", { tim
   const mapScansSeen = new Set();
   let candidatesSeen = 0;
   let mission;
-  for (const deadline = Date.now() + 200_000; Date.now() < deadline; ) {
+  for (const deadline = Date.now() + missionDeadlineMs; Date.now() < deadline; ) {
     const state = await page.evaluate(() => ({ ...window.vantageDashboard }));
     if (state.mapScans > 0) mapScansSeen.add(state.mapScans);
     const candidates = await page.locator("[data-testid=candidate-count]").textContent({ timeout: 100 }).catch(() => null);
@@ -270,5 +273,80 @@ test("the planes layer draws the building model's planes, coloured by label", { 
   assert.equal(await page.locator("[data-testid=plane-legend]").isVisible(), false);
   const counts = labels.map((label) => `${planes.filter((plane) => plane.label === label).length} ${label}`).join(", ");
   console.log(`planes: ${planes.length} (${counts}), ${loaded.planeTriangles} triangles, ${changed} of ${total} pixels tinted`);
+  assert.deepEqual(consoleErrors.filter((text) => !/GPU stall|WebGL/.test(text)), []);
+});
+
+// The thermal cloud (dashboard_test.sh --thermal: the robot calibrated by a calibration mission, then the mission with
+// MoPATD's shots): the colour menu offers "temperature" once GET .../thermal has points; chosen, the view draws
+// exactly the thermal cloud's points, coloured by the same 2nd-98th percentile scale the legend shows in °C.
+test("colour by temperature draws the thermal cloud with a °C legend", { skip: !thermal, timeout: 60_000 }, async () => {
+  const response = await fetch(`${base}/v1/missions/${missionId}/thermal`, { headers: { Authorization: `Bearer ${token}` } });
+  assert.equal(response.status, 200);
+  const ply = Buffer.from(await response.arrayBuffer());
+  const headerEnd = ply.indexOf("end_header\n") + "end_header\n".length;
+  const header = ply.toString("latin1", 0, headerEnd);
+  assert.match(header, /^ply\nformat binary_little_endian 1\.0\n/);
+  assert.match(header, /property float x\nproperty float y\nproperty float z\nproperty float temperature\n/);
+  const count = Number(/element vertex (\d+)/.exec(header)[1]);
+  assert.ok(count > 1000, `the thermal cloud has ${count} points`);
+  assert.equal(ply.length, headerEnd + 16 * count);
+  const temperatures = [];
+  for (let i = 0; i < count; i++) temperatures.push(ply.readFloatLE(headerEnd + 16 * i + 12));
+  for (const celsius of temperatures) assert.ok(Number.isFinite(celsius) && celsius > -50 && celsius < 100, `${celsius} °C`);
+  const sorted = [...temperatures].sort((a, b) => a - b);
+  const lowest = sorted[0];
+  const highest = sorted[sorted.length - 1];
+
+  const option = page.locator("#colour-mode option[value=temperature]");
+  await page.waitForFunction((count) => window.vantageDashboard.thermalPoints === count, count, { timeout: 30_000 });
+  assert.equal(await option.isDisabled(), false, "temperature is offered once the mission has temperatures");
+  assert.equal(await page.locator("[data-testid=thermal-legend]").isVisible(), false, "no legend while coloured by height");
+
+  await keepPixels();
+  await page.locator("#colour-mode").selectOption("temperature");
+  // The view now draws the thermal cloud, every point of it, instead of the map.
+  await page.waitForFunction((count) => window.vantageDashboard.pointsDrawn === count, count, { timeout: 15_000 });
+  assert.equal(await page.locator("[data-testid=scene]").getAttribute("data-points-drawn"), String(count));
+
+  // The legend: visible, its ends the scale the page coloured by, within the cloud's temperatures and in °C.
+  assert.equal(await page.locator("[data-testid=thermal-legend]").isVisible(), true);
+  const shown = await page.evaluate(() => ({ ...window.vantageDashboard }));
+  assert.ok(shown.thermalMinC >= lowest && shown.thermalMaxC <= highest && shown.thermalMaxC - shown.thermalMinC >= 1,
+    `scale ${shown.thermalMinC}..${shown.thermalMaxC} °C for temperatures ${lowest}..${highest} °C`);
+  const share = (limit) => temperatures.filter((celsius) => celsius < limit).length / count;
+  assert.ok(share(shown.thermalMinC) <= 0.03 && share(shown.thermalMaxC) >= 0.97, "the scale spans the 2nd-98th percentile");
+  assert.equal(await page.locator("[data-testid=thermal-min]").textContent(), `${shown.thermalMinC.toFixed(1)} °C`);
+  assert.equal(await page.locator("[data-testid=thermal-max]").textContent(), `${shown.thermalMaxC.toFixed(1)} °C`);
+  assert.match(await page.locator("[data-testid=thermal-status]").textContent(), new RegExp(`^${count.toLocaleString("en-US")} points`));
+  const bar = await page.locator("#thermal-bar").evaluate((element) => getComputedStyle(element).backgroundImage);
+  assert.match(bar, /^linear-gradient/, "the legend's colour bar");
+
+  // The pixels: the canvas changed from the height colouring, and shows both ends of the ramp where the cloud has both.
+  const { changed, total } = await pixelsChanged();
+  assert.ok(changed / total > 0.01, `colouring by temperature changed only ${changed} of ${total} pixels`);
+  const hues = await page.evaluate(() => {
+    const canvas = document.querySelector("#scene canvas");
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    copy.getContext("2d").drawImage(canvas, 0, 0);
+    const { data } = copy.getContext("2d").getImageData(0, 0, copy.width, copy.height);
+    let cold = 0;
+    let warm = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 2] > 0xa0 && data[i] < 0x60) cold += 1; // the ramp's blue-cyan end
+      if (data[i] > 0xa0 && data[i + 2] < 0x60) warm += 1; // its yellow-red end
+    }
+    return { cold, warm };
+  });
+  assert.ok(hues.cold > 0 && hues.warm > 0, `cold ${hues.cold} and warm ${hues.warm} pixels`);
+  if (process.env.VANTAGE_SCREENSHOT) await page.screenshot({ path: process.env.VANTAGE_SCREENSHOT.replace(/\.png$/, "-thermal.png") });
+  console.log(
+    `thermal: ${count} points (${lowest.toFixed(1)}..${highest.toFixed(1)} °C), legend ${shown.thermalMinC.toFixed(1)}..` +
+      `${shown.thermalMaxC.toFixed(1)} °C, ${changed} of ${total} pixels recoloured, ${hues.cold} cold and ${hues.warm} warm pixels`,
+  );
+
+  await page.locator("#colour-mode").selectOption("height");
+  assert.equal(await page.locator("[data-testid=thermal-legend]").isVisible(), false);
   assert.deepEqual(consoleErrors.filter((text) => !/GPU stall|WebGL/.test(text)), []);
 });

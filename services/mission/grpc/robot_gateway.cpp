@@ -208,7 +208,7 @@ grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::Server
   return grpc::Status::OK;
 }
 
-v1::Task RobotGateway::CurrentTask(const std::string& robot_id) {
+v1::Task RobotGateway::CurrentTask(const std::string& robot_id, const std::string& finished_mission_id) {
   v1::Task task;
   const std::optional<v1::Mission> mission = store_.CurrentMissionOfRobot(robot_id);
   if (!mission) {
@@ -218,6 +218,11 @@ v1::Task RobotGateway::CurrentTask(const std::string& robot_id) {
   }
   task.set_mission_id(mission->mission_id());
   task.set_mission_state(mission->state());
+  if (IsTerminal(mission->state()) && mission->mission_id() == finished_mission_id) {
+    task.set_kind(v1::Task::KIND_WAIT);
+    task.set_reason("mission " + StateName(mission->state()) + "; waiting for this robot's next mission");
+    return task;
+  }
   if (IsTerminal(mission->state())) {
     task.set_kind(v1::Task::KIND_DONE);
     task.set_reason(mission->stop_reason().empty() ? "mission " + StateName(mission->state()) : mission->stop_reason());
@@ -262,7 +267,7 @@ grpc::Status RobotGateway::NextTask(grpc::ServerContext* context, const v1::Next
   try {
     for (;;) {
       const std::uint64_t seen = notifier_.Version();
-      *response = CurrentTask(request->robot_id());
+      *response = CurrentTask(request->robot_id(), request->finished_mission_id());
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
       if (response->kind() != v1::Task::KIND_WAIT || left.count() <= 0 || context->IsCancelled()) break;
       notifier_.WaitForChange(seen, std::min(left, settings_.poll_interval));

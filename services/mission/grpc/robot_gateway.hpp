@@ -47,8 +47,9 @@ class RobotGateway final : public v1::RobotGateway::Service {
                           std::uint64_t& points_so_far) const;
   // Decodes one thermal shot fully (size, CRC, every value) and checks it against the header and the limits.
   grpc::Status CheckThermalShot(const v1::ScanHeader& header, const v1::UploadScanRequest& message) const;
-  // What the robot should do now, without waiting; KIND_WAIT when the mission is busy.
-  v1::Task CurrentTask(const std::string& robot_id);
+  // What the robot should do now, without waiting; KIND_WAIT when the mission is busy, or when the robot's latest
+  // mission is the one it says it finished (it waits for its next mission).
+  v1::Task CurrentTask(const std::string& robot_id, const std::string& finished_mission_id);
 
   Store& store_;
   ChangeNotifier& notifier_;
