@@ -53,7 +53,10 @@ ThermalScore ScoreThermal(const sim::World& world, const SampledSurface& surface
     }
   }
   const bool any_points = !points_world.empty();
-  const PointKdTree thermal(any_points ? points_world : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()});
+  // The tree keeps a reference to its points, so both are named vectors that outlive it (a temporary built in the
+  // argument died at the end of the statement and the queries read freed memory: vantage-eval crashed on two_rooms).
+  const std::vector<Eigen::Vector3d> placeholder = {Eigen::Vector3d::Zero()};
+  const PointKdTree thermal(any_points ? points_world : placeholder);
   for (std::size_t i = 0; i < surface.samples.size(); ++i) {
     const sim::SurfaceSample& sample = surface.samples[i];
     if (!IsStructural(sample.surface_class) || (!visible.empty() && visible[i] == 0)) continue;
