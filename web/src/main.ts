@@ -109,6 +109,8 @@ class Dashboard {
   private lastMapSignature = "";
   private readonly planesToggle = byId<HTMLInputElement>("show-planes");
   private planesTimer: number | undefined;
+  private thermalTimer: number | undefined;
+  private thermalRequests = 0; // only the latest GET .../thermal's answer is shown
   private planesInFlight = false;
   private planesWanted = false;
   private planesStale = true; // changed since the last load, which waits until the layer is shown
@@ -185,10 +187,13 @@ class Dashboard {
         this.state.events += 1;
         this.scheduleRefresh();
         if (planesMayHaveChanged(event)) this.schedulePlanes(750);
+        // The thermal results are stored after each modelled scan, possibly after the last map reload.
+        if (event.type === "thermal.updated") this.scheduleThermal(750);
       },
       onEnd: () => {
         this.scheduleRefresh();
         this.schedulePlanes(0);
+        this.scheduleThermal(0);
       },
       onStatus: (status) =>
         this.setConnection(
@@ -285,11 +290,19 @@ class Dashboard {
   }
 
   // The thermal cloud (GET .../thermal) beside the map: "temperature" in the colour menu once it has points.
+  private scheduleThermal(delayMs: number): void {
+    window.clearTimeout(this.thermalTimer);
+    this.thermalTimer = window.setTimeout(() => {
+      if (this.state.missionId) void this.loadThermal(this.state.missionId);
+    }, delayMs);
+  }
+
   private async loadThermal(id: string): Promise<void> {
     const status = byId("thermal-status");
+    const request = ++this.thermalRequests;
     try {
       const thermal = decodeThermalPly(await this.api.thermal(id));
-      if (id !== this.state.missionId) return;
+      if (id !== this.state.missionId || request !== this.thermalRequests) return;
       const scale = this.scene.setThermal(thermal);
       this.state.thermalPoints = thermal.count;
       this.state.thermalLoads += 1;
