@@ -182,7 +182,13 @@ TEST_F(ThermalService, TheThermalCloudAnomalyAndOrthoimageOfACalibratedScanMatch
   }
   EXPECT_LT(Quantile(errors, 0.5), 0.3);
   EXPECT_LT(Quantile(errors, 0.95), 1.0);
-  EXPECT_GT(results.sensed_structural_share(), 0.3);  // eight level shots: the walls' middle band, not the corners
+  // Eight level shots see the walls' middle band, not the corners: of the room's 108 m² the cameras' frusta cover 34 %
+  // (sampled every 5 cm). The service's share is of its structural planes' 5 cm cells with a temperature, fewer at
+  // the band's ragged edges: 0.283 after the merge of main (its plane merging changed); the bound was 0.3 before.
+  EXPECT_GT(results.sensed_structural_share(), 0.25)
+      << results.sensed_structural_area_m2() << " of " << results.structural_area_m2() << " m2";
+  EXPECT_LT(results.sensed_structural_share(), 0.36)
+      << results.sensed_structural_area_m2() << " of " << results.structural_area_m2() << " m2";
 
   ASSERT_EQ(results.anomalies_size(), 1);
   const v1::ThermalAnomaly& anomaly = results.anomalies(0);
