@@ -1,4 +1,5 @@
 #include "thermal_commands.hpp"
+#include "ctl_calls.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -14,15 +15,6 @@
 
 namespace vantage {
 namespace {
-
-std::chrono::system_clock::time_point In(double seconds) {
-  return std::chrono::system_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
-}
-
-int Fail(const std::string& what, const grpc::Status& status) {
-  std::cerr << "vantage-ctl: " << what << " failed: " << status.error_message() << "\n";
-  return 1;
-}
 
 void WriteFile(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -104,8 +96,8 @@ int WriteThermalFiles(v1::Fleet::Stub& fleet, const std::string& mission_id, con
   }
   std::cout << fmt::format(
       "{{\"thermal_points\":{},\"anomalies\":{},\"orthoimages\":{},\"doors\":{},\"sensed_structural_share\":{:.4f}}}\n",
-      results.cloud().temperature_c_size(), results.anomalies_size(), results.orthoimages_size(),
-      results.doors_size(), results.sensed_structural_share());
+      results.cloud().temperature_c_size(), results.anomalies_size(), results.orthoimages_size(), results.doors_size(),
+      results.sensed_structural_share());
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/grpcpp.h>
 
+#include "ctl_calls.hpp"
 #include "thermal_commands.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
@@ -19,16 +20,6 @@
 
 namespace vantage {
 namespace {
-
-std::chrono::system_clock::time_point In(double seconds) {
-  return std::chrono::system_clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1000));
-}
-
-int Fail(const std::string& what, const grpc::Status& status) {
-  std::cerr << "vantage-ctl: " << what << " failed: " << status.error_message() << " (gRPC code "
-            << static_cast<int>(status.error_code()) << ")\n";
-  return 1;
-}
 
 bool Terminal(v1::MissionState state) {
   return state == v1::MISSION_STATE_COMPLETED || state == v1::MISSION_STATE_ABORTED ||
@@ -265,7 +256,8 @@ int main(int argc, char** argv) {
   if (command == "thermal") return vantage::WriteThermalFiles(*fleet, flags.Get("mission"), flags.Get("out-dir"));
   if (command == "calibrate" || command == "calibration") {
     std::string robot_id = flags.Get("robot-id");
-    if (robot_id.empty()) robot_id = vantage::WaitForRobot(*fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
+    if (robot_id.empty())
+      robot_id = vantage::WaitForRobot(*fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
     if (robot_id.empty()) {
       std::cerr << "vantage-ctl: no robot named '" << flags.Get("robot-name") << "' registered\n";
       return 1;

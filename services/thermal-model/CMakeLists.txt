@@ -59,9 +59,8 @@ vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage
   DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)
 
 # --- the service's thermal part (issue 11): shots + calibration in AddScan, Calibrate, GetThermal, over the binary
-vantage_unit_test(thermal_service_test vantage_thermal_model_server vantage_test_support)
-target_compile_definitions(thermal_service_test PRIVATE VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
-add_dependencies(thermal_service_test vantage-thermal-model)
+vantage_unit_test(thermal_service_test vantage_thermal_model_server vantage_test_support
+  DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)
 
 # --- the thermal voxel model, orthoimages, anomalies and doors (issue 11, h-thermal). libpng (Debian's libpng-dev)
 # --- writes the orthoimages: the one PNG encoder every Debian has, its simplified png_image API needs no setjmp.

@@ -8,19 +8,7 @@
 #include "vantage/wire/pose_conversion.hpp"
 
 namespace vantage::thermal_model {
-namespace {
-
-v1::Vector3 ToVector(const Eigen::Vector3d& vector) {
-  v1::Vector3 out;
-  out.set_x(vector.x());
-  out.set_y(vector.y());
-  out.set_z(vector.z());
-  return out;
-}
-
-Eigen::Vector3d FromVector(const v1::Vector3& vector) { return {vector.x(), vector.y(), vector.z()}; }
-
-}  // namespace
+namespace {}  // namespace
 
 v1::PlaneLabel ToProto(PlaneLabel label) {
   switch (label) {
@@ -108,5 +96,15 @@ Eigen::Isometry3d CheckedPose(const v1::Pose& pose, const std::string& what, dou
   }
   return ToIsometry(pose);
 }
+
+v1::Vector3 ToVector(const Eigen::Vector3d& vector) {
+  v1::Vector3 out;
+  out.set_x(vector.x());
+  out.set_y(vector.y());
+  out.set_z(vector.z());
+  return out;
+}
+
+Eigen::Vector3d FromVector(const v1::Vector3& vector) { return {vector.x(), vector.y(), vector.z()}; }
 
 }  // namespace vantage::thermal_model

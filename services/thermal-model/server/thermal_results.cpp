@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "model_conversion.hpp"
 #include "vantage/geometry/voxel_key.hpp"
 #include "vantage/thermal_model/png_writer.hpp"
 
 namespace vantage::thermal_model {
 namespace {
-
-v1::Vector3 ToVector(const Eigen::Vector3d& vector) {
-  v1::Vector3 out;
-  out.set_x(vector.x());
-  out.set_y(vector.y());
-  out.set_z(vector.z());
-  return out;
-}
 
 v1::ThermalAnomaly ToProto(const Anomaly& anomaly) {
   v1::ThermalAnomaly out;
@@ -119,9 +112,8 @@ v1::ThermalResults BuildThermalResults(const std::vector<Plane>& planes, const M
     }
   }
   if (!request.without_cloud()) {
-    const double voxel_m = request.cloud_voxel_m() > 0
-                               ? std::max(settings.min_cloud_voxel_m, request.cloud_voxel_m())
-                               : settings.cloud_voxel_m;
+    const double voxel_m = request.cloud_voxel_m() > 0 ? std::max(settings.min_cloud_voxel_m, request.cloud_voxel_m())
+                                                       : settings.cloud_voxel_m;
     *results.mutable_cloud() = DownsampledThermalCloud(scans, voxel_m);
   }
   return results;
