@@ -204,9 +204,12 @@ bool Agent::ExecuteScan(const v1::Task& task) {
 
   // 3. MoPATD's 360° thermal sweep, the robot standing where it scanned.
   SpooledScan spooled;
-  const ThermalSweep sweep = camera_ != nullptr && settings_.thermal.enabled
-                                 ? TakeThermalSweep(*camera_, settings_.thermal, scan.duration_s)
-                                 : ThermalSweep{};
+  ThermalSweep sweep = camera_ != nullptr && settings_.thermal.enabled
+                           ? TakeThermalSweep(*camera_, settings_.thermal, scan.duration_s)
+                           : ThermalSweep{};
+  if (camera_ != nullptr && settings_.thermal.enabled && task.flat_target_shot()) {
+    AddFlatTargetShot(*camera_, settings_.thermal, scan.duration_s + sweep.duration_s, sweep);
+  }
   spooled.thermal_shots = sweep.shots;
   base_.StandStill(scan.duration_s + sweep.duration_s);
   if (settings_.realtime) SleepSeconds(scan.duration_s + sweep.duration_s);

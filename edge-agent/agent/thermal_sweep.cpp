@@ -36,4 +36,33 @@ ThermalSweep TakeThermalSweep(drivers::ThermalCamera& camera, const ThermalSweep
   return sweep;
 }
 
+void AddFlatTargetShot(drivers::ThermalCamera& camera, const ThermalSweepSettings& settings, double after_s,
+                       ThermalSweep& sweep) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<drivers::ThermalImage> image = camera.ShootFlatTarget();
+  if (!image) {
+    spdlog::warn(
+        "event=flat_target_unavailable reason=\"this camera takes no flat-target shot; the calibration will "
+        "have no vignetting model\"");
+    return;
+  }
+  thermal_model::ThermalShot shot;
+  shot.width_px = image->width;
+  shot.height_px = image->height;
+  shot.pan_deg = image->pan_deg;
+  shot.tilt_deg = image->tilt_deg;
+  shot.time_s = image->time_s.value_or(after_s + settings.seconds_per_shot_s);
+  shot.kelvin = image->kelvin;
+  try {
+    v1::ThermalShot encoded = EncodeThermalShot(shot);  // no pose: it does not view the scene
+    encoded.set_flat_target(true);
+    sweep.shots.push_back(std::move(encoded));
+    sweep.duration_s += settings.seconds_per_shot_s;
+  } catch (const CodecError& error) {
+    spdlog::warn("event=thermal_shot_dropped flat_target=true reason=\"{}\"", error.what());
+    ++sweep.dropped;
+  }
+  sweep.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace vantage::agent

@@ -29,4 +29,9 @@ struct ThermalSweep {
 ThermalSweep TakeThermalSweep(drivers::ThermalCamera& camera, const ThermalSweepSettings& settings,
                               double scan_duration_s);
 
+// A calibration scan's flat-target shot (ThermalCamera::ShootFlatTarget), appended to the sweep's shots marked
+// flat_target, `after_s` since the scan started; a camera without one adds nothing (logged).
+void AddFlatTargetShot(drivers::ThermalCamera& camera, const ThermalSweepSettings& settings, double after_s,
+                       ThermalSweep& sweep);
+
 }  // namespace vantage::agent

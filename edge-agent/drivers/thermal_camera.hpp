@@ -40,6 +40,10 @@ class ThermalCamera {
   // The sweep after a scan (ShootAround below); a camera that cannot be steered, a recording, returns the shots it
   // has for the current position instead, whatever their number (none: no shot recorded there).
   virtual std::vector<ThermalImage> Sweep(int shots, double tilt_deg);
+  // A shot of a flat target at one uniform temperature filling the view (MoPATD 58.3.2: the vignetting model comes
+  // from it). Unset when this camera cannot take one unattended (a real camera needs a plate or a closed shutter in
+  // front of the lens; a recording has none): the calibration then has no vignetting model.
+  virtual std::optional<ThermalImage> ShootFlatTarget() { return std::nullopt; }
 };
 
 // MoPATD's 360° thermal sweep: m shots at pans 0, 360/m, … with the same tilt.

@@ -11,7 +11,7 @@ add_library(vantage_sim STATIC
   worlds/mesh_world.cpp worlds/calibration_target.cpp
   worlds/thermal_side_file.cpp
   sensors/sweep.cpp sensors/huge_pages.cpp sensors/ray_caster.cpp sensors/sim_scanner.cpp sensors/sim_lidar.cpp
-  sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
+  sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp sensors/sim_flat_target.cpp
   base/motion.cpp base/sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_sim PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire embree TBB::tbb assimp::assimp

@@ -10,6 +10,7 @@
 #include "mission/grpc/orchestrator.hpp"
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/sensors/sim_scanner.hpp"
+#include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/world.hpp"
 #include "support/database/store_fixture.hpp"
 #include "support/service_process.hpp"
@@ -18,6 +19,7 @@
 #include "vantage/v1/enum_words.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"
+#include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -276,6 +278,106 @@ TEST_F(MissionOrchestratorTest, NdtMissionRegistersFromTheImuMotionStoredWithThe
       EXPECT_FALSE(scans[1].quality().passed() && TranslationDistance(estimated, truth_mission) < 0.01)
           << "ICP from an odometry 40 deg off was not expected to land; the IMU would not be what makes NDT work";
       EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 1u) << "nothing wrong is merged";
+    }
+  }
+}
+
+v1::ThermalShot EncodedShot(const drivers::ThermalImage& image, bool flat_target) {
+  thermal_model::ThermalShot shot;
+  shot.width_px = image.width;
+  shot.height_px = image.height;
+  shot.pan_deg = image.pan_deg;
+  shot.tilt_deg = image.tilt_deg;
+  shot.kelvin = image.kelvin;
+  v1::ThermalShot encoded = EncodeThermalShot(shot, flat_target ? std::nullopt : image.true_pose_in_scanner);
+  encoded.set_flat_target(flat_target);
+  return encoded;
+}
+
+// The stored model's loss at a pixel (thermal_model::VignettingModel::LossK on the stored message).
+double StoredLossK(const v1::Vignetting& vignetting, double u_px, double v_px) {
+  const double du = u_px - vignetting.centre_u_px(), dv = v_px - vignetting.centre_v_px();
+  const double r_squared = (du * du + dv * dv) / (vignetting.half_diagonal_px() * vignetting.half_diagonal_px());
+  double loss = 0.0, power = r_squared;
+  for (const double coefficient : vignetting.coefficients_k()) {
+    loss += coefficient * power;
+    power *= r_squared;
+  }
+  return loss;
+}
+
+// A calibration mission through the real thermal-model service: the scan of the cold targets and its shots give M;
+// the robot's flat-target shot (its camera in front of a uniform plate) must give the stored calibration the camera's
+// vignetting, 1.5 K at the corners here. Without that shot the stored calibration has none.
+TEST_F(MissionOrchestratorTest, ACalibrationMissionStoresTheVignettingOfTheFlatTargetShot) {
+  sim::World world = sim::MakeWorld("narrow", 1);
+  const Eigen::Isometry3d scanner_pose = PlanarPose(1.5, 1.5, 0.0) * Eigen::Translation3d(0, 0, 1.4);
+  sim::SimThermalCameraSettings camera_settings;
+  camera_settings.vignetting_corner_loss_k = 1.5;
+  const std::vector<std::pair<double, double>> views = {{20.0, -5.0}, {-110.0, -35.0}};  // pan, tilt
+  for (const auto& [pan_deg, tilt_deg] : views) {
+    sim::TargetLayout layout;
+    layout.pan_deg = pan_deg;
+    layout.tilt_deg = tilt_deg;
+    layout.rows = layout.columns = 4;
+    layout.fov_fraction = 0.6;
+    sim::PlaceTargetsInView(world, scanner_pose.translation(), layout);
+  }
+  const sim::RayCaster caster(world.mesh);
+  sim::SimScanner scanner(
+      caster, [] { return Eigen::Isometry3d::Identity(); }, 7);
+  drivers::ScanSettings scan_settings;
+  scan_settings.horizontal_step_deg = scan_settings.vertical_step_deg = 0.2;
+  scan_settings.fov_min_deg = -60;
+  scan_settings.fov_max_deg = 60;
+  const drivers::Scan scan = scanner.CaptureAt(scanner_pose, scan_settings);
+  const std::vector<v1::PackedCloud> chunks = PackChunks(scan.points);
+  sim::SimThermalCamera camera(
+      world, caster, [&] { return scanner_pose; }, 11, camera_settings);
+  std::map<std::uint32_t, v1::ThermalShot> target_shots;
+  for (const auto& [pan_deg, tilt_deg] : views) {
+    target_shots[static_cast<std::uint32_t>(target_shots.size())] = EncodedShot(camera.Shoot(pan_deg, tilt_deg), false);
+  }
+  const v1::ThermalShot flat_shot = EncodedShot(*camera.ShootFlatTarget(), true);
+
+  for (const bool with_flat_target : {true, false}) {
+    const v1::Robot robot = store_->RegisterRobot(with_flat_target ? "sim-flat" : "sim-no-flat");
+    v1::MissionSettings settings;
+    settings.set_kind(v1::MISSION_KIND_CALIBRATION);
+    const v1::Mission mission = store_->CreateMission(robot.robot_id(), "calibration", WithDefaults(settings));
+    std::map<std::uint32_t, v1::ThermalShot> shots = target_shots;
+    if (with_flat_target) shots[static_cast<std::uint32_t>(shots.size())] = flat_shot;
+    v1::ScanHeader header;
+    header.set_scan_id(mission.mission_id().substr(0, 8) + "-calibration");
+    header.set_robot_id(robot.robot_id());
+    header.set_mission_id(mission.mission_id());
+    header.set_sequence(1);
+    *header.mutable_odometry_pose() = ToProto(scanner_pose, "odom");
+    header.mutable_scanner()->set_scanner_height_m(1.4);
+    header.set_chunk_count(static_cast<std::uint32_t>(chunks.size()));
+    header.set_point_count(scan.points.size());
+    header.set_thermal_shot_count(static_cast<std::uint32_t>(shots.size()));
+    std::map<std::uint32_t, v1::PackedCloud> by_index;
+    for (std::size_t i = 0; i < chunks.size(); ++i) by_index[static_cast<std::uint32_t>(i)] = chunks[i];
+    ASSERT_TRUE(store_->StoreScan(header, by_index, shots).complete);
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+
+    ASSERT_EQ(store_->GetMission(mission.mission_id())->state(), v1::MISSION_STATE_COMPLETED)
+        << store_->GetMission(mission.mission_id())->stop_reason();
+    const std::optional<v1::CameraCalibration> calibration = store_->LatestCalibration(robot.robot_id());
+    ASSERT_TRUE(calibration.has_value());
+    const double corner_k = StoredLossK(calibration->vignetting(), 0.5, 0.5);
+    const double centre_k =
+        StoredLossK(calibration->vignetting(), camera_settings.width_px / 2.0, camera_settings.height_px / 2.0);
+    std::printf("flat target %d: %d vignetting terms, corner loss %.3f K (simulated %.3f K), centre %.3f K\n",
+                with_flat_target, calibration->vignetting().coefficients_k_size(), corner_k,
+                sim::VignettingLossK(camera_settings, 0, 0), centre_k);
+    if (with_flat_target) {
+      EXPECT_NEAR(corner_k, sim::VignettingLossK(camera_settings, 0, 0), 0.1);
+      EXPECT_NEAR(centre_k, 0.0, 0.05);
+    } else {
+      EXPECT_EQ(calibration->vignetting().coefficients_k_size(), 0) << "no flat target, no vignetting model";
     }
   }
 }

@@ -62,6 +62,25 @@ TEST(ThermalVignettingFlat, TheFittedLossIsTheSimulatedOne) {
   }
 }
 
+// The robot's own flat-target shot (SimThermalCamera::ShootFlatTarget, what a calibration mission uploads): the
+// camera with its mount offset and error in front of a uniform plate; its fit is the simulated loss too.
+TEST(ThermalVignettingFlat, TheCamerasFlatTargetShotGivesTheSimulatedLoss) {
+  const sim::World room = sim::MakeWorld("narrow", 1);
+  const sim::RayCaster caster(room.mesh);
+  for (const double corner_loss_k : {1.5, -2.0}) {
+    sim::SimThermalCameraSettings settings;
+    settings.vignetting_corner_loss_k = corner_loss_k;
+    sim::SimThermalCamera camera(
+        room, caster, [] { return Eigen::Isometry3d::Identity(); }, 3, settings);
+    const std::optional<drivers::ThermalImage> image = camera.ShootFlatTarget();
+    ASSERT_TRUE(image.has_value());
+    const VignettingModel model = EstimateVignetting(testing::ToShot(*image));
+    const double worst_k = WorstLossErrorK(model, settings);
+    std::printf("flat-target shot, corner loss %.1f K: worst loss error %.3f K\n", corner_loss_k, worst_k);
+    EXPECT_LT(worst_k, 0.05);
+  }
+}
+
 TEST(ThermalVignettingFlat, AWarmObjectOnTheTargetDoesNotBendTheFit) {
   const sim::SimThermalCameraSettings settings;
   const ThermalShot shot = ShootPlate(FlatTarget(true), settings);

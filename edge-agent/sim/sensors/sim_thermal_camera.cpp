@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sim/sensors/keyed_noise.hpp"
+#include "sim/sensors/sim_flat_target.hpp"
 
 namespace vantage::sim {
 namespace {
@@ -67,6 +68,10 @@ SimThermalCamera::SimThermalCamera(const World& world, const RayCaster& caster,
 
 drivers::ThermalImage SimThermalCamera::Shoot(double pan_deg, double tilt_deg) {
   return ShootAt(scanner_pose_world_(), pan_deg, tilt_deg);
+}
+
+std::optional<drivers::ThermalImage> SimThermalCamera::ShootFlatTarget() {
+  return ShootSimFlatTarget(settings_, FlatTargetSettings{}, rng_());
 }
 
 drivers::ThermalImage SimThermalCamera::ShootAt(const Eigen::Isometry3d& scanner_pose_world, double pan_deg,

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -32,6 +33,8 @@ class SimThermalCamera : public drivers::ThermalCamera {
 
   drivers::ThermalImage Shoot(double pan_deg, double tilt_deg) override;
   drivers::ThermalImage ShootAt(const Eigen::Isometry3d& scanner_pose_world, double pan_deg, double tilt_deg);
+  // The same camera (its vignetting and noise) in front of a uniform plate (sim/sensors/sim_flat_target.hpp).
+  std::optional<drivers::ThermalImage> ShootFlatTarget() override;
 
  private:
   const World& world_;

@@ -16,7 +16,21 @@ void Orchestrator::CalibrateCamera(const v1::Mission& mission, const v1::ScanHea
   notifier_.Notify();
   v1::CalibrateRequest request;
   for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id())) *request.add_chunks() = std::move(chunk);
-  for (auto& [index, shot] : store_.LoadThermalShots(scan.scan_id())) *request.add_shots() = std::move(shot);
+  for (auto& [index, shot] : store_.LoadThermalShots(scan.scan_id())) {
+    // The flat target's shot gives the vignetting model; the others, of the targets, give M.
+    if (!shot.flat_target()) {
+      *request.add_shots() = std::move(shot);
+    } else if (request.has_flat_target()) {
+      throw StepFailed("the calibration scan " + std::to_string(scan.sequence()) +
+                       " has more than one flat-target shot");
+    } else {
+      *request.mutable_flat_target() = std::move(shot);
+    }
+  }
+  if (!request.has_flat_target()) {
+    spdlog::warn("mission={} scan={} event=no_flat_target reason=\"the calibration will have no vignetting model\"",
+                 mission_id, scan.scan_id());
+  }
   if (request.shots_size() == 0) {
     throw StepFailed("the calibration scan " + std::to_string(scan.sequence()) +
                      " has no thermal shots (does the robot have a thermal camera?)");

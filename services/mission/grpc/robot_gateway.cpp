@@ -238,6 +238,7 @@ v1::Task RobotGateway::CurrentTask(const std::string& robot_id, const std::strin
   task.set_scan_sequence(sequence);
   *task.mutable_scanner() = ScannerSettingsFor(mission->settings(), mission->phase(), settings_.defaults);
   task.set_reason(sequence == 1 ? "first scan at the start position" : "next best view");
+  task.set_flat_target_shot(mission->settings().kind() == v1::MISSION_KIND_CALIBRATION);
   if (const std::optional<StoredPlan> plan = store_.LatestPlan(mission->mission_id());
       plan && plan->plan.after_scan() + 1 == sequence && !plan->plan.stop()) {
     *task.mutable_path() = plan->plan.path();

@@ -92,7 +92,9 @@ void Orchestrator::AddToThermalModel(const v1::Mission& mission, const Registere
   for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id)) *request.add_chunks() = std::move(chunk);
   // Temperatures need both the shots and the robot's calibration; without either the scan still gives planes.
   if (calibration) {
-    for (auto& [index, shot] : store_.LoadThermalShots(scan.scan_id)) *request.add_shots() = std::move(shot);
+    for (auto& [index, shot] : store_.LoadThermalShots(scan.scan_id)) {
+      if (!shot.flat_target()) *request.add_shots() = std::move(shot);  // a flat target does not view the scene
+    }
     if (request.shots_size() > 0) *request.mutable_calibration() = *calibration;
   }
   request.set_scan_step_deg(WithDefaults(mission.settings(), settings_.defaults).horizontal_step_deg());
