@@ -38,11 +38,11 @@ while [ $# -gt 0 ]; do
     *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
-# The simulated robot's thermal camera (its shots go up with every scan) and MoPATD's calibration targets in view of
-# its start.
+# The simulated robot's thermal camera (its shots go up with every scan); MoPATD's calibration targets are in view of
+# its start for the calibration mission only (below).
 # Without --thermal the robot takes no shots: the default demo is the scanning mission it always was.
 if [ "$thermal" = true ]; then
-  agent_options+=(--thermal true --calibration-targets true)
+  agent_options+=(--thermal true)
 else
   agent_options+=(--thermal false)
 fi
@@ -91,30 +91,52 @@ stack_start
 echo "demo: mission service on 127.0.0.1:$MISSION_PORT"
 echo "demo: dashboard (live): $dashboard_url"
 
-stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
-  --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
-  ${agent_options[@]+"${agent_options[@]}"}
-# A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
-agent_pid=$(cat "$RUN_DIR/pids/agent")
-for _ in $(seq 1 600); do
-  grep -q "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null && break
-  if ! kill -0 "$agent_pid" 2>/dev/null; then
-    echo "demo: the agent exited at start:" >&2
-    tail -5 "$RUN_DIR/logs/agent.log" >&2
-    exit 2
-  fi
-  sleep 0.1
-done
+# start_agent [OPTION...]: the simulated robot with the demo's options and these, back once it has registered.
+start_agent() {
+  local registered_before
+  registered_before=$(grep -c "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null || true)
+  stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
+    --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
+    ${agent_options[@]+"${agent_options[@]}"} "$@"
+  # A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
+  agent_pid=$(cat "$RUN_DIR/pids/agent")
+  for _ in $(seq 1 600); do
+    [ "$(grep -c "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null || true)" -gt \
+      "${registered_before:-0}" ] && break
+    if ! kill -0 "$agent_pid" 2>/dev/null; then
+      echo "demo: the agent exited at start:" >&2
+      tail -5 "$RUN_DIR/logs/agent.log" >&2
+      exit 2
+    fi
+    sleep 0.1
+  done
+}
+
 if [ "$thermal" = true ]; then
+  # The operator sets the calibration targets up for the calibration mission and takes them away before the survey:
+  # one agent with the targets in its world serves the calibration mission only, then one without them the survey
+  # (left in, the cold discs would be surveyed as cold anomalies on the walls).
+  start_agent --calibration-targets true --missions 1
   if "$VANTAGE_BIN/vantage-ctl" calibration --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
     --timeout-s 60 >/dev/null 2>&1; then
     echo "demo: robot sim-$seed is calibrated already"
+    kill "$agent_pid" 2>/dev/null
   else
     echo "demo: calibrating the thermal camera of robot sim-$seed (a calibration mission: one scan of the targets)"
     calibration=$("$VANTAGE_BIN/vantage-ctl" calibrate --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
       --timeout-s 600) || { echo "demo: the calibration failed" >&2; exit 1; }
     echo "demo: calibration: $calibration"
   fi
+  # The calibration agent ends once it has heard its mission is done (--missions 1).
+  for _ in $(seq 1 600); do kill -0 "$agent_pid" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$agent_pid" 2>/dev/null; then
+    echo "demo: the calibration agent did not end after its mission" >&2
+    exit 1
+  fi
+  echo "demo: calibration targets taken away; the robot surveys without them"
+  start_agent
+else
+  start_agent
 fi
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
   --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60)
