@@ -311,8 +311,14 @@ test("colour by temperature draws the thermal cloud with a °C legend", { skip: 
   // The legend: visible, its ends the scale the page coloured by, within the cloud's temperatures and in °C.
   assert.equal(await page.locator("[data-testid=thermal-legend]").isVisible(), true);
   const shown = await page.evaluate(() => ({ ...window.vantageDashboard }));
-  assert.ok(shown.thermalMinC >= lowest && shown.thermalMaxC <= highest && shown.thermalMaxC - shown.thermalMinC >= 1,
-    `scale ${shown.thermalMinC}..${shown.thermalMaxC} °C for temperatures ${lowest}..${highest} °C`);
+  // The page colours by the 2nd-98th percentile, widened about its middle to 1 K when narrower (a room at one
+  // temperature, now that vignetting is corrected, spans a few tenths of a kelvin).
+  const p2 = sorted[Math.floor(0.02 * (count - 1))];
+  const p98 = sorted[Math.ceil(0.98 * (count - 1))];
+  const span = shown.thermalMaxC - shown.thermalMinC;
+  assert.ok(span >= 1 - 1e-6 && span <= Math.max(1, p98 - p2) + 0.1 && shown.thermalMinC <= p2 + 0.05 &&
+    shown.thermalMaxC >= p98 - 0.05,
+    `scale ${shown.thermalMinC}..${shown.thermalMaxC} °C for percentiles ${p2}..${p98} °C (all ${lowest}..${highest} °C)`);
   const share = (limit) => temperatures.filter((celsius) => celsius < limit).length / count;
   assert.ok(share(shown.thermalMinC) <= 0.03 && share(shown.thermalMaxC) >= 0.97, "the scale spans the 2nd-98th percentile");
   assert.equal(await page.locator("[data-testid=thermal-min]").textContent(), `${shown.thermalMinC.toFixed(1)} °C`);
