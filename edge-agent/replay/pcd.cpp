@@ -1,17 +1,21 @@
 #include "replay/pcd.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 // PCL's PCD reader knows every variant of the format (ascii, binary, binary_compressed, versions .5 and 0.7); its
 // headers are heavy, so they stay in this file.
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
 namespace vantage::replay {
@@ -70,6 +74,58 @@ void CheckAsciiValues(std::istream& in, const std::string& path, std::size_t lin
   }
 }
 
+// What the header declares about the size of the data, as far as it needs checking before PCL allocates for it.
+struct DeclaredSize {
+  std::vector<std::uint64_t> field_bytes;   // SIZE
+  std::vector<std::uint64_t> field_counts;  // COUNT
+  std::uint64_t width = 0, height = 1, points = 0;
+};
+
+std::uint64_t ParseCount(const std::string& word, const std::string& where) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (error != std::errc() || end != word.data() + word.size()) {
+    throw std::runtime_error(where + "'" + word + "' is not a count");
+  }
+  return value;
+}
+
+// PCL sizes its buffer from the header before it reads any data, so a few bytes could ask it for terabytes: the
+// declared points must fit in the bytes that follow the header. A compressed body is bounded by LZF's best ratio (a
+// 3-byte back reference copies at most 264 bytes).
+void CheckDeclaredSizeFits(const DeclaredSize& declared, const std::string& kind, std::uint64_t body_bytes,
+                           const std::string& path) {
+  if (declared.field_bytes.empty()) return;  // PCL names a header without SIZE
+  std::uint64_t record_bytes = 0, values = 0;
+  for (std::size_t f = 0; f < declared.field_bytes.size(); ++f) {
+    const std::uint64_t count = f < declared.field_counts.size() ? declared.field_counts[f] : 1;
+    if (declared.field_bytes[f] > 8 || count > (1u << 20)) {
+      throw std::runtime_error(path + ": field " + std::to_string(f + 1) + " has SIZE " +
+                               std::to_string(declared.field_bytes[f]) + " and COUNT " + std::to_string(count) +
+                               " (a value takes 1 to 8 bytes, a field at most 2^20 values)");
+    }
+    record_bytes += declared.field_bytes[f] * count;
+    values += count;
+  }
+  const bool grid_overflows = declared.width != 0 && declared.height > UINT64_MAX / declared.width;
+  const std::uint64_t grid = grid_overflows ? UINT64_MAX : declared.width * declared.height;
+  const std::uint64_t points = std::max(declared.points, grid);
+  if (points == 0 || record_bytes == 0) return;
+  std::uint64_t capacity = 0;  // how many points the body could hold
+  if (kind == "ascii") {
+    capacity = (body_bytes + 1) / (2 * values);
+  } else if (kind == "binary_compressed") {
+    capacity = (body_bytes * 88 + 88) / record_bytes;
+  } else {
+    capacity = body_bytes / record_bytes;
+  }
+  if (points > capacity) {
+    throw std::runtime_error(path + ": the header declares " + std::to_string(points) + " points (" +
+                             std::to_string(record_bytes) + " bytes each), more than the " +
+                             std::to_string(body_bytes) + " bytes of data can hold");
+  }
+}
+
 // PCL 1.13's reader crashes on a header without FIELDS (any text file, say) and skips unknown keywords silently, so
 // the header's keywords are checked here first; PCL then parses the header and the data.
 void CheckHeader(const std::string& path) {
@@ -78,6 +134,7 @@ void CheckHeader(const std::string& path) {
   static const std::set<std::string> kKeywords = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
                                                   "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   bool has_fields = false;
+  DeclaredSize declared;
   std::string line;
   for (std::size_t line_number = 1; std::getline(in, line); ++line_number) {
     std::istringstream words(line);
@@ -86,10 +143,22 @@ void CheckHeader(const std::string& path) {
     const std::string where = path + ": header line " + std::to_string(line_number) + ": ";
     if (kKeywords.count(keyword) == 0) throw std::runtime_error(where + "unknown keyword '" + keyword + "'");
     if (keyword == "FIELDS" || keyword == "COLUMNS") has_fields = true;
+    std::string word;
+    if (keyword == "SIZE" || keyword == "COUNT") {
+      auto& list = keyword == "SIZE" ? declared.field_bytes : declared.field_counts;
+      while (words >> word) list.push_back(ParseCount(word, where));
+    } else if (keyword == "WIDTH" || keyword == "HEIGHT" || keyword == "POINTS") {
+      if (!(words >> word)) throw std::runtime_error(where + keyword + " without a value");
+      const std::uint64_t value = ParseCount(word, where);
+      (keyword == "WIDTH" ? declared.width : keyword == "HEIGHT" ? declared.height : declared.points) = value;
+    }
     if (keyword == "DATA") {
       if (!has_fields) throw std::runtime_error(where + "DATA before any FIELDS");
       std::string kind;
       words >> kind;
+      const auto body_start = static_cast<std::uint64_t>(in.tellg());
+      const std::uint64_t file_bytes = std::filesystem::file_size(path);
+      CheckDeclaredSizeFits(declared, kind, file_bytes > body_start ? file_bytes - body_start : 0, path);
       if (kind == "ascii") CheckAsciiValues(in, path, line_number);
       return;
     }
@@ -120,8 +189,17 @@ PointCloud ReadPcd(const std::string& path) {
   if (!x || !y || !z) throw std::runtime_error(path + ": the FIELDS lack x, y or z");
   const pcl::PCLPointField* intensity = Find(stored, "intensity");
 
-  const std::size_t count = static_cast<std::size_t>(stored.width) * stored.height;
-  if (stored.data.size() < count * stored.point_step) {
+  for (const pcl::PCLPointField* field : {x, y, z, intensity}) {
+    if (field == nullptr) continue;
+    const std::size_t bytes = pcl::getFieldSize(field->datatype);
+    if (bytes == 0 || field->offset + std::uint64_t{bytes} > stored.point_step) {
+      throw std::runtime_error(path + ": field '" + field->name + "' lies outside the point's " +
+                               std::to_string(stored.point_step) + " bytes");
+    }
+  }
+  // width × height comes from the header; it is compared with the bytes read by division, which cannot overflow.
+  const std::uint64_t count = std::uint64_t{stored.width} * stored.height;
+  if (count > stored.data.size() / stored.point_step) {
     throw std::runtime_error(path + ": the file is truncated (" + std::to_string(count) + " points declared)");
   }
   PointCloud cloud;

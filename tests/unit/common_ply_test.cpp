@@ -1,5 +1,7 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -94,7 +96,9 @@ TEST(Ply, BrokenFilesNameTheProblem) {
   cloud.points = {{1, 2, 3}, {4, 5, 6}};
   WritePly(path.string(), cloud);
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 4);
-  EXPECT_NE(ErrorOf(path).find("element 'vertex' 1 of 2: the file is truncated"), std::string::npos) << ErrorOf(path);
+  EXPECT_NE(ErrorOf(path).find("element 'vertex' declares 2 records, more than the 20 bytes after the header can hold"),
+            std::string::npos)
+      << ErrorOf(path);
 
   WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n");
   EXPECT_NE(ErrorOf(path).find("header line 4: unknown property type 'quad'"), std::string::npos) << ErrorOf(path);
@@ -116,6 +120,60 @@ TEST(Ply, BrokenFilesNameTheProblem) {
   EXPECT_NE(ErrorOf(path).find("not a PLY file"), std::string::npos) << ErrorOf(path);
   std::filesystem::remove(path);
   EXPECT_NE(ErrorOf(path).find("cannot open"), std::string::npos) << ErrorOf(path);
+}
+
+void WriteBytes(const std::filesystem::path& path, const std::string& header, const std::vector<float>& body) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << header;
+  out.write(reinterpret_cast<const char*>(body.data()), static_cast<std::streamsize>(body.size() * sizeof(float)));
+}
+
+TEST(Ply, CountsTheFileCannotHoldAreRefusedBeforeAnythingIsAllocated) {
+  const auto path = TempPath("vantage_common_ply_hostile.ply");
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  // 2^62 records of 12 bytes: the block's size would wrap to 0 in 64 bits, and the reader would walk off it.
+  WriteBytes(path, "ply\nformat binary_little_endian 1.0\nelement vertex 4611686018427387904\n" + xyz + "end_header\n",
+             {1, 2, 3});
+  EXPECT_NE(ErrorOf(path).find("element 'vertex' declares 4611686018427387904 records, more than the 12 bytes"),
+            std::string::npos)
+      << ErrorOf(path);
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1000000000000\n" + xyz + "end_header\n1 2 3\n");
+  EXPECT_NE(ErrorOf(path).find("element 'vertex' declares 1000000000000 records"), std::string::npos) << ErrorOf(path);
+  // Faces count too: one vertex fits, a billion faces after it do not.
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
+                      "element face 1000000000\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n3 0 0 0\n");
+  EXPECT_NE(ErrorOf(path).find("element 'face' declares 1000000000 records"), std::string::npos) << ErrorOf(path);
+  // The tightest legal ascii file (no newline at its end) still reads.
+  WriteText(path, "ply\nformat ascii 1.0\nelement vertex 2\n" + xyz + "end_header\n1 2 3 4 5 6");
+  EXPECT_EQ(ReadPlyData(path.string()).vertices.size(), 2u);
+  std::filesystem::remove(path);
+}
+
+TEST(Ply, ListCountsAndFaceIndexesAreCheckedBeforeTheyAreCast) {
+  const auto path = TempPath("vantage_common_ply_lists.ply");
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list float float vertex_indices\nend_header\n";
+  const std::vector<float> vertices = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  auto with_face = [&](std::vector<float> face) {
+    std::vector<float> body = vertices;
+    body.insert(body.end(), face.begin(), face.end());
+    return body;
+  };
+  WriteBytes(path, header, with_face({std::nanf(""), 0, 1, 2}));
+  EXPECT_NE(ErrorOf(path).find("element 'face' 0 of 1: a list of nan items"), std::string::npos) << ErrorOf(path);
+  WriteBytes(path, header, with_face({2.5f, 0, 1, 2}));
+  EXPECT_NE(ErrorOf(path).find("a list of 2.500000 items"), std::string::npos) << ErrorOf(path);
+  WriteBytes(path, header, with_face({3, 0, -1, 2}));
+  EXPECT_NE(ErrorOf(path).find("element 'face' 0: vertex index -1.000000 is not a vertex number"), std::string::npos)
+      << ErrorOf(path);
+  WriteBytes(path, header, with_face({3, 0, 1e30f, 2}));
+  EXPECT_NE(ErrorOf(path).find("is not a vertex number"), std::string::npos) << ErrorOf(path);
+  WriteBytes(path, header, with_face({3, 0, 1, 2}));
+  const PlyData mesh = ReadPlyData(path.string());
+  ASSERT_EQ(mesh.faces.size(), 1u);
+  EXPECT_EQ(mesh.faces[0], (std::vector<std::uint32_t>{0, 1, 2}));
+  std::filesystem::remove(path);
 }
 
 TEST(Ply, ReadsTheKittiPair) {

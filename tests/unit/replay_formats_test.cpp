@@ -92,7 +92,9 @@ TEST(Pcd, BrokenFilesNameTheFile) {
   // problem.
   auto path = TempFile("truncated.pcd", BinaryPcd(3, {{1, 2, 3, 4}}));
   std::string error = ErrorOf([&] { ReadPcd(path.string()); });
-  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
+  EXPECT_NE(error.find(path.string() + ": the header declares 3 points (29 bytes each), more than the 29 bytes"),
+            std::string::npos)
+      << error;
   path = TempFile("fields.pcd", "VERSION .5\nFIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 0\nDATA ascii\n");
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("lack x, y or z"), std::string::npos);
   path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
@@ -111,6 +113,35 @@ TEST(Pcd, BrokenFilesNameTheFile) {
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("the header ends without a DATA line"), std::string::npos);
   fs::remove(path);
   EXPECT_NE(ErrorOf([&] { ReadPcd("no/such/file.pcd"); }).find("no/such/file.pcd: cannot open"), std::string::npos);
+}
+
+// PCL sizes its buffer from the header: these few bytes would ask it for exabytes, or wrap width × height to 1.
+TEST(Pcd, DeclaredSizesTheFileCannotHoldAreRefusedBeforePclAllocates) {
+  const std::string fields = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  const std::string point(12, '\0');
+  struct Case {
+    std::string name, header, expected;
+  };
+  const std::vector<Case> cases = {
+      {"points.pcd", "WIDTH 1\nHEIGHT 1\nPOINTS 1000000000000\nDATA binary\n", "declares 1000000000000 points"},
+      {"grid.pcd", "WIDTH 4294967296\nHEIGHT 4294967296\nPOINTS 1\nDATA binary\n", "declares 18446744073709551615"},
+      {"ascii.pcd", "WIDTH 100000\nHEIGHT 1\nPOINTS 100000\nDATA ascii\n", "declares 100000 points"},
+      {"lzf.pcd", "WIDTH 100000\nHEIGHT 1\nPOINTS 100000\nDATA binary_compressed\n", "declares 100000 points"},
+      {"count.pcd", "WIDTH -1\nHEIGHT 1\nPOINTS 1\nDATA binary\n", "header line 6: '-1' is not a count"},
+  };
+  for (const Case& test : cases) {
+    const fs::path path = TempFile(test.name, fields + test.header + point);
+    const std::string error = ErrorOf([&] { ReadPcd(path.string()); });
+    EXPECT_NE(error.find(path.string() + ": "), std::string::npos) << test.name << ": " << error;
+    EXPECT_NE(error.find(test.expected), std::string::npos) << test.name << ": " << error;
+    fs::remove(path);
+  }
+  const fs::path wide = TempFile("wide.pcd",
+                                 "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 16\nTYPE F F F\nWIDTH 1\nPOINTS 1\n"
+                                 "DATA binary\n" +
+                                     std::string(24, '\0'));
+  EXPECT_NE(ErrorOf([&] { ReadPcd(wide.string()); }).find("field 3 has SIZE 16"), std::string::npos);
+  fs::remove(wide);
 }
 
 TEST(XyzText, CommentsSeparatorsCountLineAndIntensity) {

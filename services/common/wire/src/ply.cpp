@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -182,7 +184,10 @@ class RecordReader {
           continue;
         }
         const double count = Next(property.count_type, element, r);
-        if (count < 0 || count > 1e6) Fail(element, r, "a list of " + std::to_string(count) + " items");
+        // Written so that NaN fails too: a float count type is legal PLY, and casting NaN to an integer is undefined.
+        if (!(count >= 0 && count <= 1e6 && count == std::floor(count))) {
+          Fail(element, r, "a list of " + std::to_string(count) + " items");
+        }
         values.push_back(count);
         for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i)
           values.push_back(Next(property.type, element, r));
@@ -212,6 +217,44 @@ class RecordReader {
   Format format_;
   const std::string& path_;
 };
+
+// The fewest bytes one record of `element` can take: its scalars' sizes in binary (a list at least its count), and in
+// ascii a digit and a separator per value.
+std::size_t MinimumRecordBytes(const Element& element, Format format) {
+  std::size_t bytes = 0;
+  for (const Property& property : element.properties) {
+    if (format == Format::kAscii) {
+      bytes += 2;
+    } else {
+      bytes += SizeOf(property.is_list ? property.count_type : property.type);
+    }
+  }
+  return bytes;
+}
+
+// A header may declare any count; before anything is allocated for it, every element's records must fit in the bytes
+// that follow the header.
+void CheckCountsFitTheFile(const Header& header, std::uintmax_t body_bytes, const std::string& path) {
+  // In ascii the file's last value needs no separator after it.
+  const std::uintmax_t available = header.format == Format::kAscii ? body_bytes + 1 : body_bytes;
+  std::uintmax_t needed = 0;
+  for (const Element& element : header.elements) {
+    const std::size_t record_bytes = MinimumRecordBytes(element, header.format);
+    if (record_bytes == 0) {
+      if (element.count > 0 && element.name == "vertex") {
+        throw std::runtime_error(path + ": element 'vertex' has no properties");
+      }
+      continue;
+    }
+    const std::uintmax_t room = available - needed;
+    if (element.count > room / record_bytes) {
+      throw std::runtime_error(path + ": element '" + element.name + "' declares " + std::to_string(element.count) +
+                               " records, more than the " + std::to_string(body_bytes) +
+                               " bytes after the header can hold (the file is truncated or the header is wrong)");
+    }
+    needed += element.count * record_bytes;
+  }
+}
 
 // Binary elements without lists have a fixed stride, so they are read in one block (the common case of big clouds).
 bool ReadFixedBlock(std::istream& in, const Header& header, const Element& element, const std::string& path,
@@ -260,6 +303,9 @@ PlyData ReadPlyData(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   const Header header = ReadHeader(in, path);
+  const auto body_start = static_cast<std::uintmax_t>(in.tellg());
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path);
+  CheckCountsFitTheFile(header, file_bytes > body_start ? file_bytes - body_start : 0, path);
   PlyData data;
   bool has_vertices = false;
   RecordReader reader(in, header.format, path);
@@ -292,7 +338,15 @@ PlyData ReadPlyData(const std::string& path) {
         const std::size_t start = starts[indices];
         const auto count = static_cast<std::size_t>(values[start]);
         std::vector<std::uint32_t>& face = data.faces.emplace_back();
-        for (std::size_t i = 0; i < count; ++i) face.push_back(static_cast<std::uint32_t>(values[start + 1 + i]));
+        for (std::size_t i = 0; i < count; ++i) {
+          const double index = values[start + 1 + i];
+          // Checked before the cast, which is undefined for a negative, huge or NaN value.
+          if (!(index >= 0 && index < 4294967296.0 && index == std::floor(index))) {
+            throw std::runtime_error(path + ": element 'face' " + std::to_string(data.faces.size() - 1) +
+                                     ": vertex index " + std::to_string(index) + " is not a vertex number");
+          }
+          face.push_back(static_cast<std::uint32_t>(index));
+        }
       };
     }
     if (!ReadFixedBlock(in, header, element, path, on_record)) reader.ReadAll(element, on_record);
