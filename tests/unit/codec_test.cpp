@@ -66,8 +66,63 @@ TEST(Codec, NanPointsAreRejectedOnBothSides) {
   EXPECT_THROW(UnpackCloud(PackCloudFloat32(cloud)), CodecError);
 }
 
-TEST(Codec, OversizedChunkIsRejected) {
-  EXPECT_THROW(UnpackCloud(PackCloud(RandomCloud(100, false)), 50), CodecError);
+TEST(Codec, OversizedChunkIsRejected) { EXPECT_THROW(UnpackCloud(PackCloud(RandomCloud(100, false)), 50), CodecError); }
+
+std::string SkippableFrame(std::size_t payload_bytes) {
+  std::string frame = {'\x50', '\x2a', '\x4d', '\x18'};  // a skippable frame's magic, little endian
+  for (int byte = 0; byte < 4; ++byte) frame.push_back(static_cast<char>((payload_bytes >> (8 * byte)) & 0xffu));
+  frame.append(payload_bytes, 'x');
+  return frame;
+}
+
+TEST(Codec, HostileChunksAreRefusedWithTheirReason) {
+  const auto error_of = [](const v1::PackedCloud& packed) -> std::string {
+    try {
+      UnpackCloud(packed);
+    } catch (const CodecError& error) {
+      return error.what();
+    }
+    return "";
+  };
+  const v1::PackedCloud one_point = PackCloud(RandomCloud(1, false));
+  ASSERT_EQ(error_of(one_point), "");
+
+  // A huge quantum turns every delta into an infinity (and voxel keys into undefined casts downstream).
+  v1::PackedCloud packed = one_point;
+  packed.set_quantum_m(1e308);
+  EXPECT_NE(error_of(packed).find("quantum_m"), std::string::npos) << error_of(packed);
+  packed.set_quantum_m(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_NE(error_of(packed).find("quantum_m"), std::string::npos) << error_of(packed);
+
+  // A legal quantum that scales legal deltas beyond any building site.
+  PointCloud far;
+  far.points = {{50000.0, 0.0, 0.0}};
+  packed = PackCloud(far);
+  ASSERT_EQ(error_of(packed), "");
+  packed.set_quantum_m(kMaxQuantumM);
+  EXPECT_NE(error_of(packed).find("beyond the codec's"), std::string::npos) << error_of(packed);
+  far.points[0].x() = 2 * kMaxAbsCoordinateM;
+  EXPECT_NE(error_of(PackCloudFloat32(far)).find("beyond the codec's"), std::string::npos);
+  EXPECT_THROW(PackCloud(far), CodecError);
+
+  // Skippable frames after (or before) the real one: a one-point chunk carrying a megabyte.
+  packed = one_point;
+  packed.mutable_data()->append(SkippableFrame(1 << 20));
+  packed.set_crc32(Crc32(packed.data()));
+  EXPECT_NE(error_of(packed).find("more than 12 bytes of contents can compress to"), std::string::npos)
+      << error_of(packed);
+  packed = one_point;
+  packed.mutable_data()->append(SkippableFrame(4));
+  packed.set_crc32(Crc32(packed.data()));
+  EXPECT_NE(error_of(packed).find("more than one zstd frame"), std::string::npos) << error_of(packed);
+  packed = one_point;
+  packed.set_data(SkippableFrame(4) + one_point.data());
+  packed.set_crc32(Crc32(packed.data()));
+  EXPECT_NE(error_of(packed), "");
+
+  CodecSettings settings;
+  settings.quantum_m = 0.0;
+  EXPECT_THROW(PackCloud(RandomCloud(3, false), settings), CodecError);
 }
 
 TEST(Codec, ChunksConcatenateInOrder) {

@@ -1,5 +1,6 @@
 #include "vantage/wire/codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -49,6 +50,21 @@ void CheckIntensities(const PointCloud& cloud) {
   }
 }
 
+void CheckQuantum(double quantum_m) {
+  if (!(quantum_m >= kMinQuantumM && quantum_m <= kMaxQuantumM)) {
+    throw CodecError("quantum_m " + std::to_string(quantum_m) + " is outside [" + std::to_string(kMinQuantumM) + ", " +
+                     std::to_string(kMaxQuantumM) + "] m");
+  }
+}
+
+void CheckCoordinate(double value, std::size_t point) {
+  if (!std::isfinite(value)) throw CodecError("point " + std::to_string(point) + " has a NaN or infinite coordinate");
+  if (std::abs(value) > kMaxAbsCoordinateM) {
+    throw CodecError("point " + std::to_string(point) + " has a coordinate of " + std::to_string(value) +
+                     " m, beyond the codec's " + std::to_string(kMaxAbsCoordinateM) + " m");
+  }
+}
+
 v1::PackedCloud Finish(v1::PackedCloud::Encoding encoding, const PointCloud& cloud, const std::string& raw,
                        const CodecSettings& settings) {
   v1::PackedCloud packed;
@@ -70,10 +86,12 @@ std::uint32_t Crc32(const std::string& bytes) {
 
 v1::PackedCloud PackCloud(const PointCloud& cloud, const CodecSettings& settings) {
   CheckIntensities(cloud);
+  CheckQuantum(settings.quantum_m);
   const std::size_t n = cloud.size();
   std::string raw;
   raw.reserve(n * BytesPerPoint(v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD, cloud.has_intensity()));
-  const double limit = settings.quantum_m * static_cast<double>(std::numeric_limits<std::int32_t>::max());
+  const double limit =
+      std::min(kMaxAbsCoordinateM, settings.quantum_m * static_cast<double>(std::numeric_limits<std::int32_t>::max()));
   for (int axis = 0; axis < 3; ++axis) {
     std::vector<std::uint32_t> deltas(n);
     std::int64_t previous = 0;
@@ -130,14 +148,14 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) 
   PointCloud cloud;
   cloud.points.resize(n);
   if (encoding == v1::PackedCloud::ENCODING_QUANTIZED_DELTA_ZSTD) {
-    if (!(packed.quantum_m() > 0.0) || !std::isfinite(packed.quantum_m()))
-      throw CodecError("chunk has no valid quantum_m");
+    CheckQuantum(packed.quantum_m());
     for (int axis = 0; axis < 3; ++axis) {
       const std::vector<std::uint32_t> deltas = ReadShuffled(raw, static_cast<std::size_t>(axis) * 4 * n, n);
       std::int64_t value = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        value += UnZigZag(deltas[i]);
+        value += UnZigZag(deltas[i]);  // at most 2^24 deltas of 2^31 each: no int64 overflow
         cloud.points[i][axis] = static_cast<double>(value) * packed.quantum_m();
+        CheckCoordinate(cloud.points[i][axis], i);
       }
     }
     if (has_intensity) {
@@ -152,9 +170,7 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) 
       float xyz[3];
       std::memcpy(xyz, raw.data() + 12 * i, sizeof(xyz));
       for (int axis = 0; axis < 3; ++axis) {
-        if (!std::isfinite(xyz[axis])) {
-          throw CodecError("point " + std::to_string(i) + " has a NaN or infinite coordinate");
-        }
+        CheckCoordinate(xyz[axis], i);
         cloud.points[i][axis] = xyz[axis];
       }
     }

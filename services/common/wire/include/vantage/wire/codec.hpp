@@ -14,6 +14,13 @@ struct CodecError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What a decoded coordinate may be, in the sender's frame: 100 km holds any building site, and keeps every voxel key
+// of the services (voxels down to 0.1 mm) inside a 32-bit integer, so no float-to-integer cast downstream overflows.
+inline constexpr double kMaxAbsCoordinateM = 1.0e5;
+// The quantum a chunk may declare: below 1 µm a 32-bit delta spans only metres; above 1 cm it loses the scan.
+inline constexpr double kMinQuantumM = 1.0e-6;
+inline constexpr double kMaxQuantumM = 0.01;
+
 struct CodecSettings {
   double quantum_m = 0.0001;  // 0.1 mm, a tenth of the scanner's range noise
   int zstd_level = 3;
@@ -26,8 +33,9 @@ v1::PackedCloud PackCloud(const PointCloud& cloud, const CodecSettings& settings
 // receiver's decoder that validates.
 v1::PackedCloud PackCloudFloat32(const PointCloud& cloud, const CodecSettings& settings = {});
 
-// Unpacks and validates: known encoding, CRC, exact decompressed size, finite coordinates, point count within
-// `max_points`. Throws CodecError naming the problem.
+// Unpacks and validates: known encoding, CRC, one zstd frame no bigger than its contents can compress to, exact
+// decompressed size, quantum within [kMinQuantumM, kMaxQuantumM], finite coordinates within kMaxAbsCoordinateM, point
+// count within `max_points`. Throws CodecError naming the problem.
 PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points = 1u << 24);
 
 // Splits a cloud into chunks of at most `settings.max_points_per_chunk` points, packed.
