@@ -34,7 +34,7 @@ vantage_unit_test(nbv_gain_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_path_test vantage_nbv)
 vantage_unit_test(nbv_plan_test vantage_nbv vantage_test_support)
 vantage_unit_test(nbv_down_projection_test vantage_nbv)
-vantage_unit_test(nbv_map_snapshot_test vantage_nbv vantage_test_support)
+vantage_unit_test(nbv_map_snapshot_test vantage_nbv vantage_test_support zstd::libzstd_shared)
 vantage_unit_test(nbv_settings_test vantage_nbv)
 # The strategies alone, without a planning run.
 vantage_unit_test(nbv_strategy_test vantage_nbv vantage_test_support)

@@ -1,7 +1,14 @@
 // OccupancyMap::Serialize / Deserialize: a map read back from its snapshot plans as the original does, takes later
 // scans as the original does, and rebuilds at another resolution from the scans it carries; bad blobs are refused.
 
+#include <sys/resource.h>
+#include <zstd.h>
+
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -88,6 +95,75 @@ TEST(NbvMapSnapshot, RefusesBadBlobs) {
   flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x5a);
   EXPECT_THROW(OccupancyMap::Deserialize(flipped), std::runtime_error);
   EXPECT_THROW(OccupancyMap::Deserialize(blob, 1000), std::runtime_error);  // above the size limit
+}
+
+std::string Decompress(const std::string& blob) {
+  std::string raw(ZSTD_getFrameContentSize(blob.data(), blob.size()), '\0');
+  raw.resize(ZSTD_decompress(raw.data(), raw.size(), blob.data(), blob.size()));
+  return raw;
+}
+std::string Compress(const std::string& raw) {
+  std::string blob(ZSTD_compressBound(raw.size()), '\0');
+  blob.resize(ZSTD_compress(blob.data(), blob.size(), raw.data(), raw.size(), 1));
+  return blob;
+}
+std::string ErrorOf(const std::string& blob) {
+  try {
+    OccupancyMap::Deserialize(blob);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// A snapshot's contents are checked like any outside input: its settings, its scans' origins, ranges and points.
+TEST(NbvMapSnapshot, RefusesContentsOutOfRange) {
+  OccupancyMap map;
+  ScanAt(map, {2.0, 2.5});
+  const std::string raw = Decompress(map.Serialize());
+  ASSERT_EQ(ErrorOf(Compress(raw)), "");
+  const std::size_t settings_at = 8 + 4;  // after the magic and the settings' size
+  auto with_double_at = [&](std::size_t offset, double value) {
+    std::string changed = raw;
+    std::memcpy(changed.data() + offset, &value, sizeof value);
+    return Compress(changed);
+  };
+  EXPECT_NE(ErrorOf(with_double_at(settings_at, std::nan(""))).find("settings: resolution_m is nan"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with_double_at(settings_at, 1e-9)).find("resolution_m is 1e-09"), std::string::npos);
+  EXPECT_NE(ErrorOf(with_double_at(settings_at + 8, -1.0)).find("stored_point_voxel_m is -1"), std::string::npos);
+  // The first scan's fields follow the second octree flag: find them from the end of the first octree.
+  std::uint64_t tree_bytes = 0;
+  std::memcpy(&tree_bytes, raw.data() + settings_at + sizeof(OccupancyMapSettings), 8);
+  const std::size_t flag_at = settings_at + sizeof(OccupancyMapSettings) + 8 + tree_bytes;
+  ASSERT_EQ(raw[flag_at], 0) << "the map has no second octree";
+  const std::size_t scan_at = flag_at + 1 + 8;  // after the flag and the scan count
+  auto with_float_at = [&](std::size_t offset, float value) {
+    std::string changed = raw;
+    std::memcpy(changed.data() + offset, &value, sizeof value);
+    return Compress(changed);
+  };
+  EXPECT_NE(ErrorOf(with_float_at(scan_at, std::numeric_limits<float>::infinity())).find("origin is inf"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(with_double_at(scan_at + 12, 1e300)).find("max_range_m is"), std::string::npos);
+  EXPECT_NE(ErrorOf(with_double_at(scan_at + 20, -400.0)).find("min_elevation_deg is -400"), std::string::npos);
+  EXPECT_NE(ErrorOf(with_double_at(scan_at + 28, -89.0)).find("elevations are reversed"), std::string::npos);
+}
+
+// A frame header can declare any size in a few bytes; what is allocated must follow what the frame holds.
+TEST(NbvMapSnapshot, AFrameDeclaringGigabytesAllocatesWhatItHolds) {
+  std::string frame = {'\x28', '\xb5', '\x2f', '\xfd'};  // zstd's magic
+  frame.push_back('\xc0');                               // an 8-byte content size, no single segment
+  frame.push_back('\x50');                               // a 1 MiB window
+  const std::uint64_t declared = 1536ull << 20;
+  for (int byte = 0; byte < 8; ++byte) frame.push_back(static_cast<char>((declared >> (8 * byte)) & 0xffu));
+  frame += std::string{'\x51', '\x00', '\x00'} + std::string(10, 'x');  // a last raw block of 10 bytes
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  EXPECT_NE(ErrorOf(frame), "");
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 * 1024) << "kB of peak memory for a 27-byte snapshot";
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vantage/geometry/point_cloud_ops.hpp"
+#include "vantage/geometry/settings_check.hpp"
 
 namespace vantage::nbv {
 
@@ -12,9 +13,28 @@ std::size_t VoxelGrid::CountState(VoxelState state) const {
   return static_cast<std::size_t>(std::count(states.begin(), states.end(), state));
 }
 
+std::optional<std::string> OccupancyMapSettings::Validate() const {
+  SettingsCheck check;
+  // NbvSettings' bounds for the map voxel; the stored points must stay finer than any voxel the map is rebuilt at.
+  check.Range("resolution_m", resolution_m, 0.02, 2.0, "m")
+      .Range("stored_point_voxel_m", stored_point_voxel_m, 0.001, 0.5, "m")
+      .Range("obstacle_cell_m", obstacle_cell_m, 0.01, 2.0, "m")
+      .Range("obstacle_min_z_m", obstacle_min_z_m, -10.0, 10.0, "m")
+      .Range("obstacle_max_z_m", obstacle_max_z_m, -10.0, 10.0, "m")
+      .Require(obstacle_min_z_m < obstacle_max_z_m, "obstacle_min_z_m must be below obstacle_max_z_m")
+      .Range("roi_trim_fraction", roi_trim_fraction, 0.0, 0.25, "(a share per side)");
+  return check.error();
+}
+
+void CheckResolution(double resolution_m) {
+  if (const auto error = SettingsCheck().Range("resolution_m", resolution_m, 0.02, 2.0, "m").error()) {
+    throw std::invalid_argument(*error);
+  }
+}
+
 OccupancyMap::OccupancyMap(OccupancyMapSettings settings)
     : settings_(settings), tree_(std::make_unique<octomap::OcTree>(settings.resolution_m)) {
-  if (settings_.resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+  if (const auto error = settings_.Validate()) throw std::invalid_argument("occupancy map settings: " + *error);
 }
 
 void OccupancyMap::InsertScan(const PointCloud& mission_points, const Eigen::Vector3d& origin, double max_range_m) {
@@ -49,7 +69,7 @@ void OccupancyMap::Insert(octomap::OcTree& tree, const StoredScan& scan) {
 }
 
 void OccupancyMap::SetResolution(double resolution_m) {
-  if (resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+  CheckResolution(resolution_m);
   if (resolution_m == settings_.resolution_m) return;
   if (prepared_ && prepared_resolution_m_ == resolution_m) {
     std::swap(tree_, prepared_);
@@ -63,7 +83,7 @@ void OccupancyMap::SetResolution(double resolution_m) {
 }
 
 void OccupancyMap::PrepareResolution(double resolution_m) {
-  if (resolution_m <= 0.0) throw std::invalid_argument("resolution_m must be positive");
+  CheckResolution(resolution_m);
   if (resolution_m == settings_.resolution_m || (prepared_ && prepared_resolution_m_ == resolution_m)) return;
   prepared_ = std::make_unique<octomap::OcTree>(resolution_m);
   prepared_resolution_m_ = resolution_m;

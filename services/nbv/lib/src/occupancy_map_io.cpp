@@ -5,8 +5,10 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <type_traits>
 
@@ -103,13 +105,55 @@ std::string WriteTree(const octomap::OcTree& tree) {
 }
 
 std::unique_ptr<octomap::OcTree> ReadTree(double resolution_m, const std::string& bytes) {
-  if (!(resolution_m > 0.0)) throw std::runtime_error("map snapshot holds an octree without a resolution");
+  try {
+    CheckResolution(resolution_m);
+  } catch (const std::invalid_argument& error) {
+    throw std::runtime_error(std::string("map snapshot holds an octree of ") + error.what());
+  }
   auto tree = std::make_unique<octomap::OcTree>(resolution_m);
   std::istringstream in(bytes, std::ios::binary);
   if (!tree->readData(in)) throw std::runtime_error("map snapshot's octree is corrupt");
   if (in.tellg() != static_cast<std::streamoff>(bytes.size()))
     throw std::runtime_error("map snapshot's octree is corrupt");
   return tree;
+}
+
+// Decompresses into a buffer that doubles as the frame produces bytes, so memory follows what the frame really
+// holds: a few bytes can declare any content size.
+std::string DecompressBounded(const std::string& bytes, std::uint64_t max_raw_bytes) {
+  const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
+  if (declared == ZSTD_CONTENTSIZE_ERROR || declared == ZSTD_CONTENTSIZE_UNKNOWN)
+    throw std::runtime_error("map snapshot is not a zstd frame");
+  if (declared > max_raw_bytes) throw std::runtime_error("map snapshot is larger than the limit");
+  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  ZSTD_inBuffer in{bytes.data(), bytes.size(), 0};
+  std::string raw;
+  std::size_t produced = 0;
+  while (true) {
+    if (produced == raw.size()) {
+      // One byte beyond the declared size, so a frame that holds more is caught rather than cut.
+      if (raw.size() > declared) throw std::runtime_error("map snapshot holds more than its frame declares");
+      raw.resize(static_cast<std::size_t>(
+          std::min<unsigned long long>(declared + 1, std::max<std::size_t>(1u << 20, 2 * raw.size()))));
+    }
+    ZSTD_outBuffer out{raw.data(), raw.size(), produced};
+    const std::size_t hint = ZSTD_decompressStream(context.get(), &out, &in);
+    if (ZSTD_isError(hint))
+      throw std::runtime_error(std::string("map snapshot is corrupt: ") + ZSTD_getErrorName(hint));
+    produced = out.pos;
+    if (hint == 0) break;  // the frame is decoded, checksum included
+    if (in.pos == in.size && out.pos < out.size) throw std::runtime_error("map snapshot is truncated");
+  }
+  if (produced != declared) throw std::runtime_error("map snapshot holds other than its frame declares");
+  if (in.pos != in.size) throw std::runtime_error("map snapshot has bytes after its frame");
+  raw.resize(produced);
+  return raw;
+}
+
+void CheckFiniteWithin(double value, double limit, const char* what) {
+  if (!(std::isfinite(value) && std::abs(value) <= limit)) {
+    throw std::runtime_error(std::string("map snapshot holds a scan whose ") + what + " is " + std::to_string(value));
+  }
 }
 
 }  // namespace
@@ -164,20 +208,16 @@ std::string OccupancyMap::Serialize() const {
 }
 
 OccupancyMap OccupancyMap::Deserialize(const std::string& bytes, std::uint64_t max_raw_bytes) {
-  const unsigned long long raw_size = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
-  if (raw_size == ZSTD_CONTENTSIZE_ERROR || raw_size == ZSTD_CONTENTSIZE_UNKNOWN)
-    throw std::runtime_error("map snapshot is not a zstd frame");
-  if (raw_size > max_raw_bytes) throw std::runtime_error("map snapshot is larger than the limit");
-  std::string raw(raw_size, '\0');
-  const std::size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
-  if (ZSTD_isError(size) || size != raw_size) throw std::runtime_error("map snapshot is truncated or corrupt");
+  const std::string raw = DecompressBounded(bytes, max_raw_bytes);
 
   Reader reader(raw);
   const auto magic = reader.Get<std::array<char, 8>>();
   if (!std::equal(magic.begin(), magic.end(), kMagic)) throw std::runtime_error("not a Vantage map snapshot");
   if (reader.Get<std::uint32_t>() != sizeof(OccupancyMapSettings))
     throw std::runtime_error("map snapshot was written with other map settings");
-  OccupancyMap map(reader.Get<OccupancyMapSettings>());
+  const auto settings = reader.Get<OccupancyMapSettings>();
+  if (const auto error = settings.Validate()) throw std::runtime_error("map snapshot's settings: " + *error);
+  OccupancyMap map(settings);
   map.tree_ = ReadTree(map.settings_.resolution_m, reader.GetBytes());
   if (reader.Get<std::uint8_t>() != 0) {
     map.prepared_resolution_m_ = reader.Get<double>();
@@ -191,8 +231,18 @@ OccupancyMap OccupancyMap::Deserialize(const std::string& bytes, std::uint64_t m
     scan.max_range_m = reader.Get<double>();
     scan.min_elevation_deg = reader.Get<double>();
     scan.max_elevation_deg = reader.Get<double>();
+    // The limits of the codec (100 km) and of a scanner (10 km; -1 is InsertScan's "no limit").
+    for (int axis = 0; axis < 3; ++axis) CheckFiniteWithin(scan.origin(axis), 1e5, "origin");
+    if (scan.max_range_m != -1.0) CheckFiniteWithin(scan.max_range_m, 1e4, "max_range_m");
+    if (!(scan.max_range_m == -1.0 || scan.max_range_m > 0.0))
+      throw std::runtime_error("map snapshot holds a scan whose max_range_m is " + std::to_string(scan.max_range_m));
+    CheckFiniteWithin(scan.min_elevation_deg, 90.0, "min_elevation_deg");
+    CheckFiniteWithin(scan.max_elevation_deg, 90.0, "max_elevation_deg");
+    if (scan.min_elevation_deg > scan.max_elevation_deg)
+      throw std::runtime_error("map snapshot holds a scan whose elevations are reversed");
     const std::vector<float> coordinates = reader.GetShuffled();
     if (coordinates.size() % 3 != 0) throw std::runtime_error("map snapshot holds a partial point");
+    for (const float coordinate : coordinates) CheckFiniteWithin(coordinate, 1e5, "point coordinate");
     scan.points.reserve(coordinates.size() / 3);
     for (std::size_t k = 0; k < coordinates.size(); k += 3)
       scan.points.push_back(coordinates[k], coordinates[k + 1], coordinates[k + 2]);

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -25,6 +26,9 @@ struct OccupancyMapSettings {
   double obstacle_min_z_m = 0.1;     // a little above the floor (z = 0), so floor points are no obstacle
   double obstacle_max_z_m = 1.5;     // robot height
   double roi_trim_fraction = 0.001;  // occupied voxels ignored per side when bounding the ROI (stray returns)
+
+  // Empty when every field is within its range; else the first that is not. A snapshot's settings are checked too.
+  std::optional<std::string> Validate() const;
 };
 
 struct Hash2i {
@@ -42,6 +46,9 @@ struct RegionOfInterest {
 
 // The mission's occupancy map (BIMBot Algorithm 2, lines 1-4): an OctoMap OcTree fed with every registered scan from
 // its scanner origin. Unknown = `search()` returns null. Keeps the scans so it can be rebuilt at another resolution.
+// Throws std::invalid_argument unless `resolution_m` is a map voxel NbvSettings allows (0.02 to 2 m).
+void CheckResolution(double resolution_m);
+
 class OccupancyMap {
  public:
   explicit OccupancyMap(OccupancyMapSettings settings = {});
