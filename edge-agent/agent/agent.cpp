@@ -9,6 +9,7 @@
 #include "agent/step_times.hpp"
 #include "agent/uuid.hpp"
 #include "vantage/geometry/pose.hpp"
+#include "vantage/geometry/settings_check.hpp"
 #include "vantage/rpc/retry.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"
@@ -115,9 +116,22 @@ int Agent::Run() {
         if (settings_.max_missions > 0 && missions_done_ >= settings_.max_missions) return 0;
         break;
       case v1::Task::KIND_SCAN:
+        if (task.mission_id() == refused_mission_id_) {
+          // Refused and not ended: no progress, so an agent left with only this mission gives up at max_idle_s.
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          break;
+        }
         MarkProgress();
+        if (const std::optional<std::string> invalid = CheckTask(task)) {
+          // Carried out, such a task would crash or exhaust the robot; the mission ends with the reason instead.
+          spdlog::error("event=task_refused mission={} sequence={} reason=\"{}\"", task.mission_id(),
+                        task.scan_sequence(), *invalid);
+          refused_mission_id_ = task.mission_id();
+          EndMissionWithoutData(task.mission_id(), "the robot cannot carry out its task: " + *invalid);
+          break;
+        }
         if (!ExecuteScan(task)) {
-          EndMissionWithoutData(task.mission_id());
+          EndMissionWithoutData(task.mission_id(), "the scanner has no scan left");
           return 0;
         }
         break;
@@ -269,10 +283,10 @@ bool Agent::ExecuteScan(const v1::Task& task) {
   return true;
 }
 
-void Agent::EndMissionWithoutData(const std::string& mission_id) {
+void Agent::EndMissionWithoutData(const std::string& mission_id, const std::string& reason) {
   // The robot gateway has no call for "this robot can scan no more", so the mission is ended through the fleet API
   // of the same server: aborted, with everything taken so far stored and registered.
-  spdlog::info("event=mission_end_requested mission={} reason=\"the scanner has no scan left\"", mission_id);
+  spdlog::info("event=mission_end_requested mission={} reason=\"{}\"", mission_id, reason);
   double delay_s = settings_.backoff_initial_s;
   for (int attempt = 0; attempt < settings_.permanent_failure_attempts; ++attempt) {
     v1::GetMissionRequest request;
@@ -282,7 +296,7 @@ void Agent::EndMissionWithoutData(const std::string& mission_id) {
     context.set_deadline(DeadlineIn(settings_.call_deadline_s));
     const grpc::Status status = fleet_->AbortMission(&context, request, &mission);
     if (status.ok()) {
-      std::printf("mission %s ended: the scanner has no scan left (state %s)\n", mission_id.c_str(),
+      std::printf("mission %s ended: %s (state %s)\n", mission_id.c_str(), reason.c_str(),
                   v1::MissionState_Name(mission.state()).c_str());
       std::fflush(stdout);
       return;
@@ -291,8 +305,7 @@ void Agent::EndMissionWithoutData(const std::string& mission_id) {
     if (!IsTransient(status.error_code())) break;
     Backoff(delay_s);
   }
-  std::printf("mission %s: the scanner has no scan left; the mission could not be ended from here\n",
-              mission_id.c_str());
+  std::printf("mission %s: %s; the mission could not be ended from here\n", mission_id.c_str(), reason.c_str());
   std::fflush(stdout);
 }
 
@@ -361,6 +374,26 @@ Agent::UploadOutcome Agent::TryUpload(const SpooledScan& scan, std::string& erro
   }
   error = status.error_message() + " (code " + std::to_string(static_cast<int>(status.error_code())) + ")";
   return IsTransient(status.error_code()) ? UploadOutcome::kRetry : UploadOutcome::kRefused;
+}
+
+std::optional<std::string> Agent::CheckTask(const v1::Task& task) const {
+  if (const auto error = CheckScanSettings(EffectiveScanSettings(task.scanner()))) {
+    return "the scanner settings (with this robot's defaults): " + *error;
+  }
+  if (const auto error = CheckPose(task.odom_from_mission(), "odom_from_mission")) return error;
+  constexpr int kMaxWaypoints = 100'000;
+  if (task.path_size() > kMaxWaypoints) {
+    return "the path has " + std::to_string(task.path_size()) + " waypoints, more than " +
+           std::to_string(kMaxWaypoints);
+  }
+  SettingsCheck check;
+  for (int i = 0; i < task.path_size() && !check.error(); ++i) {
+    const std::string name = "path[" + std::to_string(i) + "]";
+    check.Range(name + ".x", task.path(i).x(), -kMaxAbsCoordinateM, kMaxAbsCoordinateM, "m")
+        .Range(name + ".y", task.path(i).y(), -kMaxAbsCoordinateM, kMaxAbsCoordinateM, "m")
+        .Range(name + ".yaw_rad", task.path(i).yaw_rad(), -1000.0, 1000.0, "rad");
+  }
+  return check.error();
 }
 
 drivers::ScanSettings Agent::EffectiveScanSettings(const v1::ScannerSettings& requested) const {

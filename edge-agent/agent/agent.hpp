@@ -59,6 +59,11 @@ struct AgentSettings {
   std::optional<std::string> Validate() const;
 };
 
+// Empty when a sweep's settings are within their ranges and sweep no more directions than a scan may have points
+// (kMaxScanPoints); else the first field that is not. For the agent's defaults and for every task's settings, which
+// come from outside.
+std::optional<std::string> CheckScanSettings(const drivers::ScanSettings& settings);
+
 // The robot's side of stop-scan-plan-go: asks the mission service for a task, drives, scans (and, with a thermal
 // camera, takes MoPATD's thermal sweep), spools, uploads.
 // Every call may fail while the cloud restarts; the agent retries with backoff and carries on.
@@ -82,7 +87,10 @@ class Agent {
   UploadOutcome TryUpload(const SpooledScan& scan, std::string& error);
   // False when the scanner has no scan left to give (a replay past its last recording).
   bool ExecuteScan(const v1::Task& task);
-  void EndMissionWithoutData(const std::string& mission_id);
+  void EndMissionWithoutData(const std::string& mission_id, const std::string& reason);
+  // Empty when a scan task can be carried out: its scanner settings (as the robot would apply them), its path and
+  // its frame are finite and in range; else what is wrong.
+  std::optional<std::string> CheckTask(const v1::Task& task) const;
   drivers::ScanSettings EffectiveScanSettings(const v1::ScannerSettings& requested) const;
 
   void HeartbeatLoop();
@@ -106,6 +114,7 @@ class Agent {
   std::string previous_mission_id_;
   // The last mission whose end the agent was told: the gateway holds the long poll until a newer one comes.
   std::string finished_mission_id_;
+  std::string refused_mission_id_;  // a mission whose task this robot cannot carry out and could not end
   int missions_done_ = 0;
 
   std::chrono::steady_clock::time_point last_progress_;

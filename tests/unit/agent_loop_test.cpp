@@ -1,6 +1,9 @@
 // The agent loop against an in-process RobotGateway that behaves like a mission service restarting: the first
 // upload attempt fails with UNAVAILABLE, the first NextTask too. The agent must retry and deliver both scans intact.
+#include <atomic>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 
 #include <grpcpp/grpcpp.h>
@@ -369,6 +372,110 @@ TEST(AgentLoop, EachScanCarriesItsThermalSweepThroughAFailedUpload) {
   }
   EXPECT_TRUE(spool.Pending().empty());
   std::filesystem::remove_all(directory);
+}
+
+// A mission service whose task the robot cannot carry out (as a hostile or broken cloud could send): the agent must
+// refuse it before it drives or scans, end the mission through the fleet API, and serve on.
+class RefusedTaskCloud final : public v1::RobotGateway::Service, public v1::Fleet::Service {
+ public:
+  explicit RefusedTaskCloud(std::function<void(v1::Task&)> spoil) : spoil_(std::move(spoil)) {}
+
+  grpc::Status RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest*,
+                             v1::RegisterRobotResponse* response) override {
+    response->set_robot_id("robot-1");
+    return grpc::Status::OK;
+  }
+  grpc::Status Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest*, v1::HeartbeatResponse*) override {
+    return grpc::Status::OK;
+  }
+  grpc::Status UploadScan(grpc::ServerContext*, grpc::ServerReader<v1::UploadScanRequest>*,
+                          v1::UploadScanResponse*) override {
+    ++uploads_;
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "no scan was asked for");
+  }
+  grpc::Status NextTask(grpc::ServerContext*, const v1::NextTaskRequest*, v1::Task* task) override {
+    std::lock_guard lock(mutex_);
+    task->set_mission_id("mission-1");
+    if (!aborted_.empty()) {
+      task->set_kind(v1::Task::KIND_DONE);
+      return grpc::Status::OK;
+    }
+    task->set_kind(v1::Task::KIND_SCAN);
+    task->set_scan_sequence(1);
+    task->mutable_scanner()->set_horizontal_step_deg(2.0);
+    task->mutable_scanner()->set_vertical_step_deg(2.0);
+    spoil_(*task);
+    return grpc::Status::OK;
+  }
+  grpc::Status AbortMission(grpc::ServerContext*, const v1::GetMissionRequest* request, v1::Mission* mission) override {
+    std::lock_guard lock(mutex_);
+    aborted_.push_back(request->mission_id());
+    mission->set_mission_id(request->mission_id());
+    mission->set_state(v1::MISSION_STATE_ABORTED);
+    return grpc::Status::OK;
+  }
+
+  std::function<void(v1::Task&)> spoil_;
+  std::mutex mutex_;
+  std::vector<std::string> aborted_;
+  std::atomic<int> uploads_ = 0;
+};
+
+TEST(AgentLoop, ATaskTheRobotCannotCarryOutEndsItsMissionBeforeAnythingMoves) {
+  const std::vector<std::pair<std::string, std::function<void(v1::Task&)>>> spoilers = {
+      {"a 0.001 deg step", [](v1::Task& task) { task.mutable_scanner()->set_horizontal_step_deg(0.001); }},
+      {"a NaN step", [](v1::Task& task) { task.mutable_scanner()->set_vertical_step_deg(std::nan("")); }},
+      // Each within its range, together 18,000 x 7,501 = 135 M rays.
+      {"0.02 deg steps",
+       [](v1::Task& task) {
+         task.mutable_scanner()->set_horizontal_step_deg(0.02);
+         task.mutable_scanner()->set_vertical_step_deg(0.02);
+       }},
+      {"a NaN waypoint",
+       [](v1::Task& task) {
+         task.add_path()->set_x(1.0);
+         task.add_path()->set_y(std::nan(""));
+       }},
+      {"an infinite frame", [](v1::Task& task) { task.mutable_odom_from_mission()->set_x(INFINITY); }},
+  };
+  for (const auto& [name, spoil] : spoilers) {
+    RefusedTaskCloud cloud(spoil);
+    grpc::ServerBuilder builder;
+    int port = 0;
+    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+    builder.RegisterService(static_cast<v1::RobotGateway::Service*>(&cloud));
+    builder.RegisterService(static_cast<v1::Fleet::Service*>(&cloud));
+    const auto server = builder.BuildAndStart();
+    ASSERT_GT(port, 0);
+
+    const sim::World world = sim::MakeTwoRooms(1);
+    const sim::RayCaster caster(world.mesh);
+    sim::SimBase base(world, world.default_start, 1);
+    sim::SimScanner scanner(
+        caster, [&] { return base.TruePose(); }, 1);
+    const auto directory =
+        std::filesystem::temp_directory_path() / ("vantage_agent_refused_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(directory);
+    Spool spool(directory);
+    StateFile state(directory / "state.txt");
+    AgentSettings settings;
+    settings.backoff_initial_s = 0.01;
+    settings.max_idle_s = 10;
+    settings.max_missions = 1;
+    const Eigen::Isometry3d start = base.OdometryPose();
+    {
+      Agent agent(settings,
+                  grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()), base,
+                  scanner, spool, state);
+      EXPECT_EQ(agent.Run(), 0) << name << ": the mission ended, the agent served on to its DONE";
+    }
+    server->Shutdown();
+    EXPECT_EQ(cloud.aborted_, std::vector<std::string>{"mission-1"}) << name;
+    EXPECT_EQ(cloud.uploads_, 0) << name;
+    EXPECT_TRUE(spool.Pending().empty()) << name;
+    EXPECT_TRUE(base.OdometryPose().isApprox(start)) << name << ": the base did not move";
+    std::filesystem::remove_all(directory);
+  }
 }
 
 }  // namespace

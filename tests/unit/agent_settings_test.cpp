@@ -34,6 +34,21 @@ TEST(AgentSettings, EveryRefusalNamesTheFieldValueAndRange) {
       << ErrorOf(settings);
 
   settings = {};
+  settings.default_scan.horizontal_step_deg = 0.02;  // in range, but with 0.02 deg vertically: 135 M rays
+  settings.default_scan.vertical_step_deg = 0.02;
+  EXPECT_NE(ErrorOf(settings).find(
+                "default_scan.horizontal_step_deg and vertical_step_deg (0.02 and 0.02 deg) sweep 135018000 "
+                "directions over -60 to 90 deg"),
+            std::string::npos)
+      << ErrorOf(settings);
+
+  settings = {};
+  settings.default_scan.fov_min_deg = 10.0;
+  settings.default_scan.fov_max_deg = 0.0;
+  EXPECT_NE(ErrorOf(settings).find("default_scan.fov_min_deg must be below fov_max_deg"), std::string::npos)
+      << ErrorOf(settings);
+
+  settings = {};
   settings.scanner_height_m = 0.0;
   EXPECT_NE(ErrorOf(settings).find("scanner_height_m is 0"), std::string::npos) << ErrorOf(settings);
 

@@ -1,7 +1,8 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
 
 #include <grpcpp/grpcpp.h>
 
@@ -23,6 +24,7 @@ class MissionGatewayTest : public testing::StoreFixture {
     RobotGatewaySettings settings;
     settings.limits.max_points_per_chunk = 1000;
     settings.limits.max_chunks_per_scan = 16;
+    settings.limits.max_bytes_per_scan = 64 * 1024;
     settings.max_long_poll = std::chrono::milliseconds(300);
     gateway_ = std::make_unique<RobotGateway>(*store_, notifier_, settings);
     fleet_ = std::make_unique<FleetService>(*store_, notifier_);
@@ -225,12 +227,30 @@ TEST_F(MissionGatewayTest, AnUnknownMissionIsNotFoundAndNothingIsStored) {
 
 TEST_F(MissionGatewayTest, LimitsAndOrderAreEnforced) {
   v1::UploadScanResponse response;
+  // A scan over a limit will never be taken: INVALID_ARGUMENT, which the robot does not retry (RESOURCE_EXHAUSTED is
+  // retryable, and an agent sent it again for ever).
   const grpc::Status too_big = Upload(Header("scan-big", 1, 1001), {PackCloud(Cloud(1001, 0.0))}, response);
-  EXPECT_EQ(too_big.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_EQ(too_big.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(too_big.error_message().find("the limit is 1000"), std::string::npos) << too_big.error_message();
 
   const grpc::Status too_many = Upload(Header("scan-many", 17, 100), {PackCloud(Cloud(100, 0.0))}, response);
-  EXPECT_EQ(too_many.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_EQ(too_many.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+
+  // Within the point limits, but more bytes than the services take in one call: 16 chunks of 1000 random points
+  // (about 12 kB each, incompressible) against the fixture's 64 kB.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
+  std::vector<v1::PackedCloud> heavy;
+  for (int c = 0; c < 16; ++c) {
+    PointCloud cloud;
+    for (int i = 0; i < 1000; ++i)
+      cloud.points.emplace_back(coordinate(random), coordinate(random), coordinate(random));
+    heavy.push_back(PackCloudFloat32(cloud));
+  }
+  const grpc::Status too_heavy = Upload(Header("scan-heavy", 16, 16000), heavy, response);
+  EXPECT_EQ(too_heavy.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(too_heavy.error_message().find("larger than 65536 bytes"), std::string::npos) << too_heavy.error_message();
+  EXPECT_EQ(RowsOfScan("scan-heavy"), 0);
 
   v1::ScanHeader out_of_order = Header("scan-late", 1, 100);
   out_of_order.set_sequence(3);

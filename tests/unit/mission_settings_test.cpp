@@ -59,6 +59,36 @@ TEST(MissionSettingsValidate, NaNInfiniteAndOutOfRangeValuesAreNamedWithTheirRan
   EXPECT_EQ(defaults.Validate(), "max_range_m is nan; it must be a finite number above 0 and at most 1000 m");
 }
 
+// Steps that would sweep more directions than a scan may have points are refused at the mission, before a robot
+// is asked for billions of rays; the finest step that fits is taken.
+TEST(MissionSettingsValidate, StepsThatSweepMoreThanAScanMayHoldAreRefused) {
+  v1::MissionSettings fine;
+  fine.set_horizontal_step_deg(0.001);
+  const std::optional<std::string> error = Validate(WithDefaults(fine));
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("horizontal_step_deg 0.001 and vertical_step_deg 0.25 sweep 216360000 directions over the "
+                        "structural phase's field of view (-60 to 90 deg), more than the 16777216 points"),
+            std::string::npos)
+      << *error;
+  // 0.06 deg both ways: 6000 azimuths x 2501 elevations = 15.0 M over -60..90 deg.
+  v1::MissionSettings finest;
+  finest.set_horizontal_step_deg(0.06);
+  finest.set_vertical_step_deg(0.06);
+  EXPECT_EQ(Validate(WithDefaults(finest)), std::nullopt);
+  // The MEP phase sweeps its own field of view: wider there than the structural one, the same steps are too many.
+  MissionDefaults wide_mep;
+  wide_mep.mep_fov_min_deg = -90.0;
+  wide_mep.mep_fov_max_deg = 90.0;
+  v1::MissionSettings structural_only;
+  structural_only.set_horizontal_step_deg(0.06);
+  structural_only.set_vertical_step_deg(0.06);
+  structural_only.mutable_planner()->set_fov_min_deg(0.0);
+  structural_only.mutable_planner()->set_fov_max_deg(90.0);
+  const std::optional<std::string> mep_error = Validate(WithDefaults(structural_only, wide_mep), wide_mep);
+  ASSERT_TRUE(mep_error.has_value());
+  EXPECT_NE(mep_error->find("over the mep phase's field of view (-90 to 90 deg)"), std::string::npos) << *mep_error;
+}
+
 TEST(MissionSettingsRestWords, TheRestApiSpeaksWordsAndProtoJsonEnumNames) {
   const std::string named =
       EnumNamesFromRestWords(R"({"settings": {"planner_strategy": "bimbot", "registration_method": "ndt"}})");

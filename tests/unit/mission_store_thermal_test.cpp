@@ -180,7 +180,9 @@ TEST_F(MissionStoreThermalTest, BadShotsAreRefusedWithTheirReasonAndChangeNothin
 
   // Too many shots for the limits.
   status = Upload(Header("scan-b", 100000), {{false, 0}}, response);
-  EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("thermal shots, the limit is 360"), std::string::npos)
+      << status.error_message();
   EXPECT_EQ(rows(), 0);
 
   // A scan started with 2 shots cannot be continued as one with 3.

@@ -3,17 +3,28 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+
+#include "vantage/geometry/sweep_size.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::sim {
 
 SweepGrid MakeSweepGrid(const drivers::ScanSettings& settings) {
-  if (settings.horizontal_step_deg <= 0 || settings.vertical_step_deg <= 0 ||
-      settings.fov_max_deg < settings.fov_min_deg) {
+  // Written so that NaN fails: the counts below are cast to integers.
+  if (!(settings.horizontal_step_deg > 0 && settings.vertical_step_deg > 0 &&
+        settings.fov_max_deg >= settings.fov_min_deg && std::isfinite(settings.fov_max_deg - settings.fov_min_deg))) {
     throw std::invalid_argument("scan settings need positive steps and fov_min_deg <= fov_max_deg");
   }
-  const auto azimuths = static_cast<std::size_t>(std::lround(360.0 / settings.horizontal_step_deg));
+  const double directions = SweepDirectionCount(settings.horizontal_step_deg, settings.vertical_step_deg,
+                                                settings.fov_min_deg, settings.fov_max_deg);
+  if (!(directions <= static_cast<double>(kMaxScanPoints))) {
+    throw std::invalid_argument("scan settings sweep " + std::to_string(directions) + " directions, more than the " +
+                                std::to_string(kMaxScanPoints) + " points a scan may have");
+  }
+  const auto azimuths = static_cast<std::size_t>(SweepAzimuthCount(settings.horizontal_step_deg));
   const auto elevations = static_cast<std::size_t>(
-      std::floor((settings.fov_max_deg - settings.fov_min_deg) / settings.vertical_step_deg + 1e-9) + 1);
+      SweepElevationCount(settings.vertical_step_deg, settings.fov_min_deg, settings.fov_max_deg));
   constexpr double kRad = std::numbers::pi / 180.0;
   SweepGrid grid;
   grid.cos_azimuth.resize(azimuths);

@@ -37,7 +37,7 @@ grpc::Status FleetService::CreateMission(grpc::ServerContext*, const v1::CreateM
     return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' does not exist");
   }
   const v1::MissionSettings settings = WithDefaults(request->settings(), settings_.defaults);
-  if (const std::optional<std::string> invalid = Validate(settings)) {
+  if (const std::optional<std::string> invalid = Validate(settings, settings_.defaults)) {
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "mission settings are invalid: " + *invalid);
   }
   *response = store_.CreateMission(request->robot_id(), request->name(), settings);
@@ -116,9 +116,9 @@ grpc::Status FleetService::GetCalibration(grpc::ServerContext*, const v1::GetRob
   }
   std::optional<v1::CameraCalibration> stored = store_.LatestCalibration(request->robot_id());
   if (!stored) {
-    return grpc::Status(grpc::StatusCode::NOT_FOUND,
-                        "robot '" + request->robot_id() + "' has no thermal camera calibration (run a calibration "
-                        "mission: vantage-ctl calibrate)");
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() +
+                                                         "' has no thermal camera calibration (run a calibration "
+                                                         "mission: vantage-ctl calibrate)");
   }
   *response = std::move(*stored);
   return grpc::Status::OK;

@@ -1,18 +1,43 @@
 #include "mission/grpc/robot_gateway.hpp"
 
 #include <map>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include "mission/lib/state_machine.hpp"
 #include "mission/lib/task_pose.hpp"
+#include "vantage/geometry/settings_check.hpp"
 #include "vantage/wire/codec.hpp"
+#include "vantage/wire/pose_conversion.hpp"
 #include "vantage/wire/thermal_shot_codec.hpp"
 
 namespace vantage::mission {
 namespace {
 
 grpc::Status Error(grpc::StatusCode code, const std::string& message) { return grpc::Status(code, message); }
+
+// A header's numbers come from the robot and go on to the store and the services, which must never see a NaN:
+// poses finite and in range, scanner settings as a scanner could have them (0: not reported).
+std::optional<std::string> CheckHeaderNumbers(const v1::ScanHeader& header) {
+  for (const auto& [pose, field] :
+       {std::pair{&header.odometry_pose(), "odometry_pose"}, std::pair{&header.true_pose(), "true_pose"},
+        std::pair{&header.imu_motion(), "imu_motion"}}) {
+    if (std::optional<std::string> invalid = CheckPose(*pose, field)) return invalid;
+  }
+  const v1::ScannerSettings& scanner = header.scanner();
+  SettingsCheck check;
+  check.Range("scanner.horizontal_step_deg", scanner.horizontal_step_deg(), 0.0, 10.0, "deg")
+      .Range("scanner.vertical_step_deg", scanner.vertical_step_deg(), 0.0, 10.0, "deg")
+      .Range("scanner.fov_min_deg", scanner.fov_min_deg(), -90.0, 90.0, "deg")
+      .Range("scanner.fov_max_deg", scanner.fov_max_deg(), -90.0, 90.0, "deg")
+      .Range("scanner.min_range_m", scanner.min_range_m(), 0.0, 1000.0, "m")
+      .Range("scanner.max_range_m", scanner.max_range_m(), 0.0, 1000.0, "m")
+      .Range("scanner.scanner_height_m", scanner.scanner_height_m(), 0.0, 10.0, "m");
+  return check.error();
+}
 
 }  // namespace
 
@@ -30,6 +55,9 @@ grpc::Status RobotGateway::RegisterRobot(grpc::ServerContext*, const v1::Registe
 
 grpc::Status RobotGateway::Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest* request,
                                      v1::HeartbeatResponse*) {
+  if (std::optional<std::string> invalid = CheckPose(request->odometry_pose(), "odometry_pose")) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, *invalid);
+  }
   if (!store_.Heartbeat(request->robot_id(), request->odometry_pose())) {
     return Error(grpc::StatusCode::NOT_FOUND, "robot " + request->robot_id() + " is not registered");
   }
@@ -74,20 +102,23 @@ grpc::Status RobotGateway::CheckHeader(const v1::ScanHeader& header, bool& alrea
   }
   const UploadLimits& limits = settings_.limits;
   if (header.chunk_count() == 0) return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan header has chunk_count 0");
+  if (const std::optional<std::string> invalid = CheckHeaderNumbers(header)) {
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan " + header.scan_id() + ": " + *invalid);
+  }
   if (header.chunk_count() > limits.max_chunks_per_scan) {
-    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.chunk_count()) +
-                                                           " chunks, the limit is " +
-                                                           std::to_string(limits.max_chunks_per_scan));
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan has " + std::to_string(header.chunk_count()) +
+                                                         " chunks, the limit is " +
+                                                         std::to_string(limits.max_chunks_per_scan));
   }
   if (header.point_count() > limits.max_points_per_scan) {
-    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.point_count()) +
-                                                           " points, the limit is " +
-                                                           std::to_string(limits.max_points_per_scan));
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan has " + std::to_string(header.point_count()) +
+                                                         " points, the limit is " +
+                                                         std::to_string(limits.max_points_per_scan));
   }
   if (header.thermal_shot_count() > limits.max_thermal_shots_per_scan) {
-    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan has " + std::to_string(header.thermal_shot_count()) +
-                                                           " thermal shots, the limit is " +
-                                                           std::to_string(limits.max_thermal_shots_per_scan));
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan has " + std::to_string(header.thermal_shot_count()) +
+                                                         " thermal shots, the limit is " +
+                                                         std::to_string(limits.max_thermal_shots_per_scan));
   }
   return grpc::Status::OK;
 }
@@ -118,14 +149,14 @@ grpc::Status RobotGateway::CheckChunk(const v1::ScanHeader& header, const v1::Up
                  where + ": index out of range, the scan has " + std::to_string(header.chunk_count()) + " chunks");
   }
   if (message.chunk().point_count() > limits.max_points_per_chunk) {
-    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, where + " has " + std::to_string(message.chunk().point_count()) +
-                                                           " points, the limit is " +
-                                                           std::to_string(limits.max_points_per_chunk));
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, where + " has " + std::to_string(message.chunk().point_count()) +
+                                                         " points, the limit is " +
+                                                         std::to_string(limits.max_points_per_chunk));
   }
   points_so_far += message.chunk().point_count();
   if (points_so_far > limits.max_points_per_scan) {
-    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED, "scan " + header.scan_id() + " exceeds the limit of " +
-                                                           std::to_string(limits.max_points_per_scan) + " points");
+    return Error(grpc::StatusCode::INVALID_ARGUMENT, "scan " + header.scan_id() + " exceeds the limit of " +
+                                                         std::to_string(limits.max_points_per_scan) + " points");
   }
   try {
     UnpackCloud(message.chunk(), limits.max_points_per_chunk);
@@ -161,8 +192,18 @@ grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::Server
   // nothing).
   std::map<std::uint32_t, v1::PackedCloud> chunks;
   std::map<std::uint32_t, v1::ThermalShot> shots;
-  std::uint64_t points = 0;
+  std::uint64_t points = 0, bytes = 0;
   do {
+    bytes += message.ByteSizeLong();
+    if (bytes > settings_.limits.max_bytes_per_scan) {
+      const grpc::Status status =
+          Error(grpc::StatusCode::INVALID_ARGUMENT,
+                "scan " + header.scan_id() + " is larger than " + std::to_string(settings_.limits.max_bytes_per_scan) +
+                    " bytes, the most the services take in one call; take it with coarser steps");
+      spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
+                   header.scan_id(), static_cast<int>(status.error_code()), status.error_message());
+      return status;
+    }
     if (message.has_thermal_shot()) {
       if (grpc::Status status = CheckThermalShot(header, message); !status.ok()) {
         spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),

@@ -7,14 +7,19 @@
 #include "mission/lib/mission_settings.hpp"
 #include "mission/store/store.hpp"
 #include "vantage/v1/robot_gateway.grpc.pb.h"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 
-// Explicit limits on what one upload may hold (DESIGN §7); breaking one is RESOURCE_EXHAUSTED.
+// Explicit limits on what one upload may hold (DESIGN §7). Breaking one is INVALID_ARGUMENT, not the retryable
+// RESOURCE_EXHAUSTED: such a scan will never be taken, so the robot must set it aside rather than send it again.
 struct UploadLimits {
   std::uint32_t max_points_per_chunk = 1u << 20;
   std::uint32_t max_chunks_per_scan = 4096;
-  std::uint64_t max_points_per_scan = 1ull << 25;
+  std::uint64_t max_points_per_scan = kMaxScanPoints;
+  // The bytes of one upload's messages: a scan goes to registration, nbv and thermal-model in one message of at most
+  // 64 MiB, so a larger one would be acknowledged and then fail the mission.
+  std::uint64_t max_bytes_per_scan = 56ull << 20;
   std::uint32_t max_thermal_shots_per_scan = 360;        // a shot per degree of pan
   std::uint64_t max_pixels_per_thermal_shot = 1u << 21;  // 2 Mpx; a FLIR A65 is 0.33 Mpx
 };

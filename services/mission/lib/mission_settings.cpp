@@ -9,7 +9,9 @@
 #include <google/protobuf/util/json_util.h>
 
 #include "vantage/geometry/settings_check.hpp"
+#include "vantage/geometry/sweep_size.hpp"
 #include "vantage/v1/enum_words.hpp"
+#include "vantage/wire/codec.hpp"
 
 namespace vantage::mission {
 namespace {
@@ -110,7 +112,7 @@ std::optional<std::string> MissionDefaults::Validate() const {
   return check.error();
 }
 
-std::optional<std::string> Validate(const v1::MissionSettings& settings) {
+std::optional<std::string> Validate(const v1::MissionSettings& settings, const MissionDefaults& defaults) {
   const v1::PlannerSettings& planner = settings.planner();
   SettingsCheck check;
   // The planner's checks (vantage-nbv refuses the same), on what the mission would send it.
@@ -131,7 +133,20 @@ std::optional<std::string> Validate(const v1::MissionSettings& settings) {
       .Require(v1::EnumWord(settings.registration_method()).has_value(),
                fmt::format("unknown registration_method {} (known: {})",
                            static_cast<int>(settings.registration_method()), v1::EnumWords<v1::RegistrationMethod>()));
-  return check.error();
+  if (check.error()) return check.error();
+  for (const v1::Phase phase : {v1::PHASE_STRUCTURAL, v1::PHASE_MEP}) {
+    const v1::ScannerSettings scanner = ScannerSettingsFor(settings, phase, defaults);
+    const double directions = SweepDirectionCount(scanner.horizontal_step_deg(), scanner.vertical_step_deg(),
+                                                  scanner.fov_min_deg(), scanner.fov_max_deg());
+    if (directions > static_cast<double>(kMaxScanPoints)) {
+      return fmt::format(
+          "horizontal_step_deg {} and vertical_step_deg {} sweep {:.0f} directions over the {} phase's field of view "
+          "({} to {} deg), more than the {} points a scan may have",
+          scanner.horizontal_step_deg(), scanner.vertical_step_deg(), directions, v1::EnumWord(phase).value_or("?"),
+          scanner.fov_min_deg(), scanner.fov_max_deg(), kMaxScanPoints);
+    }
+  }
+  return std::nullopt;
 }
 
 std::string EnumNamesFromRestWords(const std::string& json) {

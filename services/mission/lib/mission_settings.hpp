@@ -34,8 +34,10 @@ struct MissionDefaults {
 v1::MissionSettings WithDefaults(const v1::MissionSettings& settings, const MissionDefaults& defaults = {});
 // Settings as WithDefaults completes them: empty when every field is within its range and the strategy and
 // registration method are known; else the first field that is not, with its value, range and unit. CreateMission
-// (gRPC, and REST through it) refuses a mission whose settings fail it.
-std::optional<std::string> Validate(const v1::MissionSettings& settings);
+// (gRPC, and REST through it) refuses a mission whose settings fail it. The scanner's steps must also give, in each
+// phase's field of view (the MEP phase's from `defaults`), no more directions than a scan may have points
+// (kMaxScanPoints): a 0.001 deg step would ask the robot for 10^10 rays.
+std::optional<std::string> Validate(const v1::MissionSettings& settings, const MissionDefaults& defaults = {});
 
 // The REST API spells planner_strategy and registration_method as lowercase words ("bimbot", "ndt"), proto JSON as
 // enum names (PLANNER_STRATEGY_BIMBOT). The body of a REST request with its words as names; std::invalid_argument

@@ -36,7 +36,7 @@ namespace {
 
 struct ServiceLimits {
   std::size_t max_missions = 16;
-  std::uint64_t max_points_per_scan = 1u << 24;
+  std::uint64_t max_points_per_scan = kMaxScanPoints;
   double default_max_range_m = 70.0;
   double default_scanner_height_m = kDefaultScannerHeightM;
   std::uint64_t max_snapshot_bytes = 1ull << 31;  // a snapshot's map, uncompressed

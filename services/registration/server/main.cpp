@@ -37,7 +37,7 @@ constexpr char kMissionFrame[] = "mission";
 struct ServiceLimits {
   std::size_t max_missions = 16;
   std::size_t max_pending_scans = 4;  // per mission: registered, not yet committed by PutScan
-  std::uint64_t max_points_per_scan = 1u << 24;
+  std::uint64_t max_points_per_scan = kMaxScanPoints;
   double default_scanner_height_m = kDefaultScannerHeightM;
 };
 

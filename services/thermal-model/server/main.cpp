@@ -40,7 +40,7 @@ namespace {
 
 struct ServiceLimits {
   std::size_t max_missions = 16;
-  std::uint64_t max_points_per_scan = 1u << 24;
+  std::uint64_t max_points_per_scan = kMaxScanPoints;
   int max_chunks_per_scan = 4096;
   int max_scans_per_sync = 100000;
   std::size_t max_id_bytes = 128;

@@ -1,5 +1,10 @@
 #include "vantage/wire/pose_conversion.hpp"
 
+#include <cmath>
+
+#include "vantage/geometry/settings_check.hpp"
+#include "vantage/wire/codec.hpp"
+
 namespace vantage {
 
 Eigen::Isometry3d ToIsometry(const v1::Pose& pose) {
@@ -24,6 +29,24 @@ v1::Pose ToProto(const Eigen::Isometry3d& transform, const std::string& frame) {
   pose.set_qz(q.z());
   pose.set_frame(frame);
   return pose;
+}
+
+std::optional<std::string> CheckPose(const v1::Pose& pose, std::string_view field) {
+  const std::string name(field);
+  SettingsCheck check;
+  check.Range(name + ".x", pose.x(), -kMaxAbsCoordinateM, kMaxAbsCoordinateM, "m")
+      .Range(name + ".y", pose.y(), -kMaxAbsCoordinateM, kMaxAbsCoordinateM, "m")
+      .Range(name + ".z", pose.z(), -kMaxAbsCoordinateM, kMaxAbsCoordinateM, "m")
+      .Range(name + ".qw", pose.qw(), -1.1, 1.1, "")
+      .Range(name + ".qx", pose.qx(), -1.1, 1.1, "")
+      .Range(name + ".qy", pose.qy(), -1.1, 1.1, "")
+      .Range(name + ".qz", pose.qz(), -1.1, 1.1, "");
+  if (check.error()) return check.error();
+  const double norm = Eigen::Vector4d(pose.qw(), pose.qx(), pose.qy(), pose.qz()).norm();
+  if (norm != 0.0 && std::abs(norm - 1.0) > 0.1) {
+    return name + "'s quaternion has norm " + std::to_string(norm) + "; it must be a unit quaternion (or unset)";
+  }
+  return std::nullopt;
 }
 
 }  // namespace vantage

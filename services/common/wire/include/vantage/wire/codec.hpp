@@ -17,6 +17,11 @@ struct CodecError : std::runtime_error {
 // What a decoded coordinate may be, in the sender's frame: 100 km holds any building site, and keeps every voxel key
 // of the services (voxels down to 0.1 mm) inside a 32-bit integer, so no float-to-integer cast downstream overflows.
 inline constexpr double kMaxAbsCoordinateM = 1.0e5;
+// The most points one scan may have, everywhere: the gateway refuses a larger upload (and mission and agent settings
+// that would sweep more directions), and every service unpacks at most this many. 16.7 M points is a TLS scan at
+// 0.06 deg over the whole sphere; quantized it is ~235 MB raw, which zstd packs well under the 64 MiB message that
+// carries a scan to registration, nbv and thermal-model.
+inline constexpr std::uint64_t kMaxScanPoints = 1u << 24;
 // The quantum a chunk may declare: below 1 µm a 32-bit delta spans only metres; above 1 cm it loses the scan.
 inline constexpr double kMinQuantumM = 1.0e-6;
 inline constexpr double kMaxQuantumM = 0.01;
@@ -42,7 +47,7 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points =
 std::vector<v1::PackedCloud> PackChunks(const PointCloud& cloud, const CodecSettings& settings = {});
 // Unpacks and concatenates chunks in order.
 PointCloud UnpackChunks(const google::protobuf::RepeatedPtrField<v1::PackedCloud>& chunks,
-                        std::uint64_t max_points = 1u << 26);
+                        std::uint64_t max_points = kMaxScanPoints);
 void Append(PointCloud& into, const PointCloud& more);
 
 std::uint32_t Crc32(const std::string& bytes);
