@@ -84,6 +84,7 @@ vantage_unit_test(mission_http_request_target_test vantage_mission_http)
 vantage_unit_test(mission_http_map_view_test vantage_mission_http)
 vantage_unit_test(mission_http_gateway_test vantage_mission_http vantage_test_support)
 vantage_unit_test(mission_http_static_files_test vantage_mission_http)
+vantage_unit_test(mission_http_server_test vantage_mission_http vantage_test_support)
 
 # Over a real PostgreSQL (the test binaries start a throwaway cluster, tests/support/database).
 vantage_unit_test(mission_store_test vantage_test_database vantage_wire)

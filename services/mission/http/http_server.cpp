@@ -3,9 +3,11 @@
 #include <poll.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <atomic>
 #include <list>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -38,14 +40,50 @@ tcp::endpoint ParseEndpoint(const std::string& address) {
   return tcp::endpoint(asio::ip::make_address(host), static_cast<unsigned short>(std::stoi(address.substr(colon + 1))));
 }
 
+using Clock = std::chrono::steady_clock;
+
 }  // namespace
 
 struct HttpServer::Impl {
+  // A connection's socket and its current deadline. The accepting thread cuts a connection whose read or write
+  // outlives its deadline by shutting the socket down, which ends the blocking call; `mutex` keeps that from hitting
+  // a socket already closed (its descriptor may be another file's by then).
   struct Connection {
     tcp::socket socket;
+    std::string client;  // the remote address
     std::thread thread;
     std::atomic<bool> done{false};
-    explicit Connection(tcp::socket accepted) : socket(std::move(accepted)) {}
+    std::mutex mutex;
+    bool closed = false;
+    std::optional<Clock::time_point> deadline;
+    const char* deadline_for = "";
+    explicit Connection(tcp::socket accepted, std::string remote)
+        : socket(std::move(accepted)), client(std::move(remote)) {}
+
+    void SetDeadline(std::chrono::milliseconds within, const char* what) {
+      std::lock_guard lock(mutex);
+      deadline = Clock::now() + within;
+      deadline_for = what;
+    }
+    void ClearDeadline() {
+      std::lock_guard lock(mutex);
+      deadline.reset();
+    }
+    // What ran late when it cut the connection off; null when it did not.
+    const char* CutIfOverdue(Clock::time_point now) {
+      std::lock_guard lock(mutex);
+      if (closed || !deadline || now < *deadline) return nullptr;
+      ::shutdown(socket.native_handle(), SHUT_RDWR);
+      deadline.reset();
+      return deadline_for;
+    }
+    void Close() {
+      std::lock_guard lock(mutex);
+      beast::error_code error;
+      socket.shutdown(tcp::socket::shutdown_both, error);
+      socket.close(error);
+      closed = true;
+    }
   };
 
   HttpServerSettings settings;
@@ -56,26 +94,49 @@ struct HttpServer::Impl {
   std::atomic<bool> stopping{false};
   std::mutex connections_mutex;
   std::list<std::shared_ptr<Connection>> connections;
+  std::atomic<std::size_t> event_streams{0};
 
   void AcceptLoop() {
     while (!stopping.load()) {
-      if (!WaitReadable(acceptor.native_handle(), std::chrono::milliseconds(200))) continue;
+      const bool pending = WaitReadable(acceptor.native_handle(), std::chrono::milliseconds(100));
+      CutOverdue();
+      if (!pending) continue;
       beast::error_code error;
       tcp::socket socket(io);
       acceptor.accept(socket, error);
       if (error) continue;
+      const tcp::endpoint remote = socket.remote_endpoint(error);
+      const std::string client = error ? std::string("?") : remote.address().to_string();
       std::lock_guard lock(connections_mutex);
       ReapFinished();
       if (connections.size() >= settings.max_connections) {
-        RefuseBusy(socket);
+        RefuseBusy(socket, "too many open connections; try again");
         continue;
       }
-      auto connection = std::make_shared<Connection>(std::move(socket));
+      const auto from_client = static_cast<std::size_t>(std::count_if(
+          connections.begin(), connections.end(), [&](const auto& open) { return open->client == client; }));
+      if (from_client >= settings.max_connections_per_client) {
+        spdlog::warn("event=http_refused client={} reason=\"{} connections from this address\"", client, from_client);
+        RefuseBusy(socket, "too many open connections from this address; try again");
+        continue;
+      }
+      auto connection = std::make_shared<Connection>(std::move(socket), client);
       connection->thread = std::thread([this, connection] {
-        Serve(connection->socket);
+        Serve(*connection);
+        connection->Close();
         connection->done.store(true);
       });
       connections.push_back(std::move(connection));
+    }
+  }
+
+  void CutOverdue() {
+    const Clock::time_point now = Clock::now();
+    std::lock_guard lock(connections_mutex);
+    for (const auto& connection : connections) {
+      if (const char* late = connection->CutIfOverdue(now)) {
+        spdlog::warn("event=http_timeout client={} reason=\"{}\"", connection->client, late);
+      }
     }
   }
 
@@ -90,8 +151,8 @@ struct HttpServer::Impl {
     }
   }
 
-  void RefuseBusy(tcp::socket& socket) {
-    const HttpResponse busy = ErrorResponse(503, "UNAVAILABLE", "too many open connections; try again");
+  void RefuseBusy(tcp::socket& socket, const std::string& why) {
+    const HttpResponse busy = ErrorResponse(503, "UNAVAILABLE", why);
     bhttp::response<bhttp::string_body> response{bhttp::status::service_unavailable, 11};
     response.set(bhttp::field::content_type, busy.content_type);
     response.keep_alive(false);
@@ -102,16 +163,19 @@ struct HttpServer::Impl {
     socket.shutdown(tcp::socket::shutdown_both, error);
   }
 
-  void Serve(tcp::socket& socket) {
+  void Serve(Connection& connection) {
+    tcp::socket& socket = connection.socket;
     beast::flat_buffer buffer;
     beast::error_code error;
     while (!stopping.load()) {
       if (buffer.size() == 0 && !WaitReadable(socket.native_handle(), settings.idle_timeout)) break;
       bhttp::request_parser<bhttp::string_body> parser;
       parser.body_limit(settings.max_body_bytes);
+      connection.SetDeadline(settings.read_timeout, "the request did not arrive within the read timeout");
       bhttp::read(socket, buffer, parser, error);
+      connection.ClearDeadline();
       if (error == bhttp::error::body_limit) {
-        WriteResponse(socket, ErrorResponse(413, "RESOURCE_EXHAUSTED", "the request body is too large"), false, 11);
+        WriteResponse(connection, ErrorResponse(413, "RESOURCE_EXHAUSTED", "the request body is too large"), false, 11);
         break;
       }
       if (error) break;
@@ -119,13 +183,17 @@ struct HttpServer::Impl {
       const bool keep_alive = message.keep_alive();
       HttpResponse response = Respond(message);
       if (response.stream) {
-        Stream(socket, response, message.version());
+        if (event_streams.fetch_add(1) >= settings.max_event_streams) {
+          WriteResponse(connection, ErrorResponse(503, "UNAVAILABLE", "too many event streams open; try again"), false,
+                        message.version());
+        } else {
+          Stream(connection, response, message.version());
+        }
+        event_streams.fetch_sub(1);
         break;
       }
-      if (!WriteResponse(socket, response, keep_alive, message.version()) || !keep_alive) break;
+      if (!WriteResponse(connection, response, keep_alive, message.version()) || !keep_alive) break;
     }
-    socket.shutdown(tcp::socket::shutdown_both, error);
-    socket.close(error);
   }
 
   HttpResponse Respond(const bhttp::request<bhttp::string_body>& message) {
@@ -164,31 +232,38 @@ struct HttpServer::Impl {
     for (const auto& [name, value] : response.headers) head.set(name, value);
   }
 
-  static bool WriteResponse(tcp::socket& socket, const HttpResponse& response, bool keep_alive, unsigned version) {
+  bool WriteResponse(Connection& connection, const HttpResponse& response, bool keep_alive, unsigned version) {
     bhttp::response<bhttp::string_body> message{static_cast<bhttp::status>(response.status), version};
     SetHead(message, response);
     message.keep_alive(keep_alive);
     message.body() = response.body;
     message.prepare_payload();
     beast::error_code error;
-    bhttp::write(socket, message, error);
+    connection.SetDeadline(settings.write_timeout, "the response was not taken within the write timeout");
+    bhttp::write(connection.socket, message, error);
+    connection.ClearDeadline();
     return !error;
   }
 
   // A chunked body written as the handler produces it; the connection closes when it ends.
-  void Stream(tcp::socket& socket, const HttpResponse& response, unsigned version) {
+  void Stream(Connection& connection, const HttpResponse& response, unsigned version) {
+    tcp::socket& socket = connection.socket;
     bhttp::response<bhttp::empty_body> head{static_cast<bhttp::status>(response.status), version};
     SetHead(head, response);
     head.keep_alive(false);
     head.chunked(true);
     bhttp::response_serializer<bhttp::empty_body> serializer{head};
     beast::error_code error;
+    connection.SetDeadline(settings.write_timeout, "the stream's head was not taken within the write timeout");
     bhttp::write_header(socket, serializer, error);
+    connection.ClearDeadline();
     if (error) return;
     const ChunkWriter write = [&](std::string_view piece) {
       if (stopping.load() || error) return false;
       if (piece.empty()) return true;
+      connection.SetDeadline(settings.write_timeout, "an event was not taken within the write timeout");
       asio::write(socket, bhttp::make_chunk(asio::const_buffer(piece.data(), piece.size())), error);
+      connection.ClearDeadline();
       return !error;
     };
     try {
@@ -196,7 +271,10 @@ struct HttpServer::Impl {
     } catch (const std::exception& failure) {
       spdlog::error("event=http_stream_error reason=\"{}\"", failure.what());
     }
-    if (!error) asio::write(socket, bhttp::make_chunk_last(), error);
+    if (error) return;
+    connection.SetDeadline(settings.write_timeout, "the stream's end was not taken within the write timeout");
+    asio::write(socket, bhttp::make_chunk_last(), error);
+    connection.ClearDeadline();
   }
 };
 
@@ -225,7 +303,10 @@ void HttpServer::Stop() {
   if (impl_->accept_thread.joinable()) impl_->accept_thread.join();
   std::lock_guard lock(impl_->connections_mutex);
   // Breaks blocking reads and writes at the socket level; the connection threads then return.
-  for (const auto& connection : impl_->connections) ::shutdown(connection->socket.native_handle(), SHUT_RDWR);
+  for (const auto& connection : impl_->connections) {
+    const std::lock_guard connection_lock(connection->mutex);
+    if (!connection->closed) ::shutdown(connection->socket.native_handle(), SHUT_RDWR);
+  }
   for (const auto& connection : impl_->connections) connection->thread.join();
   impl_->connections.clear();
   beast::error_code error;
