@@ -12,7 +12,7 @@ STAY ?=
 THERMAL ?=
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build node-deps web test unit-test demo bench format clean
+.PHONY: all deps configure build node-deps web test fuzz unit-test demo bench format clean
 
 all: build
 
@@ -44,9 +44,16 @@ web/dist/index.html: web/node_modules/.package-lock.json $(WEB_SOURCES)
 
 web: deps web/dist/index.html
 
-# Tests run $(JOBS) at a time: each picks its own free loopback ports and starts its own PostgreSQL cluster.
+# Tests run $(JOBS) at a time: each picks its own free loopback ports and starts its own PostgreSQL cluster. Then
+# every libFuzzer target runs 20 s (scripts/fuzz.sh; its clang build is build-fuzz).
 test: build node-deps web
 	@cd $(BUILD) && ctest --output-on-failure --timeout 1800 -j$(JOBS)
+	@FUZZ_SECONDS=20 JOBS=$(JOBS) bash scripts/fuzz.sh
+
+# The libFuzzer targets of tests/fuzz under ASan + UBSan, FUZZ_SECONDS each; a finding stops with its input kept.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/fuzz.sh
 
 # The tests that need no database, process or socket (tests/test_kinds.cmake): under a minute.
 unit-test: build

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev nlohmann-json3-dev libassimp-dev
   python3 procps
   chromium
+  clang libclang-rt-14-dev
 )
 
 missing=()

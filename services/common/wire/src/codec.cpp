@@ -174,7 +174,7 @@ PointCloud UnpackCloud(const v1::PackedCloud& packed, std::uint64_t max_points) 
         cloud.points[i][axis] = xyz[axis];
       }
     }
-    if (has_intensity) {
+    if (has_intensity && n > 0) {  // an empty vector's data() may be null, which memcpy must not get
       cloud.intensities.resize(n);
       std::memcpy(cloud.intensities.data(), raw.data() + 12 * n, 4 * n);
     }
