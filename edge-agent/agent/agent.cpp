@@ -237,7 +237,7 @@ bool Agent::ExecuteScan(const v1::Task& task) {
   scanner.set_fov_max_deg(scan_settings.fov_max_deg);
   scanner.set_min_range_m(scan_settings.min_range_m);
   scanner.set_max_range_m(scan_settings.max_range_m);
-  scanner.set_scanner_height_m(scan_settings.scanner_height_m);
+  scanner.set_scanner_height_m(settings_.scanner_height_known ? scan_settings.scanner_height_m : 0.0);
   header.set_chunk_count(static_cast<std::uint32_t>(spooled.chunks.size()));
   header.set_point_count(scan.points.size());
   header.set_thermal_shot_count(static_cast<std::uint32_t>(spooled.thermal_shots.size()));

@@ -46,6 +46,9 @@ struct AgentSettings {
   std::optional<drivers::ResolutionPreset> preset;
   // Replayed scans were taken at one mast height whatever a task asks, and their priors round-trip only at it.
   std::optional<double> scanner_height_m;
+  // False: the scan headers say 0 for the mast height (replayed scans whose mast nobody gave), and the cloud finds
+  // the floor in the data; the height above still composes the odometry poses.
+  bool scanner_height_known = true;
   // Sleep the drivers' simulated drive and scan durations, as the real robot would take them; off: run flat out.
   bool realtime = false;
   // Simulated step durations, one CSV row per scan taken (agent/step_times.hpp); empty: not written.

@@ -193,7 +193,10 @@ int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage
   vantage::replay::ReplaySettings replay;
   replay.folder = flags.Get("replay-dir");
   replay.poses_csv = flags.Get("replay-poses");
-  replay.scanner_height_m = flags.GetDouble("replay-scanner-height-m");
+  // Without a mast height the priors round-trip at the default one and the scans say "unknown": the registration
+  // service finds the floor in the first scan itself.
+  const bool height_given = !flags.Get("replay-scanner-height-m").empty();
+  if (height_given) replay.scanner_height_m = flags.GetDouble("replay-scanner-height-m");
   if (replay.folder.empty()) throw UsageError("--driver replay needs --replay-dir");
   std::unique_ptr<vantage::replay::ReplaySession> session;
   try {
@@ -218,10 +221,12 @@ int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage
 
   vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
   settings.scanner_height_m = replay.scanner_height_m;
+  settings.scanner_height_known = height_given;
   CheckSettings(settings);
-  std::printf("replay of %zu scans from %s (mast %.2f m), starting at scan %zu, gateway %s\n",
-              session->entries().size(), replay.folder.c_str(), replay.scanner_height_m, session->position() + 1,
-              flags.Get("gateway").c_str());
+  char mast[64] = "mast height found from the data";
+  if (height_given) std::snprintf(mast, sizeof mast, "mast %.2f m", replay.scanner_height_m);
+  std::printf("replay of %zu scans from %s (%s), starting at scan %zu, gateway %s\n", session->entries().size(),
+              replay.folder.c_str(), mast, session->position() + 1, flags.Get("gateway").c_str());
   if (settings.preset) std::printf("the preset does not apply to recorded scans; ignored\n");
   settings.preset.reset();
   std::fflush(stdout);
@@ -247,7 +252,8 @@ int main(int argc, char** argv) {
        {"start-yaw", "", "sim: true start heading (rad)", ""},
        {"replay-dir", "", "replay: folder of scans (.ply, .pcd, .xyz ...) with a .pose file each or a poses.csv", ""},
        {"replay-poses", "", "replay: a CSV of pose priors that also orders the scans; empty: see --replay-dir", ""},
-       {"replay-scanner-height-m", "1.4", "replay: mast height the priors are lowered by to give the base pose", ""},
+       {"replay-scanner-height-m", "",
+        "replay: the scanner's height above the floor, an override; empty: the floor is found in the first scan", ""},
        {"thermal", "false", "take MoPATD's 360 deg thermal sweep after each scan (a simulated shot renders ~1 s)", ""},
        {"thermal-shots", "10", "thermal shots per sweep (m), at pans 0, 360/m, ...", ""},
        {"thermal-tilt-deg", "0", "tilt of the thermal camera for the sweep, up positive (deg)", ""},

@@ -8,11 +8,13 @@
 
 #include "registration_test_world.hpp"
 #include "replay/pose_prior.hpp"
-#include "vantage/wire/ply.hpp"
 #include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/registration/icp.hpp"
+#include "vantage/registration/normalize_pose.hpp"
+#include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
+#include "vantage/wire/ply.hpp"
 
 namespace vantage::registration {
 namespace {
@@ -66,6 +68,36 @@ TEST(Registration, KittiPairFromAPerturbedGuess) {
               final_radius_m * 100, at_result.inlier_rmse_m * 1000, at_truth.inlier_rmse_m * 1000);
   EXPECT_LT(at_result.inlier_rmse_m, at_truth.inlier_rmse_m);
   EXPECT_GE(at_result.fitness, at_truth.fitness * 0.98);
+}
+
+TEST(Registration, KittiFloorFoundFromTheData) {
+  // No mast height given. In this pair's sensor frame the road is tilted ≈ 6° and lies ≈ 1.98 m below the sensor
+  // along its normal (the points under the car: 1.75 m behind at 3.5 m, 2.3 m ahead at 4.6 m), not the level 1.73 m
+  // of KITTI's setup sheet; the ground truth checks what the two scans find independently: the floor normals mapped
+  // through it agree, and the source's height above its floor equals the target's floor plane evaluated at the
+  // source's position.
+  const std::string dir = "../shared/data/kitti_pair/";
+  const Eigen::Isometry3d truth = replay::ReadPoseFile(dir + "T_target_source.txt");
+  const NormalizedPose source = NormalizePose(Preprocess(ReadPly(dir + "source.ply")), 0.0);
+  const NormalizedPose target = NormalizePose(Preprocess(ReadPly(dir + "target.ply")), 0.0);
+  ASSERT_TRUE(source.ok) << source.reason;
+  ASSERT_TRUE(target.ok) << target.reason;
+  EXPECT_EQ(source.warning.find("no floor"), std::string::npos) << source.warning;
+  EXPECT_EQ(target.warning.find("no floor"), std::string::npos) << target.warning;
+  const double agreement_deg =
+      std::acos(std::min(1.0, (truth.linear() * source.floor_normal).dot(target.floor_normal))) * 180.0 / M_PI;
+  const double source_height_m = source.scanner_pose.translation().z();
+  const double target_height_m = target.scanner_pose.translation().z();
+  const double predicted_source_height_m = target_height_m + target.floor_normal.dot(truth.translation());
+  std::printf(
+      "kitti floor: source %.4f m above its floor (target's plane says %.4f m), target %.4f m, %zu / %zu "
+      "points, normals agree to %.3f deg\n",
+      source_height_m, predicted_source_height_m, target_height_m, source.floor_points, target.floor_points,
+      agreement_deg);
+  EXPECT_NEAR(source_height_m, predicted_source_height_m, 0.01);
+  EXPECT_LE(agreement_deg, 0.3);
+  // And a height a car roof can have: the scanner stands on this plane, not on a kerb or a bank beside it.
+  EXPECT_NEAR(source_height_m, 1.9, 0.2);
 }
 
 }  // namespace

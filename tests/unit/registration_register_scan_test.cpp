@@ -114,7 +114,8 @@ TEST(Registration, FacesOfAThinWallSeenFromOppositeRoomsAreNotMatched) {
 
 TEST(RegistrationSettings, TheDefaultsValidate) {
   EXPECT_EQ(RegistrationSettings{}.Validate(), std::nullopt);
-  EXPECT_EQ(ScanToRegister{PointCloud{}}.scanner_height_m, kDefaultScannerHeightM);
+  // No mast height unless one is given: the first scan's floor is found from the data.
+  EXPECT_EQ(ScanToRegister{PointCloud{}}.scanner_height_m, 0.0);
 }
 
 TEST(RegistrationSettings, NaNInfiniteAndOutOfRangeValuesAreNamedWithTheirRangeAndUnit) {

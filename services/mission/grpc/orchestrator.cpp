@@ -148,8 +148,9 @@ void Orchestrator::Register(const v1::Mission& mission, const v1::ScanHeader& sc
   request.set_mission_id(mission_id);
   request.set_scan_id(scan.scan_id());
   request.set_first_scan(registered.empty());
-  request.set_scanner_height_m(scan.scanner().scanner_height_m() > 0 ? scan.scanner().scanner_height_m()
-                                                                     : mission.settings().scanner_height_m());
+  // The robot's mast height as the scan reports it; 0 (a replay that does not know it): the registration service
+  // finds the floor in the data.
+  request.set_scanner_height_m(scan.scanner().scanner_height_m());
   for (v1::PackedCloud& chunk : store_.LoadChunks(scan.scan_id())) *request.add_chunks() = std::move(chunk);
   request.set_method(mission.settings().registration_method());
   if (!registered.empty()) {

@@ -2,6 +2,7 @@
 // combined map (rebuilt by callers through PutScan after a restart; the service itself stores nothing durable).
 
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <memory>
@@ -16,7 +17,6 @@
 #include "vantage/geometry/angles.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/geometry/pose.hpp"
-#include "vantage/geometry/scanner_defaults.hpp"
 #include "vantage/registration/memory.hpp"
 #include "vantage/registration/refine_poses.hpp"
 #include "vantage/registration/register_scan.hpp"
@@ -38,7 +38,6 @@ struct ServiceLimits {
   std::size_t max_missions = 16;
   std::size_t max_pending_scans = 4;  // per mission: registered, not yet committed by PutScan
   std::uint64_t max_points_per_scan = 1u << 24;
-  double default_scanner_height_m = kDefaultScannerHeightM;
 };
 
 // The last RegisterScan of a scan id, kept so PutScan can commit it without the points being sent again.
@@ -179,8 +178,12 @@ class RegistrationService final : public v1::Registration::Service {
       }
       prior = cache->map.Get(request->motion_from_scan_id()).pose * ToIsometry(request->relative_motion());
     }
-    const double height_m =
-        request->scanner_height_m() > 0.0 ? request->scanner_height_m() : limits_.default_scanner_height_m;
+    // 0: the mast height is not known and the first scan's floor is found from the data; else it is given.
+    const double height_m = request->scanner_height_m();
+    if (!std::isfinite(height_m) || height_m < 0.0 || height_m > 10.0) {
+      return {grpc::StatusCode::INVALID_ARGUMENT,
+              fmt::format("scanner_height_m {} is outside 0…10 m (0: found from the data)", height_m)};
+    }
     const registration::ScanToRegister scan{points, request->first_scan(), prior, height_m};
     registration::RegistrationResult result = registration::RegisterScan(scan, cache->map, map_scan_ids, settings);
     if (result.preprocessed.empty()) {

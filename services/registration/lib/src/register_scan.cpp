@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include "vantage/geometry/pose.hpp"
 #include "vantage/geometry/settings_check.hpp"
 #include "vantage/geometry/voxel_key.hpp"
@@ -38,6 +39,12 @@ std::optional<std::string> RegistrationSettings::Validate() const {
       .Count("preprocess.outlier_neighbours", static_cast<std::uint64_t>(std::max(preprocess.outlier_neighbours, 0)), 1,
              100, "neighbours")
       .Above("preprocess.outlier_std_ratio", preprocess.outlier_std_ratio, 0.0, 100.0, "standard deviations")
+      .Above("normalize.floor_voxel_m", normalize.floor_voxel_m, 0.0, 10.0, "m")
+      .Above("normalize.floor_ransac_inlier_m", normalize.floor_ransac_inlier_m, 0.0, 1.0, "m")
+      .Count("normalize.floor_ransac_iterations",
+             static_cast<std::uint64_t>(std::max(normalize.floor_ransac_iterations, 0)), 1, 1'000'000, "iterations")
+      .Range("normalize.max_floor_tilt_deg", normalize.max_floor_tilt_deg, 0.0, 60.0, "deg")
+      .Range("normalize.min_scanner_height_m", normalize.min_scanner_height_m, 0.0, 10.0, "m")
       .Above("normalize.floor_band_m", normalize.floor_band_m, 0.0, 10.0, "m")
       .Above("normalize.floor_search_radius_m", normalize.floor_search_radius_m, 0.0, 1000.0, "m")
       .Above("normalize.wall_inlier_m", normalize.wall_inlier_m, 0.0, 1.0, "m")
@@ -80,6 +87,12 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
     result.quality.overlap = normalized.ok ? 1.0 : 0.0;
     result.quality.passed = normalized.ok;
     result.quality.reason = normalized.reason;
+    if (!normalized.warning.empty()) spdlog::warn("event=first_scan_normalization warning=\"{}\"", normalized.warning);
+    if (normalized.ok) {
+      spdlog::info("event=first_scan_normalized floor_from={} floor_points={} scanner_z_m={:.3f} wall_points={}",
+                   scan.scanner_height_m > 0.0 ? "given_height" : "data", normalized.floor_points,
+                   normalized.scanner_pose.translation().z(), normalized.wall_points);
+    }
     result.quality.time_s = SecondsSince(start);
     result.timings.normalize_s = result.quality.time_s - result.timings.preprocess_s;
     return result;
@@ -88,7 +101,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // Algorithm 1, line 2: T_current = T_coarse, the odometry prior.
   result.pose = scan.prior;
   // The mission frame has its floor at z = 0 (normalization), so a prior from a planar base that left z at 0 is
-  // corrected to the scanner height; ICP's first radius could not bridge that.
+  // corrected to the scanner height when one is given; ICP's first radius could not bridge that.
   if (scan.scanner_height_m > 0.0 && !settings.icp.stages.empty() &&
       std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.stages.front().radius_m) {
     result.pose.translation().z() = scan.scanner_height_m;

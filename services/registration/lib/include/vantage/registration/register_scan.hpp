@@ -46,7 +46,9 @@ struct ScanToRegister {
   const PointCloud& points;  // scanner frame, raw
   bool first_scan = false;
   Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();  // mission frame; ignored for the first scan
-  double scanner_height_m = kDefaultScannerHeightM;
+  // > 0: the mast height as given (an override): the first scan's floor is searched around it, and a later scan's
+  // prior is lifted to it when it is off by more than ICP's first radius. 0: the floor is found from the data.
+  double scanner_height_m = 0.0;
 };
 
 // Where the time of one registration went, for logs and benchmarks.
