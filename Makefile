@@ -1,6 +1,7 @@
 # The two set-up commands of the README:
 #   make demo   — a complete autonomous scanning mission on a built-in simulated building (THERMAL=1: with the
-#                 thermal camera, a calibration mission first; adds thermal.ply, anomalies.json, orthoimages/)
+#                 thermal camera, a calibration mission first; adds thermal.ply, anomalies.json, orthoimages/;
+#                 REPLAY=DIR [POSES=FILE] [GT=FILE]: the recorded scans of DIR replayed as one mission instead)
 #   make test   — every test: unit tests, the whole stack on loopback with PostgreSQL, independent gRPC clients
 # Both install what they need (Debian packages, npm ci) when it is missing.
 BUILD ?= build
@@ -10,6 +11,9 @@ SEED ?= 1
 PRESET ?=
 STAY ?=
 THERMAL ?=
+REPLAY ?=
+POSES ?=
+GT ?=
 BUILD_TYPE ?= Release
 
 .PHONY: all deps configure build node-deps web test unit-test demo bench format clean
@@ -53,7 +57,7 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -L '^unit$$'
 
 demo: build web
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay) $(if $(filter 1 true yes,$(THERMAL)),--thermal)
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay) $(if $(filter 1 true yes,$(THERMAL)),--thermal) $(if $(REPLAY),--replay $(REPLAY)) $(if $(POSES),--poses $(POSES)) $(if $(GT),--gt $(GT))
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
 bench: build

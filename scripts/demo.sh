@@ -8,8 +8,13 @@
 # With --thermal (make demo THERMAL=1) the robot takes MoPATD's thermal shots with every scan: a calibration mission
 # first (vantage-ctl calibrate: one scan of the calibration targets placed in the world at the start) when the robot
 # has no calibration, then the mission, whose results add thermal.ply, anomalies.json, doors.json and orthoimages/.
+# With --replay DIR (make demo REPLAY=DIR) the robot replays the recorded scans of DIR instead, as one mission in file
+# order (or in the order of --poses FILE, a CSV of priors outside DIR); every file is read once before the stack
+# starts, and a bad one (unreadable, cut short, no finite point, a prior without its scan) is named and nothing runs.
+# The results are runs/<mission-id>/{summary.json,combined.ply,scans.csv}: scans.csv names each scan by its file,
+# with the true pose beside the registered one when --gt FILE gives the recordings' ground truth.
 # Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--registration icp|ndt]
-#                       [--realtime] [--thermal] [--build DIR]
+#                       [--realtime] [--thermal] [--build DIR] [--replay DIR [--poses FILE] [--gt FILE]]
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
 caller_dir=$PWD
@@ -22,8 +27,11 @@ http_port=
 stay=false
 registration=icp
 thermal=false
+replay=
+replay_poses=
+replay_truth=
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --build DIR --http-port N --stay"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --build DIR --http-port N --stay --replay DIR --poses FILE --gt FILE"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
@@ -35,6 +43,9 @@ while [ $# -gt 0 ]; do
     --build) build=$2; shift 2 ;;
     --http-port) http_port=$2; shift 2 ;;
     --stay) stay=true; shift ;;
+    --replay) replay=$2; shift 2 ;;
+    --poses) replay_poses=$2; shift 2 ;;
+    --gt) replay_truth=$2; shift 2 ;;
     *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
@@ -59,8 +70,42 @@ case "$world" in
     world=$(realpath "$file") ;;
 esac
 world_label=$(basename "$world")
-
+robot_name="sim-$seed"
 export VANTAGE_BIN="$PWD/$build/bin"
+
+# from_caller PATH: PATH as given, made absolute against the caller's folder (the services run from the repo root).
+from_caller() {
+  if [[ "$1" = /* ]]; then echo "$1"; else echo "$caller_dir/$1"; fi
+}
+replay_scans=0
+if [ -n "$replay" ]; then
+  [ "$thermal" = false ] || { echo "demo: --thermal needs the simulated robot, not --replay" >&2; exit 2; }
+  replay=$(from_caller "$replay")
+  [ -d "$replay" ] || { echo "demo: replay folder '$replay' not found" >&2; exit 2; }
+  replay_options=(--driver replay --replay-dir "$replay")
+  if [ -n "$replay_poses" ]; then
+    replay_poses=$(from_caller "$replay_poses")
+    replay_options+=(--replay-poses "$replay_poses")
+  fi
+  if [ -n "$replay_truth" ]; then
+    replay_truth=$(from_caller "$replay_truth")
+    [ -f "$replay_truth" ] || { echo "demo: ground-truth file '$replay_truth' not found" >&2; exit 2; }
+  fi
+  # Every recording read once now: a bad file is named before anything starts, and nothing is left behind.
+  check_spool=$(mktemp -d)
+  if ! check=$("$VANTAGE_BIN/vantage-agent" "${replay_options[@]}" --replay-check true --spool-dir "$check_spool" 2>&1)
+  then
+    rm -rf "$check_spool"
+    echo "demo: $check" | grep -v "^\[" >&2
+    exit 2
+  fi
+  rm -rf "$check_spool"
+  echo "demo: $check"
+  replay_scans=$(echo "$check" | sed -n 's/^replay check: \([0-9]*\) scans.*/\1/p')
+  agent_options=("${replay_options[@]}")
+  world_label="replay-$(basename "$replay")"
+  robot_name="replay-1"
+fi
 RUN_DIR="$PWD/runs/demo-$(date +%Y%m%d-%H%M%S)-seed$seed"
 export RUN_DIR
 source scripts/stack.sh
@@ -96,7 +141,7 @@ start_agent() {
   local registered_before
   registered_before=$(grep -c "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null || true)
   stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
-    --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
+    --spool-dir "$RUN_DIR/spool" --robot-name "$robot_name" --step-times "$RUN_DIR/step_times.csv" \
     ${agent_options[@]+"${agent_options[@]}"} "$@"
   # A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
   agent_pid=$(cat "$RUN_DIR/pids/agent")
@@ -138,9 +183,17 @@ if [ "$thermal" = true ]; then
 else
   start_agent
 fi
-mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
-  --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60)
-echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
+mission_options=()
+# A replay is one scan per recording: the mission ends after the last.
+[ -z "$replay" ] || mission_options+=(--max-scans "$replay_scans")
+mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "$robot_name" \
+  --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60 \
+  ${mission_options[@]+"${mission_options[@]}"})
+if [ -n "$replay" ]; then
+  echo "demo: mission $mission_id replays $replay_scans scans of $replay; following its events"
+else
+  echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
+fi
 
 # In the background with `wait`, so an INT or TERM sent to this script alone (not only a terminal's Ctrl-C to the
 # whole group) runs the trap at once instead of after the watch ends.
@@ -156,6 +209,16 @@ step_times=()
 if [ -s "$RUN_DIR/step_times.csv" ]; then
   cp "$RUN_DIR/step_times.csv" "$out/step_times.csv"
   step_times=(--step-times "$out/step_times.csv")
+fi
+if [ -n "$replay" ]; then
+  replay_results=(--replay-dir "$replay")
+  [ -z "$replay_poses" ] || replay_results+=(--replay-poses "$replay_poses")
+  [ -z "$replay_truth" ] || replay_results+=(--ground-truth "$replay_truth")
+  "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --out "$out" \
+    "${replay_results[@]}" || status=1
+  mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
+  echo "demo: results in $out (summary.json, combined.ply, scans.csv, logs/)"
+  exit $status
 fi
 "$VANTAGE_BIN/vantage-eval" --fleet "127.0.0.1:$MISSION_PORT" --mission "$mission_id" --world "$world" --seed "$seed" \
   --out "$out" ${step_times[@]+"${step_times[@]}"}

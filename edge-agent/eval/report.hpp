@@ -23,6 +23,7 @@ struct ScanRow {
   double fitness = 0.0;
   double inlier_rmse_m = 0.0;
   bool quality_passed = false;
+  std::string quality_reason;  // why the gate rejected the scan
 };
 
 struct PlanRow {

@@ -14,6 +14,7 @@
 #include "agent/agent.hpp"
 #include "drivers/scan_presets.hpp"
 #include "replay/replay_drivers.hpp"
+#include "replay/scan_file.hpp"
 #include "sim/base/sim_base.hpp"
 #include "sim/sensors/pose_keeping_scanner.hpp"
 #include "sim/sensors/ray_caster.hpp"
@@ -189,6 +190,27 @@ class ResumableReplayScanner : public vantage::drivers::Scanner {
   vantage::agent::StateFile& state_;
 };
 
+// Reads every recording once, before a mission depends on it: a file that cannot be read, is cut short or holds no
+// finite point is named now, not when the robot reaches it halfway through the mission.
+int CheckReplay(const vantage::replay::ReplaySession& session) {
+  std::size_t points = 0;
+  for (const vantage::replay::ReplayEntry& entry : session.entries()) {
+    vantage::PointCloud scan;
+    try {
+      scan = vantage::replay::ReadScanFile(entry.path);
+    } catch (const std::exception& error) {
+      const std::string what = error.what();
+      throw UsageError("cannot replay " + entry.path + ": " + what);
+    }
+    std::size_t finite = 0;
+    for (const Eigen::Vector3d& p : scan.points) finite += p.allFinite() ? 1 : 0;
+    if (finite == 0) throw UsageError("cannot replay " + entry.path + ": the scan has no finite point");
+    points += finite;
+  }
+  std::printf("replay check: %zu scans, %zu finite points, every file readable\n", session.entries().size(), points);
+  return 0;
+}
+
 int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::agent::StateFile& state) {
   vantage::replay::ReplaySettings replay;
   replay.folder = flags.Get("replay-dir");
@@ -204,6 +226,7 @@ int RunReplay(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage
   } catch (const std::runtime_error& error) {
     throw UsageError(std::string("cannot replay: ") + error.what());
   }
+  if (flags.GetBool("replay-check")) return CheckReplay(*session);
   const std::string replay_key = replay.folder + "|" + replay.poses_csv;
   if (state.Get("replay.source") != replay_key) {
     state.Set("replay.source", replay_key);
@@ -254,6 +277,7 @@ int main(int argc, char** argv) {
        {"replay-poses", "", "replay: a CSV of pose priors that also orders the scans; empty: see --replay-dir", ""},
        {"replay-scanner-height-m", "",
         "replay: the scanner's height above the floor, an override; empty: the floor is found in the first scan", ""},
+       {"replay-check", "false", "replay: read every scan once, name any bad file (exit 2) and exit; no gateway", ""},
        {"thermal", "false", "take MoPATD's 360 deg thermal sweep after each scan (a simulated shot renders ~1 s)", ""},
        {"thermal-shots", "10", "thermal shots per sweep (m), at pans 0, 360/m, ...", ""},
        {"thermal-tilt-deg", "0", "tilt of the thermal camera for the sweep, up positive (deg)", ""},

@@ -24,10 +24,12 @@
 #include "eval/plane_ground_truth.hpp"
 #include "eval/plane_indexes.hpp"
 #include "eval/raster_coverage.hpp"
+#include "eval/replay_report.hpp"
 #include "eval/report.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
 #include "model_conversion.hpp"
+#include "replay/replay_folder.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/flags.hpp"
@@ -140,6 +142,7 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
     row.fitness = record.quality().fitness();
     row.inlier_rmse_m = record.quality().inlier_rmse_m();
     row.quality_passed = record.quality().passed();
+    row.quality_reason = record.quality().reason();
     if (row.registered && record.header().has_true_pose()) {
       poses.push_back({row.sequence, row.estimated_mission, row.true_world});
     }
@@ -228,6 +231,74 @@ std::string ScorePlaneModel(const vantage::v1::PlaneModel& model, const vantage:
 
 }  // namespace
 
+// A replayed mission: no simulated world to measure coverage against; scans.csv names the recordings, and with
+// --ground-truth each registered pose is compared with it (summary.json's registration_errors).
+int ReplayResults(const vantage::Flags& flags, const EvalReport& report, const vantage::PointCloud& cloud) {
+  vantage::replay::ReplaySettings settings;
+  settings.folder = flags.Get("replay-dir");
+  settings.poses_csv = flags.Get("replay-poses");
+  std::vector<vantage::eval::ReplayScanRow> rows;
+  nlohmann::ordered_json scans = nlohmann::ordered_json::array();
+  try {
+    const std::vector<vantage::replay::ReplayEntry> entries = vantage::replay::LoadReplayFolder(settings);
+    std::vector<std::string> names;
+    for (const auto& entry : entries) names.push_back(entry.name);
+    // The replay base drives on to the next recording after every scan, a rescan included: the n-th scan of the
+    // mission is the n-th recording.
+    for (const vantage::eval::ScanRow& scan : report.scans) {
+      if (scan.sequence < 1 || scan.sequence > names.size()) {
+        return Fail("scan " + std::to_string(scan.sequence) + " of the mission has no recording in " + settings.folder);
+      }
+      rows.push_back({std::filesystem::path(names[scan.sequence - 1]).stem().string(), scan.registered,
+                      scan.estimated_mission, std::nullopt, scan.quality_passed, scan.quality_reason});
+    }
+    if (!flags.Get("ground-truth").empty()) {
+      vantage::eval::TieGroundTruth(rows, vantage::eval::ReadGroundTruth(flags.Get("ground-truth"), names));
+    }
+  } catch (const std::runtime_error& error) {
+    return Fail(error.what());
+  }
+  std::size_t accepted = 0;
+  double max_error_m = 0.0;
+  double max_error_deg = 0.0;
+  for (const vantage::eval::ReplayScanRow& row : rows) {
+    accepted += row.passed ? 1 : 0;
+    nlohmann::ordered_json scan = {{"scan", row.scan}, {"accepted", row.passed}, {"reason", row.reason}};
+    if (row.registered && row.truth_mission) {
+      const double error_m = vantage::TranslationDistance(row.estimated_mission, *row.truth_mission);
+      const double error_deg = vantage::RotationAngleDeg(row.estimated_mission, *row.truth_mission);
+      scan["error_m"] = error_m;
+      scan["error_deg"] = error_deg;
+      max_error_m = std::max(max_error_m, error_m);
+      max_error_deg = std::max(max_error_deg, error_deg);
+    }
+    scans.push_back(scan);
+    std::printf("scan %-24s %s%s\n", row.scan.c_str(),
+                row.passed ? "accepted" : "rejected: ", row.passed ? "" : row.reason.c_str());
+  }
+  nlohmann::ordered_json summary = {{"mission_id", report.mission_id},
+                                    {"state", report.state},
+                                    {"replay_dir", settings.folder},
+                                    {"scans", rows.size()},
+                                    {"accepted", accepted},
+                                    {"cloud_points", report.cloud_points},
+                                    {"per_scan", scans}};
+  if (!flags.Get("ground-truth").empty()) {
+    summary["ground_truth"] = flags.Get("ground-truth");
+    summary["registration_error_max_m"] = max_error_m;
+    summary["registration_error_max_deg"] = max_error_deg;
+    std::printf("largest error against the ground truth: %.2f mm, %.4f deg\n", max_error_m * 1000, max_error_deg);
+  }
+  const std::filesystem::path out_dir = flags.Get("out");
+  std::filesystem::create_directories(out_dir);
+  WriteFile(out_dir / "summary.json", summary.dump(2) + "\n");
+  WriteFile(out_dir / "scans.csv", vantage::eval::ReplayScansCsv(rows));
+  vantage::WritePly((out_dir / "combined.ply").string(), cloud, "vantage combined cloud, mission frame");
+  std::printf("mission %s  state %s  %zu of %zu scans accepted\nwrote %s\n", report.mission_id.c_str(),
+              report.state.c_str(), accepted, rows.size(), (out_dir / "summary.json").string().c_str());
+  return accepted == rows.size() ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   std::vector<vantage::FlagSpec> specs{
       {"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
@@ -252,6 +323,9 @@ int main(int argc, char** argv) {
        "write the thermal results (thermal.ply, anomalies.json, doors.json, orthoimages/) and score the temperatures "
        "against the simulator (summary.json's \"thermal\")",
        ""},
+      {"replay-dir", "", "a replayed mission's folder: results named by its recordings, no world to measure", ""},
+      {"replay-poses", "", "the replay's poses CSV, when it ordered the recordings", ""},
+      {"ground-truth", "", "replay: the recordings' true poses (a CSV, a pose per line, or a pair's single pose)", ""},
       {"step-times", "", "the agent's step_times.csv: simulated drive and scan durations for the summary", ""},
       {"timeout-s", "120", "deadline of each call to the fleet service", ""}};
   for (const Threshold& threshold : Thresholds()) {
@@ -279,6 +353,7 @@ int main(int argc, char** argv) {
   } else {
     if (report.mission_id.empty()) return Fail("--mission (or --cloud) is required");
     if (const int code = FetchMission(flags, report, poses, cloud, planes); code != 0) return code;
+    if (!flags.Get("replay-dir").empty()) return ReplayResults(flags, report, cloud);
   }
   report.errors = vantage::eval::ComputeRegistrationErrors(poses);
   if (!flags.Get("step-times").empty()) {
