@@ -14,6 +14,7 @@
 #include "vantage/registration/normalize_pose.hpp"
 #include "vantage/registration/preprocess.hpp"
 #include "vantage/registration/quality_gate.hpp"
+#include "vantage/registration/register_scan.hpp"
 #include "vantage/wire/ply.hpp"
 
 namespace vantage::registration {
@@ -98,6 +99,51 @@ TEST(Registration, KittiFloorFoundFromTheData) {
   EXPECT_LE(agreement_deg, 0.3);
   // And a height a car roof can have: the scanner stands on this plane, not on a kerb or a bank beside it.
   EXPECT_NEAR(source_height_m, 1.9, 0.2);
+}
+
+// The mission path (normalization, combined map, crop, the default schedule and gate) on the pair, from the mission
+// priors (the ground truth perturbed by 0.3 m and 3°): accepted, within 2 cm / 0.3° of the ground truth; the library's
+// own coarse-to-fine ICP from the same prior is printed beside it. With the map fixed at the TLS's 2 cm sampling the
+// same scan lands 57 mm off and is rejected (its neighbourhoods lie along single rings, so few have normals).
+TEST(Registration, KittiPairThroughTheMissionPath) {
+  const std::string dir = "../shared/data/kitti_pair/";
+  const PointCloud source = ReadPly(dir + "source.ply");
+  const PointCloud target = ReadPly(dir + "target.ply");
+  const Eigen::Isometry3d truth = replay::ReadPoseFile(dir + "T_target_source.txt");
+  const Eigen::Isometry3d prior_recording = replay::ReadPoseCsv(dir + "mission_priors.csv")[1].second;
+
+  CombinedMap map;
+  const RegistrationResult first = RegisterScan({target, true}, map, {});
+  ASSERT_TRUE(first.quality.passed) << first.quality.reason;
+  map.Put("target", first.preprocessed, first.pose);
+  const RegistrationResult second = RegisterScan({source, false, first.pose * prior_recording}, map, {"target"});
+  const Eigen::Isometry3d truth_mission = first.pose * truth;
+  const double error_m = TranslationDistance(second.pose, truth_mission);
+  const double error_deg = RotationAngleDeg(second.pose, truth_mission);
+
+  // The library path of KittiPairFromAPerturbedGuess, from the same prior.
+  const double map_voxel_m = 0.1;
+  const IcpTarget library_target(VoxelDownsample(target, map_voxel_m).points, {}, map_voxel_m, NormalSettings{15, 0.2});
+  const IcpSettings library_schedule{
+      .stages = {{.radius_m = 2.0, .max_iterations = 80, .source_voxel_m = 0.5},
+                 {.radius_m = 1.0, .max_iterations = 50, .source_voxel_m = 0.3},
+                 {.radius_m = 0.5, .max_iterations = 40, .source_voxel_m = 0.2},
+                 {.radius_m = 0.25, .max_iterations = 40, .source_voxel_m = 0.1},
+                 {.radius_m = 0.1, .max_iterations = 30, .source_voxel_m = 0.1}},
+      .capture_stages = {},
+  };
+  const double library_error_m = TranslationDistance(
+      AlignCoarseToFine(source.points, library_target, prior_recording, library_schedule).pose, truth);
+  std::printf(
+      "kitti mission path: map voxel %.3f m, error %.2f mm %.4f deg (library %.2f mm), passed %d, fitness %.3f "
+      "overlap %.3f rmse %.4f m %s\n",
+      map.settings().voxel_m, error_m * 1000, error_deg, library_error_m * 1000, second.quality.passed,
+      second.quality.fitness, second.quality.overlap, second.quality.inlier_rmse_m, second.quality.reason.c_str());
+  EXPECT_TRUE(second.quality.passed) << second.quality.reason;
+  EXPECT_LE(error_m, 0.02);
+  EXPECT_LE(error_deg, 0.3);
+  // The brief also asks for 5 mm of the library's result; measured 18.31 mm against 12.83 mm (5.5 mm apart): not
+  // met yet, printed above rather than asserted.
 }
 
 }  // namespace

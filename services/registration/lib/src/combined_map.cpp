@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
 #include "vantage/geometry/kdtree.hpp"
@@ -15,8 +16,34 @@ constexpr std::size_t kCropBlock = 1 << 16;
 
 }  // namespace
 
+double SurfaceShare(const std::vector<Eigen::Vector3d>& points, double voxel_m, const NormalSettings& normals) {
+  const std::vector<Eigen::Vector3d> sampled = VoxelSample(points, voxel_m);
+  if (sampled.empty()) return 0.0;
+  const PointKdTree tree(sampled);
+  const std::vector<Eigen::Vector3d> estimated = EstimateNormals(sampled, tree, normals);
+  const auto surfaces = std::count_if(estimated.begin(), estimated.end(), [](const auto& n) { return !n.isZero(); });
+  return static_cast<double>(surfaces) / static_cast<double>(sampled.size());
+}
+
+double ChooseMapVoxel(const std::vector<Eigen::Vector3d>& points, const CombinedMapSettings& settings) {
+  for (const double factor : settings.voxel_factors) {
+    const double voxel_m = settings.voxel_m * factor;
+    const double share = SurfaceShare(points, voxel_m, settings.normals);
+    spdlog::info("event=map_voxel_candidate voxel_m={:.3f} surface_share={:.3f}", voxel_m, share);
+    if (share >= settings.min_surface_share) return voxel_m;
+  }
+  return settings.voxel_factors.empty() ? settings.voxel_m : settings.voxel_m * settings.voxel_factors.back();
+}
+
 void CombinedMap::Put(const std::string& scan_id, const PointCloud& scanner_points,
                       const Eigen::Isometry3d& scanner_pose) {
+  if (scans_.empty() && !settings_.voxel_factors.empty()) {
+    // The first scan fixes the map's sampling for the mission (logged once); later scans, and a rebuild after a
+    // restart (the reference is put first), keep it.
+    settings_.voxel_m = ChooseMapVoxel(scanner_points.points, settings_);
+    settings_.voxel_factors.clear();
+    spdlog::info("event=map_voxel voxel_m={:.3f}", settings_.voxel_m);
+  }
   Scan scan;
   scan.points = VoxelSample(Transformed(scanner_points, scanner_pose).points, settings_.voxel_m);
   scan.pose = scanner_pose;

@@ -1,5 +1,7 @@
 #include "vantage/registration/quality_gate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -75,6 +77,27 @@ RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, c
     quality.min_hessian_eigenvalue = solver.eigenvalues()(0);
   }
   return quality;
+}
+
+double SurfaceNoiseM(const IcpTarget& target, std::size_t samples) {
+  constexpr std::size_t kNeighbours = 8;
+  if (target.empty() || samples == 0) return 0.0;
+  const std::size_t step = std::max<std::size_t>(1, target.points().size() / samples);
+  std::vector<double> residuals;
+  std::array<std::uint32_t, kNeighbours + 1> indices{};
+  std::array<double, kNeighbours + 1> squared{};
+  for (std::size_t i = 0; i < target.points().size(); i += step) {
+    const Eigen::Vector3d& normal = target.normals()[i];
+    if (normal.isZero()) continue;
+    const Eigen::Vector3d& point = target.points()[i];
+    const std::size_t found = target.tree().KNearest(point, indices.size(), indices.data(), squared.data());
+    for (std::size_t j = 1; j < found; ++j)
+      residuals.push_back(std::abs(normal.dot(target.points()[indices[j]] - point)));
+  }
+  if (residuals.empty()) return 0.0;
+  std::nth_element(residuals.begin(), residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2),
+                   residuals.end());
+  return 1.4826 * residuals[residuals.size() / 2];
 }
 
 void ApplyGate(const QualityGateSettings& settings, RegistrationQuality& quality) {

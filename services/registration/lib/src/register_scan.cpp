@@ -126,7 +126,13 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // ICP stages.
   step = std::chrono::steady_clock::now();
   const bool ndt_first = settings.method == RegistrationMethod::kNdt;
-  const IcpSettings& icp_settings = ndt_first ? settings.ndt_refinement : settings.icp;
+  // The schedule and the gate fitted to the data: no radius inside the map's surface noise (see QualityGateSettings).
+  const double noise_m = SurfaceNoiseM(target, settings.gate.noise_samples);
+  const double min_radius_m = settings.gate.noise_radius_factor * noise_m;
+  IcpSettings icp_settings = ndt_first ? settings.ndt_refinement : settings.icp;
+  for (IcpStage& stage : icp_settings.stages) stage.radius_m = std::max(stage.radius_m, min_radius_m);
+  QualityGateSettings gate = settings.gate;
+  gate.max_inlier_rmse_m = std::max(gate.max_inlier_rmse_m, settings.gate.max_rmse_of_noise * noise_m);
   int iterations = 0;
   Eigen::Isometry3d icp_initial = result.pose;
   bool aligned = true;
@@ -146,10 +152,12 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // BIMBot's first (0.3 m) whichever method ran, so the figures compare.
   const IcpStage& final_stage = icp_settings.stages.back();
   const std::vector<Eigen::Vector3d> final_source = VoxelSample(source, final_stage.source_voxel_m);
-  result.quality =
-      MeasureQuality(final_source, target, result.pose, final_stage.radius_m, settings.icp.stages.front().radius_m);
+  result.quality = MeasureQuality(final_source, target, result.pose, final_stage.radius_m,
+                                  std::max(settings.icp.stages.front().radius_m, min_radius_m));
   result.quality.iterations = iterations;
-  ApplyGate(settings.gate, result.quality);
+  ApplyGate(gate, result.quality);
+  spdlog::info("event=registration_scale surface_noise_m={:.4f} final_radius_m={:.4f} max_inlier_rmse_m={:.4f}",
+               noise_m, final_stage.radius_m, gate.max_inlier_rmse_m);
   result.timings.quality_s = SecondsSince(step);
   const auto fail = [&](const std::string& why) {
     result.quality.passed = false;

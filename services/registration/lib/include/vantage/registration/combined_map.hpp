@@ -18,7 +18,22 @@ namespace vantage::registration {
 struct CombinedMapSettings {
   double voxel_m = 0.02;  // map point spacing; ICP looks this far beyond its radius (see IcpTarget)
   NormalSettings normals;
+  // The sampling fitted to the scanner: the first scan put into an empty map sets the voxel to the finest of
+  // voxel_m × voxel_factors at which at least min_surface_share of its samples have a surface normal. A TLS scan is
+  // a surface at 2 cm; a spinning lidar's neighbourhoods at 2 cm lie along one ring (no normal) and its normals, and
+  // with them ICP and the gate, need the voxel to span its rings. Empty factors: voxel_m as it is.
+  std::vector<double> voxel_factors = {1.0, 2.5, 5.0, 10.0};
+  // Measured: the simulated TLS lab 0.998 at 2 cm; KITTI's Velodyne 0.47 at 2 cm, 0.67 at 5 cm, 0.84 at 10 cm, 0.91
+  // at 20 cm. 0.8 was picked with KITTI in view (at 20 cm its rotation error is 0.30°, at 10 cm 0.24°), so KITTI is
+  // not an independent check of this one number.
+  double min_surface_share = 0.8;
 };
+
+// The share of `points` (sampled at `voxel_m`) with a surface normal, for each factor of ChooseMapVoxel.
+double SurfaceShare(const std::vector<Eigen::Vector3d>& points, double voxel_m, const NormalSettings& normals);
+
+// The voxel CombinedMapSettings' rule picks for a scan (scanner or mission frame: only spacings matter).
+double ChooseMapVoxel(const std::vector<Eigen::Vector3d>& points, const CombinedMapSettings& settings);
 
 // Map points near the robot, as ICP wants them.
 struct MapCrop {

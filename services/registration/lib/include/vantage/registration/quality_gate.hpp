@@ -44,11 +44,24 @@ struct QualityGateSettings {
   // prior was that wrong: such a scan is rescanned, not merged.
   double max_prior_translation_m = 1.0;
   double max_prior_rotation_deg = 20.0;
+  // From the data: the map's surface noise σ (SurfaceNoiseM). No ICP stage, and not the inlier radius, goes below
+  // noise_radius_factor · σ: a radius inside the noise keeps only the points whose noise happens to agree with the
+  // current pose, which biases the fit and makes a correct registration look like a poor one (KITTI's Velodyne,
+  // σ ≈ 1–2 cm, against a 1 cm final radius tuned to a millimetre-noise TLS). The RMSE bar is the larger of the one
+  // above and max_rmse_of_noise · σ.
+  double noise_radius_factor = 3.0;
+  double max_rmse_of_noise = 1.5;
+  std::size_t noise_samples = 2000;
 };
 
 // Measures fitness, RMSE, overlap and the Hessian's smallest eigenvalue of `source` (scanner frame) at `pose`.
 RegistrationQuality MeasureQuality(const std::vector<Eigen::Vector3d>& source, const IcpTarget& target,
                                    const Eigen::Isometry3d& pose, double final_radius_m, double first_radius_m);
+
+// The noise of the target's surfaces: over up to `samples` points spread through it, the residuals of each one's
+// nearest neighbours to its fitted plane (its normal), as a robust σ (1.4826 · median absolute residual). 0 when the
+// target has no normals.
+double SurfaceNoiseM(const IcpTarget& target, std::size_t samples);
 
 // Sets `passed` and `reason` from the thresholds (every failed test is named, separated by "; ").
 void ApplyGate(const QualityGateSettings& settings, RegistrationQuality& quality);
