@@ -146,5 +146,37 @@ TEST(Registration, KittiPairThroughTheMissionPath) {
   // met yet, printed above rather than asserted.
 }
 
+// Gate cases on real data: a wrong prior must never be accepted far from the truth, and a real outdoor scan against a
+// simulated room must be rejected. (The gate's data-derived figures were chosen on the lab and on this pair, so these
+// cases are not independent of the tuning.)
+TEST(RegistrationGate, KittiFromAPriorThreeMetresAndFortyDegreesOffIsNeverAcceptedFarOff) {
+  const std::string dir = "../shared/data/kitti_pair/";
+  const PointCloud source = ReadPly(dir + "source.ply");
+  const Eigen::Isometry3d truth = replay::ReadPoseFile(dir + "T_target_source.txt");
+  CombinedMap map;
+  const RegistrationResult first = RegisterScan({ReadPly(dir + "target.ply"), true}, map, {});
+  map.Put("target", first.preprocessed, first.pose);
+  const Eigen::Isometry3d truth_mission = first.pose * truth;
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::Isometry3d prior = Perturbed(truth_mission, {sign * 2.4, 1.8, 0.0}, sign * 40.0);
+    const RegistrationResult result = RegisterScan({source, false, prior}, map, {"target"});
+    const double error_m = TranslationDistance(result.pose, truth_mission);
+    std::printf("kitti 3 m / %+.0f deg prior: passed %d, error %.3f m, %s\n", sign * 40, result.quality.passed, error_m,
+                result.quality.reason.c_str());
+    EXPECT_FALSE(result.quality.passed && error_m > 0.2) << error_m;
+  }
+}
+
+TEST(RegistrationGate, KittiScanAgainstASimulatedRoomIsRejected) {
+  const Eigen::Isometry3d room_pose = PlanarPose(4.0, 3.0, 0.0, 1.4);
+  CombinedMap map;
+  map.Put("room", Preprocess(ScanWorld(LabRoom(), room_pose, 0.5)), room_pose);
+  const PointCloud kitti = ReadPly("../shared/data/kitti_pair/source.ply");
+  const RegistrationResult result = RegisterScan({kitti, false, room_pose}, map, {"room"});
+  std::printf("kitti against the lab room: passed %d, fitness %.3f, overlap %.3f, %s\n", result.quality.passed,
+              result.quality.fitness, result.quality.overlap, result.quality.reason.c_str());
+  EXPECT_FALSE(result.quality.passed);
+}
+
 }  // namespace
 }  // namespace vantage::registration
