@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include "vantage/geometry/pose.hpp"
 #include "vantage/geometry/settings_check.hpp"
 #include "vantage/geometry/voxel_key.hpp"
@@ -38,6 +39,12 @@ std::optional<std::string> RegistrationSettings::Validate() const {
       .Count("preprocess.outlier_neighbours", static_cast<std::uint64_t>(std::max(preprocess.outlier_neighbours, 0)), 1,
              100, "neighbours")
       .Above("preprocess.outlier_std_ratio", preprocess.outlier_std_ratio, 0.0, 100.0, "standard deviations")
+      .Above("normalize.floor_voxel_m", normalize.floor_voxel_m, 0.0, 10.0, "m")
+      .Above("normalize.floor_ransac_inlier_m", normalize.floor_ransac_inlier_m, 0.0, 1.0, "m")
+      .Count("normalize.floor_ransac_iterations",
+             static_cast<std::uint64_t>(std::max(normalize.floor_ransac_iterations, 0)), 1, 1'000'000, "iterations")
+      .Range("normalize.max_floor_tilt_deg", normalize.max_floor_tilt_deg, 0.0, 60.0, "deg")
+      .Range("normalize.min_scanner_height_m", normalize.min_scanner_height_m, 0.0, 10.0, "m")
       .Above("normalize.floor_band_m", normalize.floor_band_m, 0.0, 10.0, "m")
       .Above("normalize.floor_search_radius_m", normalize.floor_search_radius_m, 0.0, 1000.0, "m")
       .Above("normalize.wall_inlier_m", normalize.wall_inlier_m, 0.0, 1.0, "m")
@@ -80,6 +87,12 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
     result.quality.overlap = normalized.ok ? 1.0 : 0.0;
     result.quality.passed = normalized.ok;
     result.quality.reason = normalized.reason;
+    if (!normalized.warning.empty()) spdlog::warn("event=first_scan_normalization warning=\"{}\"", normalized.warning);
+    if (normalized.ok) {
+      spdlog::info("event=first_scan_normalized floor_from={} floor_points={} scanner_z_m={:.3f} wall_points={}",
+                   scan.scanner_height_m > 0.0 ? "given_height" : "data", normalized.floor_points,
+                   normalized.scanner_pose.translation().z(), normalized.wall_points);
+    }
     result.quality.time_s = SecondsSince(start);
     result.timings.normalize_s = result.quality.time_s - result.timings.preprocess_s;
     return result;
@@ -88,7 +101,7 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // Algorithm 1, line 2: T_current = T_coarse, the odometry prior.
   result.pose = scan.prior;
   // The mission frame has its floor at z = 0 (normalization), so a prior from a planar base that left z at 0 is
-  // corrected to the scanner height; ICP's first radius could not bridge that.
+  // corrected to the scanner height when one is given; ICP's first radius could not bridge that.
   if (scan.scanner_height_m > 0.0 && !settings.icp.stages.empty() &&
       std::abs(result.pose.translation().z() - scan.scanner_height_m) > settings.icp.stages.front().radius_m) {
     result.pose.translation().z() = scan.scanner_height_m;
@@ -113,7 +126,13 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // ICP stages.
   step = std::chrono::steady_clock::now();
   const bool ndt_first = settings.method == RegistrationMethod::kNdt;
-  const IcpSettings& icp_settings = ndt_first ? settings.ndt_refinement : settings.icp;
+  // The schedule and the gate fitted to the data: no radius inside the map's surface noise (see QualityGateSettings).
+  const double noise_m = SurfaceNoiseM(target, settings.gate.noise_samples);
+  const double min_radius_m = settings.gate.noise_radius_factor * noise_m;
+  IcpSettings icp_settings = ndt_first ? settings.ndt_refinement : settings.icp;
+  for (IcpStage& stage : icp_settings.stages) stage.radius_m = std::max(stage.radius_m, min_radius_m);
+  QualityGateSettings gate = settings.gate;
+  gate.max_inlier_rmse_m = std::max(gate.max_inlier_rmse_m, settings.gate.max_rmse_of_noise * noise_m);
   int iterations = 0;
   Eigen::Isometry3d icp_initial = result.pose;
   bool aligned = true;
@@ -133,10 +152,12 @@ RegistrationResult RegisterScan(const ScanToRegister& scan, const CombinedMap& m
   // BIMBot's first (0.3 m) whichever method ran, so the figures compare.
   const IcpStage& final_stage = icp_settings.stages.back();
   const std::vector<Eigen::Vector3d> final_source = VoxelSample(source, final_stage.source_voxel_m);
-  result.quality =
-      MeasureQuality(final_source, target, result.pose, final_stage.radius_m, settings.icp.stages.front().radius_m);
+  result.quality = MeasureQuality(final_source, target, result.pose, final_stage.radius_m,
+                                  std::max(settings.icp.stages.front().radius_m, min_radius_m));
   result.quality.iterations = iterations;
-  ApplyGate(settings.gate, result.quality);
+  ApplyGate(gate, result.quality);
+  spdlog::info("event=registration_scale surface_noise_m={:.4f} final_radius_m={:.4f} max_inlier_rmse_m={:.4f}",
+               noise_m, final_stage.radius_m, gate.max_inlier_rmse_m);
   result.timings.quality_s = SecondsSince(step);
   const auto fail = [&](const std::string& why) {
     result.quality.passed = false;
