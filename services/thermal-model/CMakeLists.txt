@@ -20,10 +20,7 @@ target_sources(vantage_thermal_model PRIVATE
   lib/src/plane_outline.cpp
   lib/src/plane_labels.cpp
   lib/src/plane_map_settings.cpp
-  lib/src/plane_map_changes.cpp
   lib/src/plane_map_update.cpp
-  lib/src/plane_region_fit.cpp
-  lib/src/region_patching.cpp
   lib/src/plane_map.cpp)
 find_package(absl REQUIRED)
 target_link_libraries(vantage_thermal_model PUBLIC absl::flat_hash_map absl::flat_hash_set)

@@ -32,11 +32,6 @@ const std::vector<RealField>& RealFields() {
       {"min-plane-area-m2", &PlaneMapSettings::min_plane_area_m2, "smaller planes are not reported"},
       {"pose-follow-m", &PlaneMapSettings::pose_follow_m, "a scan moved further than this is re-inserted"},
       {"pose-follow-deg", &PlaneMapSettings::pose_follow_deg, "... or turned further than this"},
-      {"rederive-shift-m", &PlaneMapSettings::rederive_shift_m, "a voxel whose centroid moved less keeps its normal"},
-      {"rederive-slide-m", &PlaneMapSettings::rederive_slide_m, "... and moved less than this in all"},
-      {"rederive-count-factor", &PlaneMapSettings::rederive_count_factor, "... and whose point count grew less"},
-      {"rederive-view-deg", &PlaneMapSettings::rederive_view_deg, "... and whose viewing direction turned less"},
-      {"regrow-normal-deg", &PlaneMapSettings::regrow_normal_deg, "a region is regrown when a normal turned more"},
   };
   return fields;
 }

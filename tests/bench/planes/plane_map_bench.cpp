@@ -79,10 +79,10 @@ MissionRecord RunMission(const sim::World& world, std::uint64_t seed, std::uint3
     for (const Eigen::Vector3d& point : step.world_points.points) record.combined.push_back(point.cast<float>());
     std::printf(
         "  %s scan %2d: %zu points, update %.3f s, CPU %.3f s (filter %.3f, normals %.3f, growing %.3f, fitting %.3f, merging "
-        "%.3f, outline %.3f, labels %.3f), %zu planes (%zu changed), %zu voxels (%zu re-derived, %zu changed)\n",
+        "%.3f, outline %.3f, labels %.3f), %zu planes (%zu changed), %zu voxels\n",
         world.name.c_str(), step.scan, step.world_points.size(), record.update_s.back(), cpu_s, stats.filter_s,
         stats.normals_s, stats.growing_s, stats.fitting_s, stats.merging_s, stats.outline_s, stats.labels_s,
-        stats.planes, stats.planes_changed, stats.voxels, stats.voxels_rederived, stats.voxels_significant);
+        stats.planes, stats.planes_changed, stats.voxels);
     std::fflush(stdout);
     step.world_points = {};
   });

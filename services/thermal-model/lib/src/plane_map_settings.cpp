@@ -30,12 +30,7 @@ std::optional<std::string> PlaneMapSettings::Validate() const {
       .Range("simplify_tolerance_m", simplify_tolerance_m, 0.0, 1.0, "m")
       .Range("min_plane_area_m2", min_plane_area_m2, 0.0, 1000.0, "m²")
       .Range("pose_follow_m", pose_follow_m, 0.0, 10.0, "m")
-      .Range("pose_follow_deg", pose_follow_deg, 0.0, 180.0, "deg")
-      .Range("rederive_shift_m", rederive_shift_m, 0.0, 0.5 * voxel_size_m, "m")
-      .Range("rederive_slide_m", rederive_slide_m, 0.0, voxel_size_m, "m")
-      .Range("rederive_count_factor", rederive_count_factor, 1.0, 1000.0, "(ratio)")
-      .Range("rederive_view_deg", rederive_view_deg, 0.0, 90.0, "deg")
-      .Range("regrow_normal_deg", regrow_normal_deg, 0.0, smoothness_angle_deg, "deg");
+      .Range("pose_follow_deg", pose_follow_deg, 0.0, 180.0, "deg");
   return check.error();
 }
 

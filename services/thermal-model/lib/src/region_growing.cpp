@@ -12,13 +12,6 @@ bool IsSeedVoxel(const Voxel& voxel, double max_curvature) {
   return voxel.attributes.kept && voxel.attributes.has_normal && voxel.attributes.curvature < max_curvature;
 }
 
-bool JoinsInGrowth(const VoxelAttributes& a, const VoxelAttributes& b, double min_normal_cos, double max_step_m) {
-  if (b.normal.dot(a.normal) < min_normal_cos) return false;
-  // Parallel but offset (a 10 cm step in a wall, two faces of a thin slab): not the same surface.
-  const Eigen::Vector3d step = b.centroid - a.centroid;
-  return std::abs(a.normal.dot(step)) <= max_step_m && std::abs(b.normal.dot(step)) <= max_step_m;
-}
-
 std::vector<std::vector<std::uint64_t>> GrowRegions(VoxelMap& map, const std::vector<std::uint64_t>& starts,
                                                     const RegionGrowingSettings& settings, std::uint32_t pass) {
   VoxelLookup lookup(map);
@@ -54,7 +47,13 @@ std::vector<std::vector<std::uint64_t>> GrowRegions(VoxelMap& map, const std::ve
             const std::uint64_t next_key = NeighbourKey(key, dx, dy, dz);
             Voxel* next = lookup.Find(next_key);
             if (next == nullptr || next->grown == pass || !IsSeedVoxel(*next, settings.max_curvature)) continue;
-            if (!JoinsInGrowth(current.attributes, next->attributes, min_cos, max_step_m)) continue;
+            if (next->attributes.normal.dot(current.attributes.normal) < min_cos) continue;
+            // Parallel but offset (a 10 cm step in a wall, two faces of a thin slab): not the same surface.
+            const Eigen::Vector3d step = next->attributes.centroid - current.attributes.centroid;
+            if (std::abs(current.attributes.normal.dot(step)) > max_step_m ||
+                std::abs(next->attributes.normal.dot(step)) > max_step_m) {
+              continue;
+            }
             next->grown = pass;
             region.push_back(next_key);
             frontier.push_back(next_key);

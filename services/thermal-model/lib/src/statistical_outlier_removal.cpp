@@ -15,7 +15,6 @@ void RefreshCentroids(VoxelMap& map, const std::vector<std::uint64_t>& keys) {
     if (voxel == nullptr) return;
     voxel->attributes.centroid = Centroid(*voxel, voxel_m);
     voxel->attributes.view = MeanView(voxel->sums);
-    voxel->attributes.count = voxel->sums.count;
   });
 }
 

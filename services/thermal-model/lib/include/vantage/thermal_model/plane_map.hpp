@@ -23,8 +23,6 @@ struct PlaneUpdateStats {
   std::size_t planes = 0;          // planes in the map after the update
   std::size_t planes_changed = 0;  // planes re-extracted (new, grown, moved or removed)
   std::size_t voxels = 0;          // voxels of the map after the filter
-  std::size_t voxels_rederived = 0;    // voxels whose outlier verdict and normal were derived again
-  std::size_t voxels_significant = 0;  // voxels that changed enough to re-grow the regions next to them
   // Where time_s went (wall clock), for the bench: the voxel filter and sums; centroids, outliers and normals;
   // region growing; RANSAC, refit and support; merging; outlines (projection, hull, Douglas–Peucker); labels.
   double filter_s = 0.0;

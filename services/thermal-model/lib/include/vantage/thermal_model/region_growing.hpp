@@ -15,9 +15,6 @@ struct RegionGrowingSettings {
 
 // A voxel that can grow a region: kept, with a normal flatter than max_curvature.
 bool IsSeedVoxel(const Voxel& voxel, double max_curvature);
-// Whether region growing joins two neighbouring seed voxels (symmetric): normals within the smoothness angle
-// (min_normal_cos its cosine) and each centroid within max_step_m of the other's tangent plane.
-bool JoinsInGrowth(const VoxelAttributes& a, const VoxelAttributes& b, double min_normal_cos, double max_step_m);
 
 // Normal-based region growing (wall-climbing paper III.B) on the voxel grid's 26-neighbourhood: from each seed voxel
 // in order of curvature (ties by key), a region takes every seed voxel reachable through neighbours whose oriented

@@ -27,7 +27,6 @@ inline constexpr double kViewUnits = 1e4;
 struct VoxelAttributes {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d view = Eigen::Vector3d::Zero();  // unit mean direction to the scanners that saw it
-  std::int64_t count = 0;  // the point count the centroid and view are of; 0 until first derived
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   double curvature = 1.0;  // λ₀ / (λ₀ + λ₁ + λ₂) of the neighbourhood
   double mean_neighbour_distance_m = 0.0;
@@ -40,9 +39,6 @@ struct Voxel {
   bool live = false;
   std::uint32_t grown = 0;       // the update that last put this voxel in a region (region growing's "taken")
   std::uint64_t inlier_tag = 0;  // the (update, region) whose RANSAC inlier it last was (plane_support.hpp)
-  std::uint32_t derived = 0;     // the update that last chose it for re-derivation (plane_map_changes.hpp)
-  std::uint32_t dirty = 0;       // the update that found it or a neighbour changed for region growing
-  std::uint64_t region = 0;      // the id of the region it is in, 0 for none (plane_map_update.cpp)
   VoxelSums sums;
   VoxelAttributes attributes;
 };
