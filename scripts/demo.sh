@@ -5,8 +5,11 @@
 # prints the summary.
 # The dashboard is live meanwhile: open the printed http://127.0.0.1:PORT/#token=... URL (a free port unless
 # --http-port N; --stay keeps everything up after the mission, until Ctrl-C).
+# With --thermal (make demo THERMAL=1) the robot takes MoPATD's thermal shots with every scan: a calibration mission
+# first (vantage-ctl calibrate: one scan of the calibration targets placed in the world at the start) when the robot
+# has no calibration, then the mission, whose results add thermal.ply, anomalies.json, doors.json and orthoimages/.
 # Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--registration icp|ndt]
-#                       [--realtime] [--build DIR]
+#                       [--realtime] [--thermal] [--build DIR]
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
 caller_dir=$PWD
@@ -18,8 +21,9 @@ build=build
 http_port=
 stay=false
 registration=icp
+thermal=false
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --build DIR --http-port N --stay"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --build DIR --http-port N --stay"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
@@ -27,12 +31,21 @@ while [ $# -gt 0 ]; do
     --preset) agent_options+=(--preset "$2"); shift 2 ;;
     --realtime) agent_options+=(--realtime true); shift ;;
     --registration) registration=$2; shift 2 ;;
+    --thermal) thermal=true; shift ;;
     --build) build=$2; shift 2 ;;
     --http-port) http_port=$2; shift 2 ;;
     --stay) stay=true; shift ;;
     *) echo "demo: unknown option $1 ($usage)" >&2; exit 2 ;;
   esac
 done
+# The simulated robot's thermal camera (its shots go up with every scan); MoPATD's calibration targets are in view of
+# its start for the calibration mission only (below).
+# Without --thermal the robot takes no shots: the default demo is the scanning mission it always was.
+if [ "$thermal" = true ]; then
+  agent_options+=(--thermal true)
+else
+  agent_options+=(--thermal false)
+fi
 # A mesh file is passed on as an absolute path: the services run from the repo root, the caller may not.
 case "$world" in
   *.obj | *.OBJ | *.ply | *.PLY | *.stl | *.STL)
@@ -78,20 +91,53 @@ stack_start
 echo "demo: mission service on 127.0.0.1:$MISSION_PORT"
 echo "demo: dashboard (live): $dashboard_url"
 
-stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
-  --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
-  ${agent_options[@]+"${agent_options[@]}"}
-# A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
-agent_pid=$(cat "$RUN_DIR/pids/agent")
-for _ in $(seq 1 600); do
-  grep -q "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null && break
-  if ! kill -0 "$agent_pid" 2>/dev/null; then
-    echo "demo: the agent exited at start:" >&2
-    tail -5 "$RUN_DIR/logs/agent.log" >&2
-    exit 2
+# start_agent [OPTION...]: the simulated robot with the demo's options and these, back once it has registered.
+start_agent() {
+  local registered_before
+  registered_before=$(grep -c "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null || true)
+  stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
+    --spool-dir "$RUN_DIR/spool" --robot-name "sim-$seed" --step-times "$RUN_DIR/step_times.csv" \
+    ${agent_options[@]+"${agent_options[@]}"} "$@"
+  # A world or option the agent cannot use ends it at once (exit 2, the reason in its log): say so instead of waiting.
+  agent_pid=$(cat "$RUN_DIR/pids/agent")
+  for _ in $(seq 1 600); do
+    [ "$(grep -c "event=robot_registered\|^robot " "$RUN_DIR/logs/agent.log" 2>/dev/null || true)" -gt \
+      "${registered_before:-0}" ] && break
+    if ! kill -0 "$agent_pid" 2>/dev/null; then
+      echo "demo: the agent exited at start:" >&2
+      tail -5 "$RUN_DIR/logs/agent.log" >&2
+      exit 2
+    fi
+    sleep 0.1
+  done
+}
+
+if [ "$thermal" = true ]; then
+  # The operator sets the calibration targets up for the calibration mission and takes them away before the survey:
+  # one agent with the targets in its world serves the calibration mission only, then one without them the survey
+  # (left in, the cold discs would be surveyed as cold anomalies on the walls).
+  start_agent --calibration-targets true --missions 1
+  if "$VANTAGE_BIN/vantage-ctl" calibration --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
+    --timeout-s 60 >/dev/null 2>&1; then
+    echo "demo: robot sim-$seed is calibrated already"
+    kill "$agent_pid" 2>/dev/null
+  else
+    echo "demo: calibrating the thermal camera of robot sim-$seed (a calibration mission: one scan of the targets)"
+    calibration=$("$VANTAGE_BIN/vantage-ctl" calibrate --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
+      --timeout-s 600) || { echo "demo: the calibration failed" >&2; exit 1; }
+    echo "demo: calibration: $calibration"
   fi
-  sleep 0.1
-done
+  # The calibration agent ends once it has heard its mission is done (--missions 1).
+  for _ in $(seq 1 600); do kill -0 "$agent_pid" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$agent_pid" 2>/dev/null; then
+    echo "demo: the calibration agent did not end after its mission" >&2
+    exit 1
+  fi
+  echo "demo: calibration targets taken away; the robot surveys without them"
+  start_agent
+else
+  start_agent
+fi
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name "sim-$seed" \
   --name "demo-$world_label-seed$seed" --registration "$registration" --timeout-s 60)
 echo "demo: mission $mission_id started on world '$world_label' (seed $seed); following its events"
@@ -115,7 +161,7 @@ fi
   --out "$out" ${step_times[@]+"${step_times[@]}"}
 mv "$RUN_DIR/logs" "$out/logs" 2>/dev/null || true
 echo "demo: results in $out (summary.json, combined.ply, planes.json, planes.obj, planes_score.json," \
-  "scans.csv, step_times.csv, logs/)"
+  "scans.csv, step_times.csv, logs/$([ "$thermal" = true ] && echo ", thermal.ply, anomalies.json, doors.json, orthoimages/"))"
 if [ "$stay" = true ]; then
   echo "demo: the stack and the dashboard stay up until Ctrl-C: $dashboard_url"
   while kill -0 "$(cat "$RUN_DIR/pids/mission")" 2>/dev/null; do sleep 1; done

@@ -11,16 +11,16 @@ add_library(vantage_sim STATIC
   worlds/mesh_world.cpp worlds/calibration_target.cpp
   worlds/thermal_side_file.cpp
   sensors/sweep.cpp sensors/huge_pages.cpp sensors/ray_caster.cpp sensors/sim_scanner.cpp sensors/sim_lidar.cpp
-  sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp
+  sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp sensors/sim_flat_target.cpp
   base/motion.cpp base/sim_base.cpp)
 target_include_directories(vantage_sim PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
 target_link_libraries(vantage_sim PUBLIC vantage_geometry Eigen3::Eigen PRIVATE vantage_wire embree TBB::tbb assimp::assimp
                                                                nlohmann_json::nlohmann_json)
 vantage_warnings(vantage_sim)
 
-vantage_unit_test(sim_world_test vantage_sim)
-vantage_unit_test(sim_building_test vantage_sim)
-vantage_unit_test(sim_mesh_file_test vantage_sim)
+vantage_unit_test(sim_world_test vantage_sim vantage_test_support)
+vantage_unit_test(sim_building_test vantage_sim vantage_test_support)
+vantage_unit_test(sim_mesh_file_test vantage_sim vantage_test_support)
 vantage_unit_test(sim_ray_caster_test vantage_sim)
 vantage_unit_test(sim_scanner_test vantage_sim TBB::tbb)
 vantage_unit_test(sim_base_test vantage_sim)

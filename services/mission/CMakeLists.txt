@@ -28,6 +28,7 @@ add_library(vantage_mission_store STATIC
   store/registrations.cpp
   store/plans.cpp
   store/planes.cpp
+  store/calibrations.cpp
   store/events.cpp)
 target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::PQXX)
@@ -38,7 +39,8 @@ add_library(vantage_mission_grpc STATIC
   grpc/fleet_service.cpp
   grpc/orchestrator.cpp
   grpc/service_maps.cpp
-  grpc/thermal_model_sync.cpp)
+  grpc/thermal_model_sync.cpp
+  grpc/calibration_step.cpp)
 target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc spdlog::spdlog
                                                   Threads::Threads)
 vantage_warnings(vantage_mission_grpc)
@@ -90,8 +92,8 @@ vantage_unit_test(mission_store_thermal_test vantage_mission_grpc vantage_test_d
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
 
 # The orchestrator against the real registration, planner and thermal-model binaries, with simulated scans.
-vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support)
-target_compile_definitions(mission_orchestrator_test PRIVATE
-  VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>" VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
-  VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
-add_dependencies(mission_orchestrator_test vantage-registration vantage-nbv vantage-thermal-model)
+vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support
+  DEFINITIONS VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>"
+              VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
+              VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>"
+  RUNS vantage-registration vantage-nbv vantage-thermal-model)

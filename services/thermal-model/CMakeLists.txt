@@ -43,7 +43,9 @@ endforeach()
 
 # --- the gRPC server (vantage-thermal-model) and its tests
 
-add_library(vantage_thermal_model_server STATIC server/model_conversion.cpp server/settings_flags.cpp)
+add_library(vantage_thermal_model_server STATIC server/model_conversion.cpp server/settings_flags.cpp
+  server/thermal_conversion.cpp server/mission_thermal.cpp server/scan_temperatures.cpp
+  server/camera_calibration_request.cpp server/thermal_results.cpp)
 target_include_directories(vantage_thermal_model_server PUBLIC server)
 target_link_libraries(vantage_thermal_model_server PUBLIC vantage_thermal_model vantage_wire vantage_rpc)
 vantage_warnings(vantage_thermal_model_server)
@@ -53,10 +55,12 @@ target_link_libraries(vantage-thermal-model PRIVATE vantage_thermal_model_server
 vantage_warnings(vantage-thermal-model)
 
 # The service binding, driven over loopback (label process), and the conversion alone.
-vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage_test_support)
-target_compile_definitions(thermal_model_server_test PRIVATE
-  VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>")
-add_dependencies(thermal_model_server_test vantage-thermal-model)
+vantage_unit_test(thermal_model_server_test vantage_thermal_model_server vantage_test_support
+  DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)
+
+# --- the service's thermal part (issue 11): shots + calibration in AddScan, Calibrate, GetThermal, over the binary
+vantage_unit_test(thermal_service_test vantage_thermal_model_server vantage_test_support
+  DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)
 
 # --- the thermal voxel model, orthoimages, anomalies and doors (issue 11, h-thermal). libpng (Debian's libpng-dev)
 # --- writes the orthoimages: the one PNG encoder every Debian has, its simplified png_image API needs no setjmp.

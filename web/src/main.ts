@@ -5,9 +5,11 @@ import "./style.css";
 
 import { Api, ApiError, type Mission, type Plans, type ScanRecord } from "./api";
 import { followMission, type MissionEvent } from "./event_stream";
+import { temperatureGradientCss } from "./colors";
 import { decodeMap } from "./map_format";
 import { isTerminal, renderDetails, renderMissionList, renderPlaneLegend, renderRobotList } from "./panels";
 import { MissionScene, type ColourMode } from "./scene";
+import { decodeThermalPly } from "./thermal_format";
 
 // What the dashboard shows, readable by a test (window.vantageDashboard) and by a curious operator.
 interface DashboardState {
@@ -27,6 +29,10 @@ interface DashboardState {
   planesShown: number; // plane meshes in the 3D view (0 while the layer is off)
   trianglesDrawn: number; // triangles the renderer drew in its last frame
   planesError: string | null;
+  thermalPoints: number; // points of the last GET .../thermal (those with a temperature)
+  thermalLoads: number;
+  thermalMinC: number | null; // the colour scale the legend shows
+  thermalMaxC: number | null;
 }
 
 // The events after which the planes may have changed: the mission service stored new planes (planes.updated, after
@@ -89,6 +95,10 @@ class Dashboard {
     planesShown: 0,
     trianglesDrawn: 0,
     planesError: null,
+    thermalPoints: 0,
+    thermalLoads: 0,
+    thermalMinC: null,
+    thermalMaxC: null,
   };
   private missions: Mission[] = [];
   private stopFollowing: (() => void) | null = null;
@@ -99,6 +109,8 @@ class Dashboard {
   private lastMapSignature = "";
   private readonly planesToggle = byId<HTMLInputElement>("show-planes");
   private planesTimer: number | undefined;
+  private thermalTimer: number | undefined;
+  private thermalRequests = 0; // only the latest GET .../thermal's answer is shown
   private planesInFlight = false;
   private planesWanted = false;
   private planesStale = true; // changed since the last load, which waits until the layer is shown
@@ -121,9 +133,12 @@ class Dashboard {
       byId("plane-legend").hidden = !shown;
       if (shown && this.planesStale) this.schedulePlanes(0);
     });
-    byId<HTMLSelectElement>("colour-mode").addEventListener("change", (event) =>
-      this.scene.setColourMode((event.target as HTMLSelectElement).value as ColourMode),
-    );
+    byId<HTMLSelectElement>("colour-mode").addEventListener("change", (event) => {
+      const mode = (event.target as HTMLSelectElement).value as ColourMode;
+      byId("thermal-legend").hidden = mode !== "temperature";
+      this.scene.setColourMode(mode);
+    });
+    byId("thermal-bar").style.background = temperatureGradientCss();
     const section = byId<HTMLInputElement>("section");
     section.addEventListener("input", () => this.scene.setSection(Number(section.value) / 100));
     byId<HTMLSelectElement>("point-budget").addEventListener("change", () => {
@@ -172,10 +187,13 @@ class Dashboard {
         this.state.events += 1;
         this.scheduleRefresh();
         if (planesMayHaveChanged(event)) this.schedulePlanes(750);
+        // The thermal results are stored after each modelled scan, possibly after the last map reload.
+        if (event.type === "thermal.updated") this.scheduleThermal(750);
       },
       onEnd: () => {
         this.scheduleRefresh();
         this.schedulePlanes(0);
+        this.scheduleThermal(0);
       },
       onStatus: (status) =>
         this.setConnection(
@@ -258,6 +276,7 @@ class Dashboard {
           `${map.count.toLocaleString()} of ${map.combinedPoints.toLocaleString()} points · ` +
           `${(map.voxelM * 100).toFixed(0)} cm voxels · ${map.scans} scans`;
         status.dataset.points = String(map.count);
+        void this.loadThermal(id);
       }
     } catch (error) {
       status.textContent = `map: ${error instanceof Error ? error.message : String(error)}`;
@@ -267,6 +286,37 @@ class Dashboard {
         this.mapWanted = false;
         this.scheduleMap(0);
       }
+    }
+  }
+
+  // The thermal cloud (GET .../thermal) beside the map: "temperature" in the colour menu once it has points.
+  private scheduleThermal(delayMs: number): void {
+    window.clearTimeout(this.thermalTimer);
+    this.thermalTimer = window.setTimeout(() => {
+      if (this.state.missionId) void this.loadThermal(this.state.missionId);
+    }, delayMs);
+  }
+
+  private async loadThermal(id: string): Promise<void> {
+    const status = byId("thermal-status");
+    const request = ++this.thermalRequests;
+    try {
+      const thermal = decodeThermalPly(await this.api.thermal(id));
+      if (id !== this.state.missionId || request !== this.thermalRequests) return;
+      const scale = this.scene.setThermal(thermal);
+      this.state.thermalPoints = thermal.count;
+      this.state.thermalLoads += 1;
+      this.state.thermalMinC = scale?.minC ?? null;
+      this.state.thermalMaxC = scale?.maxC ?? null;
+      byId<HTMLOptionElement>("colour-mode").querySelector<HTMLOptionElement>("option[value=temperature]")!.disabled =
+        !this.scene.hasThermal();
+      byId("thermal-min").textContent = scale ? `${scale.minC.toFixed(1)} °C` : "";
+      byId("thermal-max").textContent = scale ? `${scale.maxC.toFixed(1)} °C` : "";
+      status.textContent = thermal.count
+        ? `${thermal.count.toLocaleString()} points with a temperature`
+        : "no temperatures (no shots or no calibration)";
+    } catch (error) {
+      status.textContent = `thermal: ${error instanceof Error ? error.message : String(error)}`;
     }
   }
 
