@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
 #include <Eigen/Geometry>
 
 #include "eval/coverage.hpp"
@@ -237,6 +238,51 @@ std::vector<sim::SurfaceSample> SampleRegions(const sim::TriangleMesh& mesh,
   return samples;
 }
 
+// Samples no scanner can see whatever points lie near them: those where another surface of the mesh lies on the
+// region's plane facing the other way, back to back with it. A box standing on a floor (a mesh file's walls and
+// columns are closed boxes) has its bottom face there, buried in the floor, and the floor is buried under it; the
+// floor's points around the box's foot come within visible_distance_m of the bottom face's edge, so without this
+// the buried face would count as seen.
+std::vector<std::uint8_t> BuriedSamples(const sim::TriangleMesh& mesh, const std::vector<GroundTruthPlane>& planes,
+                                        const std::vector<sim::SurfaceSample>& samples,
+                                        const std::vector<std::uint32_t>& region_of_sample,
+                                        const PlaneGroundTruthSettings& settings) {
+  const double cos_limit = std::cos(settings.coplanar_angle_deg * M_PI / 180.0);
+  // Per region, the back-to-back triangles in its frame.
+  std::vector<std::vector<std::array<Eigen::Vector2d, 3>>> facing_back(planes.size());
+  for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) {
+    const auto& corners = mesh.triangles[t];
+    const Eigen::Vector3d a = mesh.vertices[corners[0]], b = mesh.vertices[corners[1]], c = mesh.vertices[corners[2]];
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    if (cross.norm() <= 1e-12) continue;
+    const Eigen::Vector3d normal = cross.normalized();
+    for (const GroundTruthPlane& plane : planes) {
+      if (normal.dot(plane.normal) > -cos_limit) continue;
+      const auto off = [&](const Eigen::Vector3d& x) { return std::abs(plane.normal.dot(x) - plane.offset_m); };
+      if (off(a) > settings.coplanar_offset_m || off(b) > settings.coplanar_offset_m ||
+          off(c) > settings.coplanar_offset_m) {
+        continue;
+      }
+      const auto flat = thermal_model::ProjectOntoPlane({a, b, c}, plane.frame);
+      facing_back[plane.id].push_back({flat[0], flat[1], flat[2]});
+    }
+  }
+  std::vector<std::uint8_t> buried(samples.size(), 0);
+  tbb::parallel_for(std::size_t{0}, samples.size(), [&](std::size_t i) {
+    const GroundTruthPlane& plane = planes[region_of_sample[i]];
+    const auto& triangles = facing_back[plane.id];
+    if (triangles.empty()) return;
+    const Eigen::Vector2d at = thermal_model::ProjectOntoPlane({samples[i].point}, plane.frame).front();
+    for (const auto& triangle : triangles) {
+      if (InsideTriangle(at, triangle)) {
+        buried[i] = 1;
+        return;
+      }
+    }
+  });
+  return buried;
+}
+
 using Segment2 = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
 
 // The region's own edges in its frame: the triangle edges no other triangle of the region shares.
@@ -340,8 +386,9 @@ std::vector<GroundTruthPlane> WithVisibleSamples(const sim::TriangleMesh& mesh,
   const std::vector<std::uint8_t> visible =
       scan_points_world == nullptr ? std::vector<std::uint8_t>(samples.size(), 1)
                                    : CoveredSamples(samples, *scan_points_world, settings.visible_distance_m);
+  const std::vector<std::uint8_t> buried = BuriedSamples(mesh, planes, samples, region_of_sample, settings);
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (!visible[i]) continue;
+    if (!visible[i] || buried[i]) continue;
     GroundTruthPlane& plane = planes[region_of_sample[i]];
     plane.visible_samples.push_back(samples[i].point);
     plane.visible_sample_area_m2.push_back(samples[i].area_m2);

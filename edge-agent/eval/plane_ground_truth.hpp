@@ -52,12 +52,14 @@ struct GroundTruthPlane {
   bool structural() const { return label != thermal_model::PlaneLabel::kOther; }
 };
 
-// The mesh's planar regions, each with every sample visible (as if the scans saw all of it): the ground truth before
-// visibility, for tests and for counting regions.
+// The mesh's planar regions, each with every sample visible (as if the scans saw all of it) except where another
+// surface lies back to back with it (a box's face on the floor): the ground truth before visibility, for tests and
+// for counting regions.
 std::vector<GroundTruthPlane> PlaneRegions(const sim::TriangleMesh& mesh,
                                            const PlaneGroundTruthSettings& settings = {});
 
-// The mesh's planar regions restricted to what registered scan points (world frame) saw. Regions the scans did not
+// The mesh's planar regions restricted to what registered scan points (world frame) saw, never where another surface
+// lies back to back with them. Regions the scans did not
 // see at all are kept with a visible area of 0, so ids are those of PlaneRegions.
 std::vector<GroundTruthPlane> GroundTruthPlanes(const sim::TriangleMesh& mesh,
                                                 const std::vector<Eigen::Vector3d>& scan_points_world,

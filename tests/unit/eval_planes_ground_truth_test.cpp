@@ -3,6 +3,7 @@
 #include <map>
 
 #include "eval/plane_ground_truth.hpp"
+#include "sim/mesh_io/mesh.hpp"
 #include "sim/mesh_io/surface_sampling.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/thermal_model/polygon_measures.hpp"
@@ -102,6 +103,43 @@ TEST(PlaneGroundTruth, OnlyWhatTheScansSawCounts) {
     }
   }
   EXPECT_EQ(seen_walls, 3);
+}
+
+// A mesh file's wall is a closed box (tests/data/worlds/make_office_wing.py), its bottom face lying on the floor
+// facing down. The floor's points around the wall's foot come within visible_distance_m of that face's edge, yet no
+// scanner sees it: it is buried, and so is the floor under the box. Analytic truth: the 4 x 4 m floor less the
+// box's 1 x 1 m footprint is seen, 15 m2 centred at x = y = (16 * 2 - 1 * 1.5) / 15; the bottom face not at all.
+TEST(PlaneGroundTruth, FacesBackToBackWithAnotherSurfaceAreNeverSeen) {
+  sim::TriangleMesh mesh;
+  sim::AddQuad(mesh, {0, 0, 0}, {4, 0, 0}, {0, 4, 0}, sim::SurfaceClass::kFloor);
+  sim::AddBox(mesh, {1, 1, 0}, {2, 2, 3}, sim::SurfaceClass::kWall, /*with_top=*/true, /*with_bottom=*/true);
+  // The scans see every exposed surface: the floor off the footprint and the box's sides and top.
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& sample : sim::SampleSurface(mesh, 0.01)) {
+    const bool under_box = sample.point.z() < 1e-9 && sample.point.x() > 1.0 && sample.point.x() < 2.0 &&
+                           sample.point.y() > 1.0 && sample.point.y() < 2.0;
+    if (!under_box) points.push_back(sample.point);
+  }
+  const auto planes = GroundTruthPlanes(mesh, points);
+  int floors = 0, bottoms = 0;
+  for (const auto& plane : planes) {
+    if (plane.label == PlaneLabel::kFloor) {
+      ++floors;
+      EXPECT_NEAR(plane.visible_area_m2, 15.0, 0.02);
+      EXPECT_NEAR(plane.visible_centroid.x(), 30.5 / 15.0, 0.005);
+      EXPECT_NEAR(plane.visible_centroid.y(), 30.5 / 15.0, 0.005);
+    } else if (plane.normal.z() < -0.99) {
+      ++bottoms;
+      EXPECT_NEAR(plane.offset_m, 0.0, 1e-9);
+      EXPECT_EQ(plane.visible_area_m2, 0.0);
+      EXPECT_TRUE(plane.visible_outline.empty());
+    } else if (plane.label == PlaneLabel::kWall) {
+      // The sides and the top stay fully seen.
+      EXPECT_NEAR(plane.visible_area_m2, plane.area_m2, 0.01 * plane.area_m2);
+    }
+  }
+  EXPECT_EQ(floors, 1);
+  EXPECT_EQ(bottoms, 1);
 }
 
 }  // namespace
