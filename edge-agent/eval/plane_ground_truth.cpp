@@ -283,6 +283,78 @@ std::vector<std::uint8_t> BuriedSamples(const sim::TriangleMesh& mesh, const std
   return buried;
 }
 
+// A far or grazing surface gets its scan lines farther apart than twice visible_distance_m, so the samples near a
+// scan point would have it seen in stripes although the scans saw all of it (a basement ceiling strip 15 m off came
+// out 3 m2 short of its 84 m2, the shortfall where the scans were sparsest, and its visible centre 0.3 m off). The
+// gaps between seen samples up to `closing_cells` cells of `cell_m` are closed, a morphological closing as the
+// outline's hull does, over the region's own samples only: the closing reaches no surface the region lacks.
+void CloseGapsBetweenScanLines(const GroundTruthPlane& plane, const std::vector<sim::SurfaceSample>& samples,
+                               const std::vector<std::size_t>& members, double cell_m, int closing_cells,
+                               std::vector<std::uint8_t>& seen) {
+  const int r = closing_cells / 2;
+  if (members.empty() || r <= 0 || !(cell_m > 0.0)) return;
+  std::vector<Eigen::Vector2d> uv;
+  uv.reserve(members.size());
+  bool any_seen = false;
+  for (const std::size_t i : members) {
+    const Eigen::Vector3d relative = samples[i].point - plane.frame.origin;
+    uv.emplace_back(relative.dot(plane.frame.axis_u), relative.dot(plane.frame.axis_v));
+    any_seen = any_seen || seen[i] != 0;
+  }
+  if (!any_seen) return;
+  Eigen::Vector2d low = uv.front(), high = uv.front();
+  for (const Eigen::Vector2d& p : uv) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  const double width_cells = std::floor((high.x() - low.x()) / cell_m) + 1 + 2 * r;
+  const double height_cells = std::floor((high.y() - low.y()) / cell_m) + 1 + 2 * r;
+  if (width_cells * height_cells > 2e8) return;  // a region of 180 km2 at 3 cm: not a building's
+  const int width = static_cast<int>(width_cells), height = static_cast<int>(height_cells);
+  const auto cell_of = [&](const Eigen::Vector2d& p) {
+    const int i = static_cast<int>(std::floor((p.x() - low.x()) / cell_m)) + r;
+    const int j = static_cast<int>(std::floor((p.y() - low.y()) / cell_m)) + r;
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
+  };
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    if (seen[members[k]]) cells[cell_of(uv[k])] = 1;
+  }
+  // A square filter of half-width r, rows then columns; outside the raster counts as empty, which only the margin
+  // of r cells, holding no sample, feels.
+  const auto filter = [&](bool dilate) {
+    std::vector<std::uint8_t> out(cells.size());
+    for (int pass = 0; pass < 2; ++pass) {
+      const int lines = pass == 0 ? height : width, length = pass == 0 ? width : height;
+      for (int line = 0; line < lines; ++line) {
+        for (int at = 0; at < length; ++at) {
+          std::uint8_t value = dilate ? 0 : 1;
+          for (int d = -r; d <= r; ++d) {
+            const int k = at + d;
+            const std::uint8_t cell = k < 0 || k >= length
+                                          ? 0
+                                          : cells[pass == 0 ? static_cast<std::size_t>(line) * width + k
+                                                            : static_cast<std::size_t>(k) * width + line];
+            value = dilate ? std::max(value, cell) : std::min(value, cell);
+          }
+          out[pass == 0 ? static_cast<std::size_t>(line) * width + at : static_cast<std::size_t>(at) * width + line] =
+              value;
+        }
+      }
+      std::swap(cells, out);
+    }
+  };
+  filter(/*dilate=*/true);
+  filter(/*dilate=*/false);
+  // Only inside the closed cells (all four neighbours closed too): a cell on the seen part's edge holds samples up to
+  // a cell beyond the last seen one, which would move every edge out.
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const std::size_t c = cell_of(uv[k]);
+    const std::size_t row = static_cast<std::size_t>(width);
+    if (cells[c] && cells[c - 1] && cells[c + 1] && cells[c - row] && cells[c + row]) seen[members[k]] = 1;
+  }
+}
+
 using Segment2 = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
 
 // The region's own edges in its frame: the triangle edges no other triangle of the region shares.
@@ -368,9 +440,9 @@ void SummariseVisible(const sim::TriangleMesh& mesh, GroundTruthPlane& plane,
   }
   if (plane.visible_area_m2 <= 0.0) return;
   plane.visible_centroid = moment / plane.visible_area_m2;
-  // Cells of the sample spacing; gaps of up to four cells between samples close.
+  // Cells of the sample spacing; gaps of up to closing_gap_m between samples close.
   const thermal_model::ConcaveHullSettings hull{.cell_m = settings.sample_spacing_m,
-                                                .closing_gap_m = 4.0 * settings.sample_spacing_m,
+                                                .closing_gap_m = settings.closing_gap_m,
                                                 .min_area_m2 = settings.outline_min_area_m2};
   plane.visible_outline =
       thermal_model::ConcaveHull(thermal_model::ProjectOntoPlane(plane.visible_samples, plane.frame), hull);
@@ -383,10 +455,23 @@ std::vector<GroundTruthPlane> WithVisibleSamples(const sim::TriangleMesh& mesh,
   std::vector<GroundTruthPlane> planes = Regions(mesh, settings);
   std::vector<std::uint32_t> region_of_sample;
   const auto samples = SampleRegions(mesh, planes, settings.sample_spacing_m, region_of_sample);
-  const std::vector<std::uint8_t> visible =
-      scan_points_world == nullptr ? std::vector<std::uint8_t>(samples.size(), 1)
-                                   : CoveredSamples(samples, *scan_points_world, settings.visible_distance_m);
+  std::vector<std::uint8_t> visible = scan_points_world == nullptr
+                                          ? std::vector<std::uint8_t>(samples.size(), 1)
+                                          : CoveredSamples(samples, *scan_points_world, settings.visible_distance_m);
   const std::vector<std::uint8_t> buried = BuriedSamples(mesh, planes, samples, region_of_sample, settings);
+  if (scan_points_world != nullptr) {
+    for (std::size_t i = 0; i < samples.size(); ++i) visible[i] = visible[i] && !buried[i];
+    std::vector<std::vector<std::size_t>> members(planes.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!buried[i]) members[region_of_sample[i]].push_back(i);
+    }
+    // Cells of half the sample spacing, so a cell holding a seen sample takes in at most 1.5 cm more of the edge.
+    const double cell_m = settings.sample_spacing_m / 2.0;
+    const int closing_cells = static_cast<int>(std::floor(settings.closing_gap_m / cell_m + 1e-9));
+    tbb::parallel_for(std::size_t{0}, planes.size(), [&](std::size_t p) {
+      CloseGapsBetweenScanLines(planes[p], samples, members[p], cell_m, closing_cells, visible);
+    });
+  }
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (!visible[i] || buried[i]) continue;
     GroundTruthPlane& plane = planes[region_of_sample[i]];

@@ -20,6 +20,10 @@ struct PlaneGroundTruthSettings {
   // The region's surface is sampled this densely; a sample is visible when a scan point lies within visible_distance_m.
   double sample_spacing_m = 0.03;
   double visible_distance_m = 0.02;
+  // Gaps between visible samples up to this wide close (into the visible area and the outline): scan lines on a far
+  // or grazing surface lie farther apart than 2 · visible_distance_m, yet the scans saw the surface between them.
+  // Like the plane map's closing_gap_m (0.15 m, closing up to 0.10 m on its 5 cm cells).
+  double closing_gap_m = 0.12;
   // Visible patches smaller than this are left out of the visible outline (not out of the visible area): the plane
   // map drops planes below its min_plane_area_m2, so specks seen through gaps would only inflate the boundary error.
   double outline_min_area_m2 = 0.25;
@@ -40,7 +44,8 @@ struct GroundTruthPlane {
   std::vector<std::uint32_t> triangles;               // the mesh's triangles of the region
   double area_m2 = 0.0;                               // the whole region's
 
-  // The visible part: the samples of the region with a scan point within visible_distance_m, each standing for
+  // The visible part: the samples of the region with a scan point within visible_distance_m, and those in gaps
+  // between them up to closing_gap_m wide, none buried (back to back with another surface), each standing for
   // its area; their total, their area centroid, and their outline (ConcaveHull of the samples in `frame`, one
   // polygon per visible patch, largest first).
   std::vector<Eigen::Vector3d> visible_samples;

@@ -142,5 +142,34 @@ TEST(PlaneGroundTruth, FacesBackToBackWithAnotherSurfaceAreNeverSeen) {
   EXPECT_EQ(bottoms, 1);
 }
 
+// A far or grazing wall gets its scan lines far apart. Lines 8 cm apart (four times the 2 cm visible distance) saw
+// the 4 x 3 m wall whole: all of it counts as seen, centred on the wall, where the points alone would cover about
+// half of it. Lines 30 cm apart did not see what lies between them: the seen part stays a set of stripes.
+TEST(PlaneGroundTruth, GapsBetweenScanLinesUpToTheClosingGapCountAsSeen) {
+  sim::TriangleMesh mesh;
+  sim::AddQuad(mesh, {0, 0, 0}, {4, 0, 0}, {0, 0, 3}, sim::SurfaceClass::kWall);
+  const auto seen_with_lines = [&](double line_spacing_m) {
+    std::vector<Eigen::Vector3d> points;
+    for (double z = 0.0; z <= 3.0 + 1e-9; z += line_spacing_m) {
+      for (double x = 0.0; x <= 4.0 + 1e-9; x += 0.01) points.emplace_back(x, 0.0, z);
+    }
+    const auto planes = GroundTruthPlanes(mesh, points);
+    EXPECT_EQ(planes.size(), 1u);
+    return planes.front();
+  };
+  const GroundTruthPlane dense = seen_with_lines(0.08);
+  // Less the 2 cm beyond the top line (z = 2.96): 11.92 m2; between lines, the wall's edge cells (1.5 cm) stay as
+  // the points left them.
+  EXPECT_NEAR(dense.visible_area_m2, 11.92, 0.15);
+  EXPECT_NEAR(dense.visible_centroid.x(), 2.0, 0.01);
+  EXPECT_NEAR(dense.visible_centroid.z(), 1.5, 0.01);
+  ASSERT_EQ(dense.visible_outline.size(), 1u);
+  EXPECT_NEAR(thermal_model::Area(dense.visible_outline[0]), 11.92, 0.12);
+  // 11 lines, each seen in a band of about 2 x 2 cm, the band's samples 3 cm apart: well under half of the wall.
+  const GroundTruthPlane sparse = seen_with_lines(0.30);
+  EXPECT_LT(sparse.visible_area_m2, 0.25 * 12.0);
+  EXPECT_GT(sparse.visible_area_m2, 0.05 * 12.0);
+}
+
 }  // namespace
 }  // namespace vantage::eval

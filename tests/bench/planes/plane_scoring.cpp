@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <Eigen/Geometry>
+
 #include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/thermal_model/plane_labels.hpp"
 
@@ -27,6 +29,20 @@ void PrintPlane(const eval::PlaneIndexes& indexes, const std::vector<eval::Groun
           : "-",
       1000.0 * indexes.centre_distance_m, 1000.0 * indexes.vertex_distance_m, indexes.angle_deg,
       1000.0 * indexes.boundary_error_m);
+  if (indexes.matched < 0) return;
+  // The largest piece's extent: a piece reaching past the visible part, or short of it, shows here.
+  const thermal_model::Plane& piece = planes[static_cast<std::size_t>(indexes.matched)];
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& vertex : piece.vertices) box.extend(vertex);
+  Eigen::AlignedBox3d seen;
+  for (const Eigen::Vector3d& sample : truth[indexes.ground_truth_id].visible_samples) seen.extend(sample);
+  if (box.isEmpty() || seen.isEmpty()) return;
+  std::printf(
+      "           largest piece %u: %.1f m2, %zu vertexes, %zu holes, x %.2f..%.2f y %.2f..%.2f z %.2f..%.2f; "
+      "visible x %.2f..%.2f y %.2f..%.2f z %.2f..%.2f\n",
+      piece.id, piece.area_m2, piece.vertices.size(), piece.holes.size(), box.min().x(), box.max().x(), box.min().y(),
+      box.max().y(), box.min().z(), box.max().z(), seen.min().x(), seen.max().x(), seen.min().y(), seen.max().y(),
+      seen.min().z(), seen.max().z());
 }
 
 }  // namespace
