@@ -3,6 +3,7 @@
 #include <map>
 
 #include "eval/plane_ground_truth.hpp"
+#include "sim/mesh_io/mesh.hpp"
 #include "sim/mesh_io/surface_sampling.hpp"
 #include "sim/worlds/world.hpp"
 #include "vantage/thermal_model/polygon_measures.hpp"
@@ -102,6 +103,72 @@ TEST(PlaneGroundTruth, OnlyWhatTheScansSawCounts) {
     }
   }
   EXPECT_EQ(seen_walls, 3);
+}
+
+// A mesh file's wall is a closed box (tests/data/worlds/make_office_wing.py), its bottom face lying on the floor
+// facing down. The floor's points around the wall's foot come within visible_distance_m of that face's edge, yet no
+// scanner sees it: it is buried, and so is the floor under the box. Analytic truth: the 4 x 4 m floor less the
+// box's 1 x 1 m footprint is seen, 15 m2 centred at x = y = (16 * 2 - 1 * 1.5) / 15; the bottom face not at all.
+TEST(PlaneGroundTruth, FacesBackToBackWithAnotherSurfaceAreNeverSeen) {
+  sim::TriangleMesh mesh;
+  sim::AddQuad(mesh, {0, 0, 0}, {4, 0, 0}, {0, 4, 0}, sim::SurfaceClass::kFloor);
+  sim::AddBox(mesh, {1, 1, 0}, {2, 2, 3}, sim::SurfaceClass::kWall, /*with_top=*/true, /*with_bottom=*/true);
+  // The scans see every exposed surface: the floor off the footprint and the box's sides and top.
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& sample : sim::SampleSurface(mesh, 0.01)) {
+    const bool under_box = sample.point.z() < 1e-9 && sample.point.x() > 1.0 && sample.point.x() < 2.0 &&
+                           sample.point.y() > 1.0 && sample.point.y() < 2.0;
+    if (!under_box) points.push_back(sample.point);
+  }
+  const auto planes = GroundTruthPlanes(mesh, points);
+  int floors = 0, bottoms = 0;
+  for (const auto& plane : planes) {
+    if (plane.label == PlaneLabel::kFloor) {
+      ++floors;
+      EXPECT_NEAR(plane.visible_area_m2, 15.0, 0.02);
+      EXPECT_NEAR(plane.visible_centroid.x(), 30.5 / 15.0, 0.005);
+      EXPECT_NEAR(plane.visible_centroid.y(), 30.5 / 15.0, 0.005);
+    } else if (plane.normal.z() < -0.99) {
+      ++bottoms;
+      EXPECT_NEAR(plane.offset_m, 0.0, 1e-9);
+      EXPECT_EQ(plane.visible_area_m2, 0.0);
+      EXPECT_TRUE(plane.visible_outline.empty());
+    } else if (plane.label == PlaneLabel::kWall) {
+      // The sides and the top stay fully seen.
+      EXPECT_NEAR(plane.visible_area_m2, plane.area_m2, 0.01 * plane.area_m2);
+    }
+  }
+  EXPECT_EQ(floors, 1);
+  EXPECT_EQ(bottoms, 1);
+}
+
+// A far or grazing wall gets its scan lines far apart. Lines 8 cm apart (four times the 2 cm visible distance) saw
+// the 4 x 3 m wall whole: all of it counts as seen, centred on the wall, where the points alone would cover about
+// half of it. Lines 30 cm apart did not see what lies between them: the seen part stays a set of stripes.
+TEST(PlaneGroundTruth, GapsBetweenScanLinesUpToTheClosingGapCountAsSeen) {
+  sim::TriangleMesh mesh;
+  sim::AddQuad(mesh, {0, 0, 0}, {4, 0, 0}, {0, 0, 3}, sim::SurfaceClass::kWall);
+  const auto seen_with_lines = [&](double line_spacing_m) {
+    std::vector<Eigen::Vector3d> points;
+    for (double z = 0.0; z <= 3.0 + 1e-9; z += line_spacing_m) {
+      for (double x = 0.0; x <= 4.0 + 1e-9; x += 0.01) points.emplace_back(x, 0.0, z);
+    }
+    const auto planes = GroundTruthPlanes(mesh, points);
+    EXPECT_EQ(planes.size(), 1u);
+    return planes.front();
+  };
+  const GroundTruthPlane dense = seen_with_lines(0.08);
+  // Less the 2 cm beyond the top line (z = 2.96): 11.92 m2; between lines, the wall's edge cells (1.5 cm) stay as
+  // the points left them.
+  EXPECT_NEAR(dense.visible_area_m2, 11.92, 0.15);
+  EXPECT_NEAR(dense.visible_centroid.x(), 2.0, 0.01);
+  EXPECT_NEAR(dense.visible_centroid.z(), 1.5, 0.01);
+  ASSERT_EQ(dense.visible_outline.size(), 1u);
+  EXPECT_NEAR(thermal_model::Area(dense.visible_outline[0]), 11.92, 0.12);
+  // 11 lines, each seen in a band of about 2 x 2 cm, the band's samples 3 cm apart: well under half of the wall.
+  const GroundTruthPlane sparse = seen_with_lines(0.30);
+  EXPECT_LT(sparse.visible_area_m2, 0.25 * 12.0);
+  EXPECT_GT(sparse.visible_area_m2, 0.05 * 12.0);
 }
 
 }  // namespace
