@@ -135,15 +135,13 @@ int RunSim(const vantage::Flags& flags, vantage::agent::Spool& spool, vantage::a
   const vantage::agent::AgentSettings settings = SettingsFrom(flags, spool);
   CheckSettings(settings);
   if (flags.GetBool("calibration-targets")) {
-    // MoPATD's calibration set-up: cold reflective targets at several depths in the camera's view at pan 0 from the
-    // start pose, placed before the ray caster is built so the scanner and the camera both see them.
-    vantage::sim::TargetLayout layout;
-    layout.pan_deg = start.yaw_rad * 180.0 / 3.14159265358979323846;
-    layout.horizontal_fov_deg = settings.sim_camera.horizontal_fov_deg;
-    layout.vertical_fov_deg = settings.sim_camera.vertical_fov_deg;
-    // A 4 x 4 grid: in a small room some directions find no surface far or square enough (two_rooms: 5 of 3 x 3).
-    layout.columns = 4;
-    layout.rows = 4;
+    // MoPATD's calibration set-up: cold reflective targets at several depths in the view of the sweep's first shot
+    // (pan 0 at the sweep's tilt) from the start pose, placed before the ray caster is built so the scanner and the
+    // camera both see them. At the layout's old default tilt of -15° half of lab's targets were below the view of
+    // the shots taken at tilt 0, and those in view were 14 m away, too far for the scan to resolve.
+    const vantage::sim::TargetLayout layout =
+        vantage::sim::CalibrationSetUp(start.yaw_rad * 180.0 / 3.14159265358979323846, settings.thermal.tilt_deg,
+                                       settings.sim_camera.horizontal_fov_deg, settings.sim_camera.vertical_fov_deg);
     const Eigen::Vector3d eye(start.x, start.y, settings.default_scan.scanner_height_m);
     const auto targets = vantage::sim::PlaceTargetsInView(world, eye, layout);
     std::printf("%zu calibration targets placed in view of the start pose\n", targets.size());

@@ -3,6 +3,7 @@
 // Simulated scenes for the calibration and thermal-cloud tests: a world, a scan of it and thermal shots taken from the
 // same scanner pose, with the simulator's true camera as the reference.
 
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -12,6 +13,7 @@
 #include "sim/sensors/sim_scanner.hpp"
 #include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/world.hpp"
+#include "vantage/thermal_model/calibration.hpp"
 #include "vantage/thermal_model/target_detection.hpp"
 #include "vantage/thermal_model/thermal_shot.hpp"
 
@@ -69,6 +71,45 @@ inline NominalCamera NominalOf(const sim::SimThermalCameraSettings& settings) {
   nominal.cy_px = k.cy_px;
   nominal.camera_in_head = sim::CameraPoseInScanner(designed, 0.0, 0.0);
   return nominal;
+}
+
+// How far a calibrated M is from the true camera over the part of the image the pairs spanned, at camera depths from
+// min_depth_m to max_depth_m (M is a fit; outside the targets' span it extrapolates): the largest pixel distance and
+// the largest depth error as a share of the depth.
+struct AgainstTruth {
+  double worst_px = 0.0;
+  double worst_depth_share = 0.0;
+};
+
+inline AgainstTruth CompareWithTruth(const Eigen::Matrix<double, 3, 4>& projection,
+                                     const std::vector<Correspondence>& pairs,
+                                     const sim::SimThermalCameraSettings& settings, double min_depth_m,
+                                     double max_depth_m) {
+  const Eigen::Matrix<double, 3, 4> truth = TrueProjection(settings);
+  const Eigen::Isometry3d camera_in_head = sim::CameraPoseInScanner(settings, 0.0, 0.0);
+  const drivers::CameraIntrinsics k = sim::NominalIntrinsics(settings);
+  Eigen::Vector2d low(1e9, 1e9), high(-1e9, -1e9);
+  for (const Correspondence& c : pairs) {
+    low = low.cwiseMin(c.pixel_px);
+    high = high.cwiseMax(c.pixel_px);
+  }
+  AgainstTruth result;
+  const double depth_step_m = (max_depth_m - min_depth_m) / 4.0;
+  for (double depth = min_depth_m; depth <= max_depth_m + 1e-9; depth += depth_step_m) {
+    for (double v = low.y(); v <= high.y(); v += 20) {
+      for (double u = low.x(); u <= high.x(); u += 20) {
+        // The true camera's ray through (u, v) at this depth, so the true projection is (u, v) itself.
+        const Eigen::Vector3d optical((u - k.cx_px) / k.fx_px * depth, (v - k.cy_px) / k.fy_px * depth, depth);
+        const Eigen::Vector3d head = camera_in_head * optical;
+        const Projected expected = Project(truth, head);
+        const Projected got = Project(projection, head);
+        result.worst_px = std::max(result.worst_px, (got.pixel_px - expected.pixel_px).norm());
+        result.worst_depth_share = std::max(result.worst_depth_share, std::abs(got.depth_m - depth) / depth);
+      }
+    }
+    if (depth_step_m <= 0) break;
+  }
+  return result;
 }
 
 // A coarse sweep (0.2°) over part of the elevations, enough for targets and rooms within a few metres.

@@ -73,40 +73,21 @@ TEST(ThermalCalibrationTargets, RecoversTheSimulatorsCameraFromTargetsInTwoShots
   EXPECT_LE(calibration.reprojection_max_px, 0.6);
   EXPECT_EQ(calibration.correspondences, scene.correspondences.size());
 
-  // Against the true camera, through the part of the image and the depths the targets spanned (M is a fit; outside
-  // them it extrapolates).
+  // Against the true camera, through the part of the image and the depths the targets spanned.
   const sim::SimThermalCameraSettings settings;
-  const Eigen::Matrix<double, 3, 4> truth = TrueProjection(settings);
-  const Eigen::Isometry3d camera_in_head = sim::CameraPoseInScanner(settings, 0.0, 0.0);
-  const drivers::CameraIntrinsics k = sim::NominalIntrinsics(settings);
-  Eigen::Vector2d low(1e9, 1e9), high(-1e9, -1e9);
-  for (const Correspondence& c : scene.correspondences) {
-    low = low.cwiseMin(c.pixel_px);
-    high = high.cwiseMax(c.pixel_px);
-  }
-  double worst_px = 0.0;
-  for (double depth = 1.4; depth <= 2.2; depth += 0.2) {
-    for (double v = low.y(); v <= high.y(); v += 20) {
-      for (double u = low.x(); u <= high.x(); u += 20) {
-        const Eigen::Vector3d optical((u - k.cx_px) / k.fx_px * depth, (v - k.cy_px) / k.fy_px * depth, depth);
-        const Eigen::Vector3d head = camera_in_head * optical;
-        const Projected expected = Project(truth, head);
-        const Projected got = Project(calibration.projection, head);
-        ASSERT_NEAR(expected.pixel_px.x(), u, 1e-6);
-        worst_px = std::max(worst_px, (got.pixel_px - expected.pixel_px).norm());
-        EXPECT_NEAR(got.depth_m, depth, 0.01 * depth);
-      }
-    }
-  }
+  const testing::AgainstTruth against =
+      testing::CompareWithTruth(calibration.projection, scene.correspondences, settings, 1.4, 2.2);
   std::printf(
       "%zu pairs: reprojection RMS %.3f px, max %.3f px; against the true camera over the targets' span %.3f px\n",
-      scene.correspondences.size(), calibration.reprojection_rms_px, calibration.reprojection_max_px, worst_px);
-  EXPECT_LE(worst_px, 0.3) << "over the targets' span";
+      scene.correspondences.size(), calibration.reprojection_rms_px, calibration.reprojection_max_px, against.worst_px);
+  EXPECT_LE(against.worst_px, 0.3) << "over the targets' span";
+  EXPECT_LE(against.worst_depth_share, 0.01);
 
   // The decomposition gives the camera's centre, 12 cm beside and 10 cm above the scanner's.
   const CameraDecomposition decomposition = Decompose(calibration.projection);
-  EXPECT_LT((decomposition.centre_in_head_m - camera_in_head.translation()).norm(), 0.01);
-  EXPECT_NEAR(decomposition.intrinsics(0, 0), k.fx_px, 0.01 * k.fx_px);
+  EXPECT_LT((decomposition.centre_in_head_m - sim::CameraPoseInScanner(settings, 0.0, 0.0).translation()).norm(), 0.01);
+  const double fx_px = sim::NominalIntrinsics(settings).fx_px;
+  EXPECT_NEAR(decomposition.intrinsics(0, 0), fx_px, 0.01 * fx_px);
 }
 
 TEST(ThermalCalibrationTargets, TargetsOnOneWallAreRejectedAsCoplanar) {

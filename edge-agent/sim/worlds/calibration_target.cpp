@@ -1,14 +1,49 @@
 #include "sim/worlds/calibration_target.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "sim/sensors/ray_caster.hpp"
 #include "sim/worlds/world.hpp"
+#include "vantage/geometry/settings_check.hpp"
 
 namespace vantage::sim {
+namespace {
+
+// Whether the disc of `target` (to 1.5 radii, the scanner's and the camera's blur aside) is in clear sight from the
+// eye and from four points `offset_m` beside it across the line of sight: nothing of the world before it on any of the
+// lines to its rim.
+bool InClearSight(const RayCaster& caster, const Eigen::Vector3d& eye, const CalibrationTarget& target,
+                  double offset_m) {
+  constexpr int kRimPoints = 16;
+  constexpr double kMarginM = 0.02;  // a surface this close behind the rim is the one the target is stuck to
+  const Eigen::Vector3d normal = target.normal.normalized();
+  const Eigen::Vector3d centre = target.centre + target.standoff_m * normal;
+  const Eigen::Vector3d view = (centre - eye).normalized();
+  const Eigen::Vector3d across = view.unitOrthogonal(), across2 = view.cross(across);
+  const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+  const Eigen::Vector3d origins[5] = {eye, eye + offset_m * across, eye - offset_m * across, eye + offset_m * across2,
+                                      eye - offset_m * across2};
+  for (const Eigen::Vector3d& origin : origins) {
+    for (int i = 0; i <= kRimPoints; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / kRimPoints;
+      const Eigen::Vector3d point =
+          i == kRimPoints ? centre : centre + 1.5 * target.radius_m * (std::cos(angle) * e1 + std::sin(angle) * e2);
+      const Eigen::Vector3d to_point = point - origin;
+      const double distance_m = to_point.norm();
+      const RayHit hit = caster.Cast(origin, to_point / distance_m, distance_m);
+      if (hit.hit && hit.distance_m < distance_m - kMarginM) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 void PlaceCalibrationTarget(World& world, const CalibrationTarget& target) {
   TriangleMesh& mesh = world.mesh;
@@ -36,8 +71,45 @@ void PlaceCalibrationTarget(World& world, const CalibrationTarget& target) {
   world.calibration_targets.push_back(target);
 }
 
+std::optional<std::string> Validate(const TargetLayout& layout) {
+  SettingsCheck check;
+  check.Range("pan_deg", layout.pan_deg, -360.0, 360.0, "deg")
+      .Range("tilt_deg", layout.tilt_deg, -90.0, 90.0, "deg")
+      .Above("horizontal_fov_deg", layout.horizontal_fov_deg, 0.0, 170.0, "deg")
+      .Above("vertical_fov_deg", layout.vertical_fov_deg, 0.0, 170.0, "deg")
+      .Range("fov_fraction", layout.fov_fraction, 0.0, 1.0, "")
+      .Count("columns", static_cast<std::uint64_t>(std::max(layout.columns, 0)), 1, 100, "")
+      .Count("rows", static_cast<std::uint64_t>(std::max(layout.rows, 0)), 1, 100, "")
+      .Range("min_distance_m", layout.min_distance_m, 0.0, 100.0, "m")
+      .Above("max_distance_m", layout.max_distance_m, 0.0, 1000.0, "m")
+      .Require(layout.min_distance_m < layout.max_distance_m, "min_distance_m must be below max_distance_m")
+      .Range("min_incidence_cos", layout.min_incidence_cos, 0.0, 1.0, "")
+      .Range("stand_clearance_m", layout.stand_clearance_m, 0.0, 10.0, "m")
+      .Range("clear_sight_m", layout.clear_sight_m, 0.0, 10.0, "m");
+  for (const double depth : layout.stand_depths_m) check.Range("stand_depths_m", depth, 0.1, 100.0, "m");
+  return check.error();
+}
+
+TargetLayout CalibrationSetUp(double pan_deg, double tilt_deg, double horizontal_fov_deg, double vertical_fov_deg) {
+  TargetLayout layout;
+  layout.pan_deg = pan_deg;
+  layout.tilt_deg = tilt_deg;
+  layout.horizontal_fov_deg = horizontal_fov_deg;
+  layout.vertical_fov_deg = vertical_fov_deg;
+  layout.columns = layout.rows = 4;
+  layout.fov_fraction = 0.6;  // a disc 2 m away is 62 px across; the camera sits 10 cm above the scanner
+  // At the missions' 0.25° step the scanner samples a surface 5 m away every 2.2 cm: ~40 samples on a 16 cm disc.
+  layout.max_distance_m = 5.0;
+  layout.stand_depths_m = {2.0, 3.0, 4.0};
+  layout.clear_sight_m = 0.2;  // the simulated camera is 16 cm from the scanner's centre
+  return layout;
+}
+
 std::vector<CalibrationTarget> PlaceTargetsInView(World& world, const Eigen::Vector3d& eye,
                                                   const TargetLayout& layout) {
+  if (const std::optional<std::string> error = Validate(layout)) {
+    throw std::invalid_argument("target layout: " + *error);
+  }
   constexpr double kRad = std::numbers::pi / 180.0;
   std::vector<CalibrationTarget> placed;
   {
@@ -53,14 +125,26 @@ std::vector<CalibrationTarget> PlaceTargetsInView(World& world, const Eigen::Vec
         const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
                                         std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
         const RayHit hit = caster.Cast(eye, direction, 100.0);
-        if (!hit.hit || hit.distance_m < layout.min_distance_m) continue;
-        if (world.mesh.classes[hit.triangle] == SurfaceClass::kWindow) continue;
-        Eigen::Vector3d normal = caster.unit_normals()[hit.triangle];
+        if (hit.hit && hit.distance_m < layout.min_distance_m) continue;
+        bool on_surface = hit.hit && hit.distance_m <= layout.max_distance_m &&
+                          world.mesh.classes[hit.triangle] != SurfaceClass::kWindow;
+        Eigen::Vector3d normal = on_surface ? caster.unit_normals()[hit.triangle] : -direction;
         if (normal.dot(direction) > 0) normal = -normal;
-        if (-normal.dot(direction) < layout.min_incidence_cos) continue;
+        if (-normal.dot(direction) < layout.min_incidence_cos) on_surface = false;
         CalibrationTarget target = layout.target;
-        target.centre = eye + hit.distance_m * direction;
-        target.normal = normal;
+        if (on_surface) {
+          target.centre = eye + hit.distance_m * direction;
+          target.normal = normal;
+        } else {
+          if (layout.stand_depths_m.empty()) continue;
+          const double depth =
+              layout.stand_depths_m[static_cast<std::size_t>(row + column) % layout.stand_depths_m.size()];
+          if (depth < layout.min_distance_m) continue;
+          if (hit.hit && depth > hit.distance_m - layout.stand_clearance_m) continue;
+          target.centre = eye + depth * direction;
+          target.normal = -direction;
+        }
+        if (layout.clear_sight_m > 0 && !InClearSight(caster, eye, target, layout.clear_sight_m)) continue;
         placed.push_back(target);
       }
     }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,14 +34,36 @@ struct TargetLayout {
   int rows = 3;
   double min_distance_m = 1.0;
   double min_incidence_cos = 0.3;  // no target on a surface seen at a grazing angle
-  CalibrationTarget target;        // size, temperature and reflectance of every target
+  // A surface farther than this is not used: a 16 cm disc there gets too few scan samples to be found and measured.
+  double max_distance_m = 100.0;
+  // Where a direction's surface is out of range or grazing, the operator sets the target on a stand in free space,
+  // facing the eye, at these depths in turn (a checkerboard over the grid, so neighbours differ in depth); empty puts
+  // targets on surfaces only. The stand's thin mast is not modelled.
+  std::vector<double> stand_depths_m;
+  double stand_clearance_m = 0.3;  // a stand stays this far in front of the surface behind it
+  // Above 0: a target is placed only where its disc, to 1.5 radii, is in clear sight from the eye and from four points
+  // this far beside it across the view (the camera sits on the head beside the scanner): a disc partly hidden from
+  // one sensor shows the scan and the camera different parts of it, so their centres disagree.
+  double clear_sight_m = 0.0;
+  CalibrationTarget target;  // size, temperature and reflectance of every target
 };
+
+// Empty when the layout is usable; else the first field out of range.
+std::optional<std::string> Validate(const TargetLayout& layout);
 
 // MoPATD's calibration set-up: targets spread through one camera view at different depths, as the 3 × 4 projective
 // matrix needs points off a single plane. Each grid direction from `eye` places a target where it first hits a
 // surface that is not glass, far and square enough; returns the targets placed (fewer than the grid where rays miss).
 std::vector<CalibrationTarget> PlaceTargetsInView(World& world, const Eigen::Vector3d& eye,
                                                   const TargetLayout& layout = {});
+
+// The simulated operator's set-up for a calibration mission: a 4 × 4 grid across the view of the camera at the
+// calibration shot's pan and tilt (so every target is in that shot, none clipped by the image border), targets on
+// surfaces within 5 m and on stands at 2, 3 and 4 m where the surface is farther or grazing, each in clear sight of
+// both sensors. In a deep room (lab: the
+// far wall 14 m away, the floor seen at 13° or less) surfaces alone give targets the 0.25° scan cannot resolve or one
+// plane only, which the calibration rightly refuses.
+TargetLayout CalibrationSetUp(double pan_deg, double tilt_deg, double horizontal_fov_deg, double vertical_fov_deg);
 
 // Adds the target's disc to the world's mesh (class furniture, its own reflectance, its own base temperature) and to
 // the world's list of targets. The disc faces `normal`.
