@@ -104,6 +104,6 @@ target_sources(vantage_thermal_model PRIVATE
 # --- unit tests of the calibration and the thermal cloud (on the simulator's worlds, scanner and camera)
 vantage_unit_test(thermal_calibration_degenerate_test vantage_thermal_model)
 foreach(test thermal_calibration_targets_test thermal_vignetting_flat_test thermal_cloud_occlusion_test
-             thermal_calibration_lab_test thermal_anomalies_world_test)
+             thermal_calibration_lab_test thermal_anomalies_world_test thermal_calibration_matching_test)
   vantage_unit_test(${test} vantage_thermal_model vantage_sim)
 endforeach()

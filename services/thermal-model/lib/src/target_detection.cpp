@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
 
@@ -100,6 +101,39 @@ std::optional<Eigen::Vector2d> ImageCentroid(const ScanTarget& target, const Eig
   return sum / total;
 }
 
+// The image area in pixels of the disc in the nominal camera: its rim (radius from its points' spread in its plane,
+// which for samples spread evenly over a disc is r²/2 on average) projected and measured as a polygon; nullopt when
+// the rim is not all in front of the camera.
+std::optional<double> ExpectedImageAreaPx(const ScanTarget& target, const Eigen::Matrix3d& head_from_scanner,
+                                          const Eigen::Matrix<double, 3, 4>& projection) {
+  if (target.points_m.empty()) return std::nullopt;
+  double squared_sum = 0.0;
+  for (const Eigen::Vector3d& point : target.points_m) {
+    const Eigen::Vector3d offset = point - target.centre_m;
+    squared_sum += (offset - offset.dot(target.normal) * target.normal).squaredNorm();
+  }
+  const double radius_m = std::sqrt(2.0 * squared_sum / static_cast<double>(target.points_m.size()));
+  const Eigen::Vector3d normal = head_from_scanner * target.normal;
+  const Eigen::Vector3d centre = head_from_scanner * target.centre_m;
+  const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+  constexpr int kRimPoints = 32;
+  std::vector<Eigen::Vector2d> rim;
+  for (int i = 0; i < kRimPoints; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / kRimPoints;
+    const Eigen::Vector3d image =
+        projection * (centre + radius_m * (std::cos(angle) * e1 + std::sin(angle) * e2)).homogeneous();
+    if (image.z() <= 0) return std::nullopt;
+    rim.push_back(image.head<2>() / image.z());
+  }
+  double twice_area = 0.0;
+  for (int i = 0; i < kRimPoints; ++i) {
+    const Eigen::Vector2d& a = rim[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& b = rim[static_cast<std::size_t>((i + 1) % kRimPoints)];
+    twice_area += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * std::abs(twice_area);
+}
+
 // Where the nominal camera's ray through `pixel` meets the disc's plane (head frame).
 Eigen::Vector3d OnDisc(const Eigen::Vector2d& pixel, const Eigen::Vector3d& disc_point, const Eigen::Vector3d& normal,
                        const NominalCamera& nominal) {
@@ -135,7 +169,8 @@ std::optional<std::string> ColdBlobSettings::Validate() const {
 
 std::optional<std::string> TargetMatchSettings::Validate() const {
   SettingsCheck check;
-  check.Above("max_distance_px", max_distance_px, 0.0, 10000.0, "px");
+  check.Above("max_distance_px", max_distance_px, 0.0, 10000.0, "px")
+      .Range("max_area_ratio", max_area_ratio, 1.0, 1000.0, "");
   return check.error();
 }
 
@@ -240,11 +275,17 @@ std::vector<Correspondence> MatchTargets(const std::vector<ScanTarget>& targets,
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const std::optional<Eigen::Vector2d> centroid = ImageCentroid(targets[t], head_from_scanner, nominal, projection);
     if (!centroid) continue;
+    const std::optional<double> area_px = ExpectedImageAreaPx(targets[t], head_from_scanner, projection);
+    if (!area_px || !(*area_px > 0)) continue;
     const Eigen::Vector2d& pixel = *centroid;
     heads[t] = OnDisc(pixel, head_from_scanner * targets[t].centre_m, head_from_scanner * targets[t].normal, nominal);
     for (std::size_t b = 0; b < blobs.size(); ++b) {
       const double distance = (blobs[b].centre_px - pixel).norm();
-      if (distance <= settings.max_distance_px) pairs.emplace_back(distance, t, b);
+      const double ratio = blobs[b].pixels / *area_px;
+      if (distance > settings.max_distance_px || ratio > settings.max_area_ratio ||
+          ratio < 1.0 / settings.max_area_ratio)
+        continue;
+      pairs.emplace_back(distance, t, b);
     }
   }
   std::sort(pairs.begin(), pairs.end());

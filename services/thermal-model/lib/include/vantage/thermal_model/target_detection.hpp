@@ -70,6 +70,11 @@ struct NominalCamera {
 
 struct TargetMatchSettings {
   double max_distance_px = 25.0;  // a target's nominal projection must fall this close to its blob
+  // A blob's pixel count must be within this factor of the area the disc covers in the nominal camera (its radius
+  // and plane from its scan points, through the intrinsics at its distance): a factor of two absorbs the pixelisation
+  // of a disc a few pixels across, while a cold region of the room or a disc partly hidden from the camera (whose
+  // centre the scan and the camera then see apart) differs more.
+  double max_area_ratio = 2.0;
 
   std::optional<std::string> Validate() const;
 };
@@ -81,11 +86,12 @@ struct Correspondence {
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
 };
 
-// Pairs each scan target with the nearest blob of the shot around its nominal projection, one to one (closest pairs
-// first), within max_distance_px. A disc's image centroid is not the image of its centre (perspective): the target's
-// point is where the nominal camera's ray through the centroid of its points' projections meets the disc's plane, each
-// point weighted by the image area it stands for (the scanner samples evenly in azimuth and elevation, pixels evenly on
-// the image plane), so both sides measure the same spot to within the camera's small offset and mounting error.
+// Pairs each scan target with the nearest blob of the shot around its nominal projection whose size fits the disc's,
+// one to one (closest pairs first), within max_distance_px. A disc's image centroid is not the image of its centre
+// (perspective): the target's point is where the nominal camera's ray through the centroid of its points' projections
+// meets the disc's plane, each point weighted by the image area it stands for (the scanner samples evenly in azimuth
+// and elevation, pixels evenly on the image plane), so both sides measure the same spot to within the camera's small
+// offset and mounting error.
 std::vector<Correspondence> MatchTargets(const std::vector<ScanTarget>& targets, const std::vector<ColdBlob>& blobs,
                                          const ThermalShot& shot, const NominalCamera& nominal,
                                          const TargetMatchSettings& settings = {});
