@@ -334,8 +334,12 @@ int main(int argc, char** argv) {
     nlohmann::json thermal;
     try {
       auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
+      // The world's planted anomalies are its thermal patches (a mesh world's side file); built-in worlds have none.
+      std::vector<vantage::eval::AnomalyPoint> planted;
+      for (const vantage::sim::ThermalPatch& patch : world.thermal.patches)
+        planted.push_back({patch.centre, patch.delta_k});
       thermal = vantage::eval::EvaluateThermal(*fleet, report.mission_id, flags.GetDouble("timeout-s"), world, surface,
-                                               visible_samples, report.errors.world_from_mission, {}, out_dir);
+                                               visible_samples, report.errors.world_from_mission, planted, out_dir);
     } catch (const std::runtime_error& error) {
       return Fail(error.what());
     }
