@@ -98,9 +98,11 @@ TargetLayout CalibrationSetUp(double pan_deg, double tilt_deg, double horizontal
   layout.vertical_fov_deg = vertical_fov_deg;
   layout.columns = layout.rows = 4;
   layout.fov_fraction = 0.6;  // a disc 2 m away is 62 px across; the camera sits 10 cm above the scanner
-  // At the missions' 0.25° step the scanner samples a surface 5 m away every 2.2 cm: ~40 samples on a 16 cm disc.
-  layout.max_distance_m = 5.0;
-  layout.stand_depths_m = {2.0, 3.0, 4.0};
+  // The scan side of a pair is the mean of the disc's samples, off its centre by the sampling's phase: at the missions'
+  // 0.25° step up to 0.8 mm (0.3 px) at 2 m, but 3.7 mm (0.7 px) at 4 m, where 65 samples 1.7 cm apart cover the disc.
+  // Hence surfaces within 3 m, and stands at 1.5, 2 and 2.5 m.
+  layout.max_distance_m = 3.0;
+  layout.stand_depths_m = {1.5, 2.0, 2.5};
   layout.clear_sight_m = 0.2;  // the simulated camera is 16 cm from the scanner's centre
   return layout;
 }

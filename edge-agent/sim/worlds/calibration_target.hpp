@@ -59,8 +59,8 @@ std::vector<CalibrationTarget> PlaceTargetsInView(World& world, const Eigen::Vec
 
 // The simulated operator's set-up for a calibration mission: a 4 × 4 grid across the view of the camera at the
 // calibration shot's pan and tilt (so every target is in that shot, none clipped by the image border), targets on
-// surfaces within 5 m and on stands at 2, 3 and 4 m where the surface is farther or grazing, each in clear sight of
-// both sensors. In a deep room (lab: the
+// surfaces within 3 m and on stands at 1.5, 2 and 2.5 m where the surface is farther or grazing, each in clear sight
+// of both sensors. In a deep room (lab: the
 // far wall 14 m away, the floor seen at 13° or less) surfaces alone give targets the 0.25° scan cannot resolve or one
 // plane only, which the calibration rightly refuses.
 TargetLayout CalibrationSetUp(double pan_deg, double tilt_deg, double horizontal_fov_deg, double vertical_fov_deg);
