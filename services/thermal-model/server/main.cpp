@@ -161,8 +161,7 @@ class ThermalModelService final : public v1::ThermalModel::Service {
         "event=scan_added mission={} scan={} points={} shots={} with_temperature={} scans_in_map={} planes={} "
         "planes_changed={} voxels={} time_s={:.3f}",
         request.mission_id(), request.scan_id(), scanner_points.size(), request.shots_size(), with_temperature,
-        response.scans_in_map(), stats.planes,
-        stats.planes_changed, stats.voxels, stats.time_s);
+        response.scans_in_map(), stats.planes, stats.planes_changed, stats.voxels, stats.time_s);
     return grpc::Status::OK;
   }
 
@@ -215,8 +214,8 @@ class ThermalModelService final : public v1::ThermalModel::Service {
   grpc::Status CalibrateCamera(const v1::CalibrateRequest& request, v1::CameraCalibration& response) {
     if (request.chunks_size() == 0) throw std::invalid_argument("the calibration scan has no chunks");
     if (request.chunks_size() > limits_.max_chunks_per_scan) {
-      throw std::invalid_argument(fmt::format("the calibration scan has {} chunks, more than {}",
-                                              request.chunks_size(), limits_.max_chunks_per_scan));
+      throw std::invalid_argument(fmt::format("the calibration scan has {} chunks, more than {}", request.chunks_size(),
+                                              limits_.max_chunks_per_scan));
     }
     const PointCloud scan = UnpackChunks(request.chunks(), limits_.max_points_per_scan);
     const std::vector<thermal_model::ThermalShot> shots =
@@ -253,8 +252,8 @@ class ThermalModelService final : public v1::ThermalModel::Service {
     if (!same_request || mission->results_version != mission->thermal.Version() ||
         mission->results_planes_at != mission->updated_at) {
       const auto started = std::chrono::steady_clock::now();
-      mission->results = thermal_model::BuildThermalResults(mission->map.Planes(), mission->thermal, request,
-                                                            thermal_.results);
+      mission->results =
+          thermal_model::BuildThermalResults(mission->map.Planes(), mission->thermal, request, thermal_.results);
       mission->results.set_updated_at(mission->updated_at);
       mission->results_version = mission->thermal.Version();
       mission->results_planes_at = mission->updated_at;
