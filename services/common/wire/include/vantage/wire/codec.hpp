@@ -19,8 +19,9 @@ struct CodecError : std::runtime_error {
 inline constexpr double kMaxAbsCoordinateM = 1.0e5;
 // The most points one scan may have, everywhere: the gateway refuses a larger upload (and mission and agent settings
 // that would sweep more directions), and every service unpacks at most this many. 16.7 M points is a TLS scan at
-// 0.06 deg over the whole sphere; quantized it is ~235 MB raw, which zstd packs well under the 64 MiB message that
-// carries a scan to registration, nbv and thermal-model.
+// 0.06 deg over the whole sphere. Quantized it is ~235 MB raw, and whether that fits the one 64 MiB message that
+// carries a scan to the services depends on how well it compresses (not measured at this size), so the gateway
+// also caps an upload's bytes (UploadLimits::max_bytes_per_scan).
 inline constexpr std::uint64_t kMaxScanPoints = 1u << 24;
 // The quantum a chunk may declare: below 1 µm a 32-bit delta spans only metres; above 1 cm it loses the scan.
 inline constexpr double kMinQuantumM = 1.0e-6;
