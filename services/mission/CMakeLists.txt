@@ -48,10 +48,8 @@ vantage_warnings(vantage_mission_grpc)
 # The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
 # Beast, which is header-heavy).
 find_package(Boost 1.74 REQUIRED)
-find_package(OpenSSL REQUIRED)
 add_library(vantage_mission_http STATIC
   http/json_error.cpp
-  http/bearer_auth.cpp
   http/request_target.cpp
   http/router.cpp
   http/map_view.cpp
@@ -61,8 +59,7 @@ add_library(vantage_mission_http STATIC
   http/http_gateway.cpp
   http/http_server.cpp
   http/http_stack.cpp)
-target_link_libraries(vantage_mission_http PUBLIC vantage_mission_grpc Boost::headers absl::status
-                      PRIVATE OpenSSL::Crypto)
+target_link_libraries(vantage_mission_http PUBLIC vantage_mission_grpc vantage_auth Boost::headers absl::status)
 vantage_warnings(vantage_mission_http)
 
 add_executable(vantage-mission main.cpp)
@@ -79,7 +76,6 @@ vantage_unit_test(mission_settings_test vantage_mission_lib)
 # The REST gateway's routing, auth, errors and formats alone.
 vantage_unit_test(mission_http_router_test vantage_mission_http vantage_test_support)
 vantage_unit_test(mission_http_json_error_test vantage_mission_http)
-vantage_unit_test(mission_http_bearer_auth_test vantage_mission_http)
 vantage_unit_test(mission_http_request_target_test vantage_mission_http)
 vantage_unit_test(mission_http_map_view_test vantage_mission_http)
 vantage_unit_test(mission_http_gateway_test vantage_mission_http vantage_test_support)

@@ -82,13 +82,14 @@ int main(int argc, char** argv) {
     orchestrator.Start();
 
     // The plain token is hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed).
-    mission::http::BearerAuth auth;
+    const auth::Principal configured_operator{.role = auth::Role::kOperator, .robot_id = "", .token_id = "configured"};
+    auth::StaticTokens auth;
     if (!flags.Get("operator-token").empty())
-      auth.Add(mission::http::Role::kOperator, mission::http::DigestOf(flags.Get("operator-token")));
+      auth.Add(configured_operator, auth::DigestOf(flags.Get("operator-token")));
     if (!flags.Get("operator-token-sha256").empty()) {
-      const auto digest = mission::http::DigestFromHex(flags.Get("operator-token-sha256"));
+      const auto digest = auth::DigestFromHex(flags.Get("operator-token-sha256"));
       if (!digest) throw std::runtime_error("--operator-token-sha256 must be 64 hex digits");
-      auth.Add(mission::http::Role::kOperator, *digest);
+      auth.Add(configured_operator, *digest);
     }
     std::unique_ptr<mission::http::HttpStack> http_stack;
     if (auth.empty()) {
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
       mission::http::HttpStackSettings http_settings;
       http_settings.server.listen_address = flags.Get("http-listen");
       http_settings.web_dir = flags.Get("web-dir");
-      http_stack = std::make_unique<mission::http::HttpStack>(http_settings, std::move(auth), store, notifier, fleet);
+      http_stack = std::make_unique<mission::http::HttpStack>(http_settings, auth, store, notifier, fleet);
       const int http_port = http_stack->Start();
       spdlog::info("event=http_listening address={} port={} web_dir={}", http_settings.server.listen_address, http_port,
                    http_settings.web_dir.string());

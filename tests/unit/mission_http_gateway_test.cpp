@@ -9,11 +9,11 @@
 #include <memory>
 #include <stdexcept>
 
-#include "mission/http/bearer_auth.hpp"
 #include "mission/http/http_gateway.hpp"
 #include "mission/http/router.hpp"
 #include "mission/http/static_files.hpp"
 #include "support/http_requests.hpp"
+#include "vantage/auth/authenticator.hpp"
 
 namespace vantage::mission::http {
 namespace {
@@ -34,8 +34,8 @@ class GatewayTest : public ::testing::Test {
     router_.Add("GET", "/v1/fails", [](const HttpRequest&, const PathParams&) -> HttpResponse {
       throw std::runtime_error("database detail that must not leak");
     });
-    auth_.Add(Role::kOperator, DigestOf("op-token"));
-    auth_.Add(Role::kRobot, DigestOf("robot-token"));
+    auth_.Add({.role = auth::Role::kOperator, .robot_id = "", .token_id = "op"}, auth::DigestOf("op-token"));
+    auth_.Add({.role = auth::Role::kRobot, .robot_id = "r-1", .token_id = "rb"}, auth::DigestOf("robot-token"));
     files_ = std::make_unique<StaticFiles>(root_ / "dist");
     gateway_ = std::make_unique<HttpGateway>(router_, auth_, *files_);
   }
@@ -43,7 +43,7 @@ class GatewayTest : public ::testing::Test {
 
   std::filesystem::path root_;
   Router router_;
-  BearerAuth auth_;
+  auth::StaticTokens auth_;
   std::unique_ptr<StaticFiles> files_;
   std::unique_ptr<HttpGateway> gateway_;
 };

@@ -40,13 +40,12 @@ class MissionRestTest : public testing::StoreFixture {
     fleet_ = std::make_unique<FleetService>(*store_, notifier_);
     robot_ = store_->RegisterRobot("rest-robot");
     mission_ = store_->CreateMission(robot_.robot_id(), "rest mission", {});
-    BearerAuth auth;
-    auth.Add(Role::kOperator, DigestOf(kToken));
+    auth_.Add({.role = auth::Role::kOperator, .robot_id = "", .token_id = "op"}, auth::DigestOf(kToken));
     HttpStackSettings settings;
     settings.server.listen_address = "127.0.0.1:0";
     settings.web_dir = "/nonexistent";
     settings.events.poll_interval = std::chrono::milliseconds(50);
-    http_ = std::make_unique<HttpStack>(settings, std::move(auth), *store_, notifier_, *fleet_);
+    http_ = std::make_unique<HttpStack>(settings, auth_, *store_, notifier_, *fleet_);
     port_ = http_->Start();
   }
   void TearDown() override { http_->Stop(); }
@@ -85,6 +84,7 @@ class MissionRestTest : public testing::StoreFixture {
   std::unique_ptr<FleetService> fleet_;
   v1::Robot robot_;
   v1::Mission mission_;
+  auth::StaticTokens auth_;
   std::unique_ptr<HttpStack> http_;
   int port_ = 0;
 };

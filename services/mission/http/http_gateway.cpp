@@ -4,11 +4,12 @@
 
 #include "mission/http/json_error.hpp"
 #include "mission/store/store_errors.hpp"
+#include "vantage/auth/authorize.hpp"
 
 namespace vantage::mission::http {
 
-HttpGateway::HttpGateway(const Router& api, const BearerAuth& auth, const StaticFiles& static_files)
-    : api_(api), auth_(auth), static_files_(static_files) {}
+HttpGateway::HttpGateway(const Router& api, const auth::Authenticator& authenticator, const StaticFiles& static_files)
+    : api_(api), authenticator_(authenticator), static_files_(static_files) {}
 
 HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
   if (request.path == "/healthz") {
@@ -26,15 +27,12 @@ HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
 }
 
 HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
-  const std::optional<Role> role = auth_.RoleOf(request.authorization);
-  if (!role) {
-    return ErrorResponse(401, "UNAUTHENTICATED",
-                         request.authorization.empty() ? "a bearer token is required (Authorization: Bearer <token>)"
-                                                       : "the bearer token is not valid");
+  const auth::Authorization authorization =
+      auth::Authorize(request.authorization, authenticator_, {auth::Role::kOperator, auth::Role::kAdmin});
+  if (authorization.refusal == auth::Refusal::kUnauthenticated) {
+    return ErrorResponse(401, "UNAUTHENTICATED", authorization.message);
   }
-  if (*role != Role::kOperator && *role != Role::kAdmin) {
-    return ErrorResponse(403, "PERMISSION_DENIED", "the fleet API needs an operator token");
-  }
+  if (!authorization) return ErrorResponse(403, "PERMISSION_DENIED", authorization.message);
   try {
     return api_.Dispatch(request);
   } catch (const store::Unavailable& error) {

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "mission/http/bearer_auth.hpp"
 #include "mission/http/router.hpp"
 #include "mission/http/static_files.hpp"
+#include "vantage/auth/authenticator.hpp"
 
 namespace vantage::mission::http {
 
@@ -11,13 +11,13 @@ namespace vantage::mission::http {
 // failure inside a handler is a 500 with the JSON error body, its detail in the log only.
 class HttpGateway {
  public:
-  HttpGateway(const Router& api, const BearerAuth& auth, const StaticFiles& static_files);
+  HttpGateway(const Router& api, const auth::Authenticator& authenticator, const StaticFiles& static_files);
   HttpResponse Handle(const HttpRequest& request) const;
 
  private:
   HttpResponse HandleApi(const HttpRequest& request) const;
   const Router& api_;
-  const BearerAuth& auth_;
+  const auth::Authenticator& authenticator_;
   const StaticFiles& static_files_;
 };
 

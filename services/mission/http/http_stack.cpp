@@ -4,12 +4,11 @@
 
 namespace vantage::mission::http {
 
-HttpStack::HttpStack(HttpStackSettings settings, BearerAuth auth, Store& store, const ChangeNotifier& notifier,
-                     FleetService& fleet)
-    : auth_(std::move(auth)),
-      map_(store, settings.map),
+HttpStack::HttpStack(HttpStackSettings settings, const auth::Authenticator& authenticator, Store& store,
+                     const ChangeNotifier& notifier, FleetService& fleet)
+    : map_(store, settings.map),
       static_files_(settings.web_dir),
-      gateway_(router_, auth_, static_files_),
+      gateway_(router_, authenticator, static_files_),
       server_(settings.server, [this](const HttpRequest& request) { return gateway_.Handle(request); }) {
   AddRestRoutes(router_, store, notifier, fleet, map_, settings.events);
 }

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "mission/grpc/fleet_service.hpp"
-#include "mission/http/bearer_auth.hpp"
 #include "mission/http/event_stream.hpp"
 #include "mission/http/http_gateway.hpp"
 #include "mission/http/http_server.hpp"
@@ -14,6 +13,7 @@
 #include "mission/http/static_files.hpp"
 #include "mission/lib/change_notifier.hpp"
 #include "mission/store/store.hpp"
+#include "vantage/auth/authenticator.hpp"
 
 namespace vantage::mission::http {
 
@@ -25,17 +25,16 @@ struct HttpStackSettings {
 };
 
 // The mission service's HTTP side, wired: REST routes over the store and Fleet service, bearer auth, the dashboard's
-// files, served by the Beast server. Owns them all; stops the server first when destroyed.
+// files, served by the Beast server. Owns them all but the authenticator; stops the server first when destroyed.
 class HttpStack {
  public:
-  HttpStack(HttpStackSettings settings, BearerAuth auth, Store& store, const ChangeNotifier& notifier,
-            FleetService& fleet);
+  HttpStack(HttpStackSettings settings, const auth::Authenticator& authenticator, Store& store,
+            const ChangeNotifier& notifier, FleetService& fleet);
   ~HttpStack() { server_.Stop(); }
   int Start() { return server_.Start(); }
   void Stop() { server_.Stop(); }
 
  private:
-  BearerAuth auth_;
   MapView map_;
   Router router_;
   StaticFiles static_files_;

@@ -1,0 +1,29 @@
+#include "vantage/auth/secret.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace vantage::auth {
+
+std::string ReadSecretFile(const std::filesystem::path& path) {
+  constexpr std::uintmax_t kMaxBytes = 4096;
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) throw std::runtime_error("cannot read the secret file " + path.string() + ": " + error.message());
+  if (size > kMaxBytes) {
+    throw std::runtime_error("the secret file " + path.string() + " holds " + std::to_string(size) +
+                             " bytes; a secret is at most 4096");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string secret((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw std::runtime_error("cannot read the secret file " + path.string());
+  while (!secret.empty() &&
+         (secret.back() == '\n' || secret.back() == '\r' || secret.back() == ' ' || secret.back() == '\t')) {
+    secret.pop_back();
+  }
+  if (secret.empty()) throw std::runtime_error("the secret file " + path.string() + " is empty");
+  return secret;
+}
+
+}  // namespace vantage::auth
