@@ -10,7 +10,7 @@ seconds="${FUZZ_SECONDS:-20}"
 build="${FUZZ_BUILD:-build-fuzz}"
 jobs="${JOBS:-2}"
 targets=(fuzz_point_cloud_codec fuzz_thermal_shot_codec fuzz_ply_reader fuzz_map_snapshot fuzz_request_target
-  fuzz_mission_settings_json)
+  fuzz_mission_settings_json fuzz_pcd_reader fuzz_xyz_reader fuzz_obj_reader fuzz_stl_reader fuzz_mesh_side_file)
 
 sanitizers="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
 if [ ! -f "$build/CMakeCache.txt" ]; then

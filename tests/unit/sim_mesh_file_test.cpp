@@ -234,6 +234,16 @@ TEST_F(MeshFileTest, BrokenFilesNameTheFileAndLineOrElement) {
       std::string::npos);
   Write("l.json", R"({"classes": )");
   EXPECT_NE(ErrorOf([&] { ReadMeshClassMap(Path("l.json")); }).find("l.json: "), std::string::npos);
+  // Numbers out of range: a temperature no building surface has, a scale that makes the model's coordinates infinite.
+  Write("m.json", R"({"temperatures_k": {"Glazing": -5}})");
+  EXPECT_NE(ErrorOf([&] { ReadMeshClassMap(Path("m.json")); }).find("m.json: temperatures_k.Glazing: -5"),
+            std::string::npos);
+  Write("n.json", R"({"default_temperature_k": 1e300})");
+  EXPECT_NE(ErrorOf([&] { ReadMeshClassMap(Path("n.json")); }).find("n.json: default_temperature_k: "),
+            std::string::npos);
+  Write("o.json", R"({"scale": 1e308})");
+  EXPECT_NE(ErrorOf([&] { ReadMeshClassMap(Path("o.json")); }).find("o.json: scale must be in [1e-6, 1e3]"),
+            std::string::npos);
   EXPECT_THROW(MakeWorld(Path("missing.stl"), 1), MeshFileError);
 }
 

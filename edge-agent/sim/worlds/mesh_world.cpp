@@ -4,10 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/sensors/ray_caster.hpp"
 
@@ -43,60 +40,7 @@ std::optional<SurfaceClass> ClassFromKeywords(const std::string& name) {
   return std::nullopt;
 }
 
-SurfaceClass ParseClass(const std::string& name, const std::string& where) {
-  const auto parsed = SurfaceClassFromName(name);
-  if (!parsed)
-    throw MeshFileError(
-        where + "'" + name +
-        "' is not a surface class (wall, floor, ceiling, column, beam, door, window, duct, pipe, furniture)");
-  return *parsed;
-}
-
 }  // namespace
-
-MeshClassMap ReadMeshClassMap(const std::string& json_path) {
-  std::ifstream in(json_path);
-  if (!in) throw MeshFileError(json_path + ": cannot open");
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& error) {
-    throw MeshFileError(json_path + ": " + error.what());
-  }
-  MeshClassMap map;
-  const std::string where = json_path + ": ";
-  try {
-    if (!json.is_object()) throw MeshFileError(where + "the side file must hold a JSON object");
-    for (const auto& [key, value] : json.items()) {
-      if (key == "classes") {
-        for (const auto& [name, class_name] : value.items()) {
-          map.classes[name] = ParseClass(class_name.get<std::string>(), where + "classes." + name + ": ");
-        }
-      } else if (key == "temperatures_k") {
-        for (const auto& [name, kelvin] : value.items()) map.temperatures_k[name] = kelvin.get<double>();
-      } else if (key == "default_class") {
-        map.default_class = ParseClass(value.get<std::string>(), where + "default_class: ");
-      } else if (key == "default_temperature_k") {
-        map.default_temperature_k = value.get<double>();
-      } else if (key == "up_axis") {
-        const std::string axis = value.get<std::string>();
-        if (axis != "y" && axis != "z")
-          throw MeshFileError(where + "up_axis must be \"y\" or \"z\", not \"" + axis + "\"");
-        map.y_up = axis == "y";
-      } else if (key == "thermal") {
-        map.thermal = ParseThermalSection(value, where);
-      } else if (key == "scale") {
-        map.scale = value.get<double>();
-        if (!(map.scale > 0)) throw MeshFileError(where + "scale must be positive");
-      } else {
-        throw MeshFileError(where + "unknown key '" + key + "'");
-      }
-    }
-  } catch (const nlohmann::json::exception& error) {
-    throw MeshFileError(where + error.what());
-  }
-  return map;
-}
 
 World MeshWorld(const std::string& name, NamedMesh named, const MeshClassMap& map, const MeshWorldSettings& settings) {
   World world;
