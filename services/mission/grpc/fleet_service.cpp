@@ -147,10 +147,15 @@ grpc::Status FleetService::WatchMission(grpc::ServerContext* context, const v1::
 grpc::Status FleetService::ExportCloud(grpc::ServerContext* context, const v1::ExportCloudRequest* request,
                                        grpc::ServerWriter<v1::PackedCloud>* writer) {
   if (!store_.GetMission(request->mission_id())) return MissionNotFound(request->mission_id());
-  if (request->voxel_m() < 0.0 || !std::isfinite(request->voxel_m())) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "voxel_m must be positive (or 0 for the default)");
+  const bool default_voxel = request->voxel_m() == 0.0;
+  if (!default_voxel &&
+      !(request->voxel_m() >= settings_.min_export_voxel_m && request->voxel_m() <= settings_.max_export_voxel_m)) {
+    return grpc::Status(
+        grpc::StatusCode::INVALID_ARGUMENT,
+        fmt::format("voxel_m must be from {} to {} m (or 0 for the default, {} m)", settings_.min_export_voxel_m,
+                    settings_.max_export_voxel_m, settings_.export_voxel_m));
   }
-  const double voxel_m = request->voxel_m() > 0.0 ? request->voxel_m() : settings_.export_voxel_m;
+  const double voxel_m = default_voxel ? settings_.export_voxel_m : request->voxel_m();
   // Streamed chunk by chunk so the combined cloud is never held whole.
   CodecSettings codec;
   codec.max_points_per_chunk = settings_.export_points_per_chunk;

@@ -13,6 +13,10 @@ struct FleetSettings {
   MissionDefaults defaults;
   std::chrono::milliseconds watch_poll_interval{200};
   double export_voxel_m = 0.01;
+  // A caller's voxel_m: a finer one makes every point its own voxel (the whole mission held in the de-duplicating set)
+  // and a coordinate over a tiny voxel overflows the voxel key.
+  double min_export_voxel_m = 0.005;
+  double max_export_voxel_m = 10.0;
   std::uint32_t export_points_per_chunk = 262144;
 };
 

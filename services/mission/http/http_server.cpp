@@ -178,6 +178,18 @@ struct HttpServer::Impl {
         WriteResponse(connection, ErrorResponse(413, "RESOURCE_EXHAUSTED", "the request body is too large"), false, 11);
         break;
       }
+      if (error == bhttp::error::header_limit) {
+        WriteResponse(connection, ErrorResponse(431, "RESOURCE_EXHAUSTED", "the request's header is too large"), false,
+                      11);
+        break;
+      }
+      // A request that is not HTTP/1.1 gets told so; a client that left (end of stream, a cut) gets nothing.
+      if (error && error.category() == bhttp::make_error_code(bhttp::error::bad_method).category() &&
+          error != bhttp::error::end_of_stream && error != bhttp::error::partial_message) {
+        WriteResponse(connection, ErrorResponse(400, "INVALID_ARGUMENT", "the request is not valid HTTP/1.1"), false,
+                      11);
+        break;
+      }
       if (error) break;
       const bhttp::request<bhttp::string_body>& message = parser.get();
       const bool keep_alive = message.keep_alive();
