@@ -110,12 +110,10 @@ RUN_DIR="$PWD/runs/demo-$(date +%Y%m%d-%H%M%S)-seed$seed"
 export RUN_DIR
 source scripts/stack.sh
 
-# The dashboard: the mission service serves it with a fresh operator token (it keeps only the token's digest).
-# A free port by default: several demos and tests may run on one machine at once.
+# The dashboard: the mission service serves it; the page is opened with the operator token stack_start makes (the
+# service keeps only tokens' digests). A free port by default: several demos and tests may run on one machine at once.
 [ -n "$http_port" ] || http_port=$(stack_free_port)
-VANTAGE_OPERATOR_TOKEN=$(od -An -N16 -tx1 /dev/urandom | tr -d ' \n')
-export VANTAGE_OPERATOR_TOKEN VANTAGE_HTTP_LISTEN="127.0.0.1:$http_port" VANTAGE_WEB_DIR="$PWD/web/dist"
-dashboard_url="http://127.0.0.1:$http_port/#token=$VANTAGE_OPERATOR_TOKEN"
+export VANTAGE_HTTP_LISTEN="127.0.0.1:$http_port" VANTAGE_WEB_DIR="$PWD/web/dist"
 [ -f web/dist/index.html ] || echo "demo: the dashboard is not built (make web); the REST API still answers"
 
 out=""
@@ -132,7 +130,11 @@ trap cleanup EXIT
 trap 'echo; echo "demo: interrupted"; exit 130' INT TERM
 
 echo "demo: starting PostgreSQL and the services (logs in $RUN_DIR/logs)"
-stack_start
+stack_start || { echo "demo: the stack did not start (logs in $RUN_DIR/logs)" >&2; exit 1; }
+# The robot's token, made with the bootstrap admin token; the agent reads it from its file (stack.sh).
+stack_robot_token "$robot_name" || { echo "demo: no robot token made" >&2; exit 1; }
+dashboard_url="http://127.0.0.1:$http_port/#token=$(cat "$VANTAGE_TOKEN_FILE")"
+echo "demo: tokens (admin, operator, robot) in $RUN_DIR/secrets (mode 0600; vantage-ctl token list|revoke)"
 echo "demo: mission service on 127.0.0.1:$MISSION_PORT"
 echo "demo: dashboard (live): $dashboard_url"
 

@@ -41,8 +41,36 @@ stack_start_thermal_model() {
   stack_service thermal-model --listen "127.0.0.1:$THERMAL_MODEL_PORT"
 }
 
+# The stack's tokens (DESIGN §7), none of them on a command line (`ps` shows those): a random bootstrap admin token in
+# a 0600 file the mission service reads at start-up; with it, once the service listens, vantage-ctl makes an operator
+# token (VANTAGE_TOKEN_FILE: what vantage-ctl and vantage-eval present from then on) and, per robot, a robot token
+# (stack_robot_token).
+stack_make_admin_token() {
+  mkdir -p "$RUN_DIR/secrets"
+  chmod 700 "$RUN_DIR/secrets"
+  (umask 077 && od -An -N32 -tx1 /dev/urandom | tr -d ' \n' | sed 's/^/vtk_/' >"$RUN_DIR/secrets/admin.token")
+  export VANTAGE_ADMIN_TOKEN_FILE="$RUN_DIR/secrets/admin.token"
+}
+
+# stack_make_token FILE ROLE [OPTION...]: a token of ROLE made with the admin token, written to FILE (mode 0600).
+stack_make_token() {
+  local file=$1 role=$2
+  shift 2
+  VANTAGE_TOKEN_FILE="$VANTAGE_ADMIN_TOKEN_FILE" "$VANTAGE_BIN/vantage-ctl" token create \
+    --fleet "127.0.0.1:$MISSION_PORT" --role "$role" --label "stack $RUN_DIR" --out "$file" "$@" 2>>"$RUN_DIR/logs/tokens.log"
+}
+
+# stack_robot_token NAME: the robot NAME's token (the robot registered now) in RUN_DIR/secrets/robot-NAME.token,
+# exported as VANTAGE_ROBOT_TOKEN_FILE for the agent started next.
+stack_robot_token() {
+  local file="$RUN_DIR/secrets/robot-$1.token"
+  [ -f "$file" ] || stack_make_token "$file" robot --robot-name "$1" || return 1
+  export VANTAGE_ROBOT_TOKEN_FILE="$file"
+}
+
 stack_start() {
   mkdir -p "$RUN_DIR/logs" "$RUN_DIR/pids"
+  stack_make_admin_token
   PG_DIR=$(mktemp -d "${TMPDIR:-/tmp}/vantage-pg.XXXXXX")
   DATABASE_URL=$(scripts/pg-start.sh "$PG_DIR") || return 1
   REGISTRATION_PORT=$(stack_free_port)
@@ -55,7 +83,9 @@ stack_start() {
   stack_start_thermal_model
   stack_start_mission
   stack_wait_listening registration && stack_wait_listening nbv && stack_wait_listening thermal-model &&
-    stack_wait_listening mission
+    stack_wait_listening mission || return 1
+  stack_make_token "$RUN_DIR/secrets/operator.token" operator || { echo "no operator token made" >&2; return 1; }
+  export VANTAGE_TOKEN_FILE="$RUN_DIR/secrets/operator.token"
 }
 
 # stack_kill NAME: kills a service at once (SIGKILL), as a crash would.

@@ -1,5 +1,6 @@
 #include "thermal_commands.hpp"
 #include "ctl_calls.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -24,8 +25,9 @@ void WriteFile(const std::filesystem::path& path, const std::string& bytes) {
 
 }  // namespace
 
-int PrintCalibration(v1::Fleet::Stub& fleet, const std::string& robot_id) {
+int PrintCalibration(v1::Fleet::Stub& fleet, const std::string& token, const std::string& robot_id) {
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(10));
   v1::GetRobotRequest request;
   request.set_robot_id(robot_id);
@@ -40,7 +42,7 @@ int PrintCalibration(v1::Fleet::Stub& fleet, const std::string& robot_id) {
   return 0;
 }
 
-int CalibrateRobot(v1::Fleet::Stub& fleet, const Flags& flags, const std::string& robot_id) {
+int CalibrateRobot(v1::Fleet::Stub& fleet, const std::string& token, const Flags& flags, const std::string& robot_id) {
   v1::CreateMissionRequest request;
   request.set_robot_id(robot_id);
   request.set_name(flags.Get("name") == "demo" ? "calibration" : flags.Get("name"));
@@ -49,6 +51,7 @@ int CalibrateRobot(v1::Fleet::Stub& fleet, const Flags& flags, const std::string
   v1::Mission mission;
   {
     grpc::ClientContext context;
+    auth::AttachToken(context, token);
     context.set_deadline(In(10));
     const grpc::Status status = fleet.CreateMission(&context, request, &mission);
     if (!status.ok()) return Fail("CreateMission", status);
@@ -57,6 +60,7 @@ int CalibrateRobot(v1::Fleet::Stub& fleet, const Flags& flags, const std::string
   const auto deadline = In(flags.GetDouble("timeout-s"));
   while (std::chrono::system_clock::now() < deadline) {
     grpc::ClientContext context;
+    auth::AttachToken(context, token);
     context.set_deadline(In(10));
     v1::GetMissionRequest get;
     get.set_mission_id(mission.mission_id());
@@ -70,15 +74,17 @@ int CalibrateRobot(v1::Fleet::Stub& fleet, const Flags& flags, const std::string
   std::cerr << "mission " << mission.mission_id() << " " << v1::MissionState_Name(mission.state()) << ": "
             << mission.stop_reason() << "\n";
   if (mission.state() != v1::MISSION_STATE_COMPLETED) return 1;
-  return PrintCalibration(fleet, robot_id);
+  return PrintCalibration(fleet, token, robot_id);
 }
 
-int WriteThermalFiles(v1::Fleet::Stub& fleet, const std::string& mission_id, const std::string& out_dir) {
+int WriteThermalFiles(v1::Fleet::Stub& fleet, const std::string& token, const std::string& mission_id,
+                      const std::string& out_dir) {
   if (out_dir.empty()) {
     std::cerr << "vantage-ctl: thermal needs --out-dir DIR\n";
     return 2;
   }
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(120));
   v1::GetMissionRequest request;
   request.set_mission_id(mission_id);

@@ -1,5 +1,6 @@
-// vantage-ctl: a small fleet tool over the Fleet gRPC API, used by `make demo` and the integration test, and handy
-// for operators: list robots, create, watch and abort missions.
+// vantage-ctl: a small fleet tool over the Fleet and Admin gRPC APIs, used by `make demo` and the integration test,
+// and handy for operators: list robots, create, watch and abort missions; for admins: make and revoke tokens. Every
+// call carries the ctl's bearer token (--token-file, or env VANTAGE_TOKEN).
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -10,6 +11,9 @@
 
 #include "ctl_calls.hpp"
 #include "thermal_commands.hpp"
+#include "token_commands.hpp"
+#include "vantage/auth/grpc_auth.hpp"
+#include "vantage/auth/secret.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/enum_words.hpp"
@@ -26,8 +30,9 @@ bool Terminal(v1::MissionState state) {
          state == v1::MISSION_STATE_FAILED;
 }
 
-int ListRobots(v1::Fleet::Stub& fleet) {
+int ListRobots(v1::Fleet::Stub& fleet, const std::string& token) {
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(10));
   v1::ListRobotsResponse response;
   const grpc::Status status = fleet.ListRobots(&context, {}, &response);
@@ -40,10 +45,11 @@ int ListRobots(v1::Fleet::Stub& fleet) {
 }
 
 // Waits until a robot with this name has registered, for up to `timeout_s`, retrying while the service starts.
-std::string WaitForRobot(v1::Fleet::Stub& fleet, const std::string& name, double timeout_s) {
+std::string WaitForRobot(v1::Fleet::Stub& fleet, const std::string& token, const std::string& name, double timeout_s) {
   const auto deadline = In(timeout_s);
   while (std::chrono::system_clock::now() < deadline) {
     grpc::ClientContext context;
+    auth::AttachToken(context, token);
     context.set_deadline(In(5));
     v1::ListRobotsResponse response;
     if (fleet.ListRobots(&context, {}, &response).ok()) {
@@ -56,7 +62,7 @@ std::string WaitForRobot(v1::Fleet::Stub& fleet, const std::string& name, double
   return {};
 }
 
-int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
+int CreateMission(v1::Fleet::Stub& fleet, const std::string& token, const Flags& flags) {
   // The words people type ("bimbot", "ndt"), checked before waiting for a robot; the mission service checks the rest.
   const std::optional<v1::PlannerStrategy> strategy = v1::EnumFromWord<v1::PlannerStrategy>(flags.Get("strategy"));
   if (!strategy) {
@@ -72,7 +78,7 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
     return 2;
   }
   std::string robot_id = flags.Get("robot-id");
-  if (robot_id.empty()) robot_id = WaitForRobot(fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
+  if (robot_id.empty()) robot_id = WaitForRobot(fleet, token, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
   if (robot_id.empty()) {
     std::cerr << "vantage-ctl: no robot named '" << flags.Get("robot-name") << "' registered within "
               << flags.Get("timeout-s") << " s\n";
@@ -88,6 +94,7 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
   if (!flags.Get("mep-phase").empty()) request.mutable_settings()->set_mep_phase(flags.GetBool("mep-phase"));
   request.mutable_settings()->set_registration_method(*method);
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(10));
   v1::Mission mission;
   const grpc::Status status = fleet.CreateMission(&context, request, &mission);
@@ -98,13 +105,14 @@ int CreateMission(v1::Fleet::Stub& fleet, const Flags& flags) {
 
 // Streams the mission's events as progress lines until it ends; reconnects (from the last event seen) when the
 // mission service restarts. Exit code 0 only for a completed mission.
-int Watch(v1::Fleet::Stub& fleet, const Flags& flags) {
+int Watch(v1::Fleet::Stub& fleet, const std::string& token, const Flags& flags) {
   const std::string mission_id = flags.Get("mission");
   const auto deadline = In(flags.GetDouble("timeout-s"));
   std::int64_t last_event = 0;
   v1::MissionState state = v1::MISSION_STATE_UNSPECIFIED;
   while (std::chrono::system_clock::now() < deadline) {
     grpc::ClientContext context;
+    auth::AttachToken(context, token);
     context.set_deadline(deadline);
     v1::WatchMissionRequest request;
     request.set_mission_id(mission_id);
@@ -140,8 +148,9 @@ int PrintJson(const std::string& what, const grpc::Status& status, const google:
 }
 
 // The read-only queries: one request, one JSON answer.
-int Query(v1::Fleet::Stub& fleet, const std::string& command, const Flags& flags) {
+int Query(v1::Fleet::Stub& fleet, const std::string& token, const std::string& command, const Flags& flags) {
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(30));
   v1::GetMissionRequest mission;
   mission.set_mission_id(flags.Get("mission"));
@@ -178,13 +187,14 @@ int Query(v1::Fleet::Stub& fleet, const std::string& command, const Flags& flags
 }
 
 // The mission's registered cloud (mission frame, voxel-downsampled by the service) as a binary PLY.
-int Export(v1::Fleet::Stub& fleet, const Flags& flags) {
+int Export(v1::Fleet::Stub& fleet, const std::string& token, const Flags& flags) {
   const std::string out = flags.Get("out");
   if (out.empty()) {
     std::cerr << "vantage-ctl: export needs --out FILE.ply\n";
     return 2;
   }
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(600));
   v1::ExportCloudRequest request;
   request.set_mission_id(flags.Get("mission"));
@@ -200,8 +210,9 @@ int Export(v1::Fleet::Stub& fleet, const Flags& flags) {
   return 0;
 }
 
-int Abort(v1::Fleet::Stub& fleet, const Flags& flags) {
+int Abort(v1::Fleet::Stub& fleet, const std::string& token, const Flags& flags) {
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(In(10));
   v1::GetMissionRequest request;
   request.set_mission_id(flags.Get("mission"));
@@ -218,17 +229,24 @@ int Abort(v1::Fleet::Stub& fleet, const Flags& flags) {
 int main(int argc, char** argv) {
   using vantage::FlagSpec;
   const std::string command = argc > 1 && argv[1][0] != '-' ? argv[1] : "";
+  const std::string subcommand = command == "token" && argc > 2 && argv[2][0] != '-' ? argv[2] : "";
+  const int words = (command.empty() ? 0 : 1) + (subcommand.empty() ? 0 : 1);
   const vantage::Flags flags(
-      argc - (command.empty() ? 0 : 1), argv + (command.empty() ? 0 : 1),
+      argc - words, argv + words,
       "vantage-ctl COMMAND [options]: a fleet tool over Vantage's Fleet gRPC API.\n"
       "Commands: robots | create-mission | watch | abort (progress lines);\n"
       "          robot | missions | mission | scans | plans | planes (one JSON line each) | export (a PLY file);\n"
       "          calibrate (a calibration mission for --robot-name/--robot-id, prints its reprojection error) |\n"
-      "          calibration (the robot's stored calibration) | thermal (the mission's thermal files into --out-dir)",
+      "          calibration (the robot's stored calibration) | thermal (the mission's thermal files into --out-dir);\n"
+      "          token create|list|revoke (admin: bearer tokens; create prints the secret, or writes it to --out).\n"
+      "The ctl's own token: --token-file FILE, or env VANTAGE_TOKEN.",
       {
           FlagSpec{"fleet", "127.0.0.1:50060", "address of the mission service's Fleet API", "VANTAGE_FLEET"},
           FlagSpec{"robot-id", "", "create-mission/robot/missions: the robot's id", ""},
-          FlagSpec{"robot-name", "sim-1", "create-mission: wait for a robot of this name when no id is given", ""},
+          FlagSpec{"robot-name", "sim-1",
+                   "create-mission: wait for a robot of this name when no id is given; token create: the robot token's "
+                   "robot",
+                   ""},
           FlagSpec{"name", "demo", "create-mission: the mission's name", ""},
           FlagSpec{"max-scans", "30", "create-mission: a hard cap on the number of scans", ""},
           FlagSpec{"resolution-m", "0.4", "create-mission: occupancy map resolution of the structural phase", ""},
@@ -242,32 +260,51 @@ int main(int argc, char** argv) {
                    "bare, symmetric rooms)",
                    ""},
           FlagSpec{"mission", "", "watch/abort/mission/scans/plans/planes: the mission id", ""},
-          FlagSpec{"out", "", "export: the PLY file to write", ""},
+          FlagSpec{"out", "", "export: the PLY file to write; token create: the file for the secret (mode 0600)", ""},
           FlagSpec{"out-dir", "", "thermal: the directory to write thermal.ply, anomalies.json, orthoimages/ into", ""},
           FlagSpec{"voxel-m", "0.01", "export: voxel size of the exported cloud (0: every point)", ""},
           FlagSpec{"timeout-s", "1800", "create-mission: how long to wait for the robot; watch: for the end", ""},
+          FlagSpec{"token-file", "", "file holding the ctl's bearer token (else env VANTAGE_TOKEN)",
+                   "VANTAGE_TOKEN_FILE"},
+          FlagSpec{"role", "", "token create: robot, operator or admin", ""},
+          FlagSpec{"expires-in-s", "0", "token create: lifetime in seconds (0: never expires)", ""},
+          FlagSpec{"label", "", "token create: what the token is for", ""},
+          FlagSpec{"token-id", "", "token revoke: the token's id (from token list)", ""},
       });
-  auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
-  if (command == "robots") return vantage::ListRobots(*fleet);
-  if (command == "create-mission") return vantage::CreateMission(*fleet, flags);
-  if (command == "watch") return vantage::Watch(*fleet, flags);
-  if (command == "abort") return vantage::Abort(*fleet, flags);
-  if (command == "export") return vantage::Export(*fleet, flags);
-  if (command == "thermal") return vantage::WriteThermalFiles(*fleet, flags.Get("mission"), flags.Get("out-dir"));
+  std::string token;
+  try {
+    token = vantage::auth::SecretFromFileOrEnvironment(flags.Get("token-file"), "VANTAGE_TOKEN");
+  } catch (const std::exception& error) {
+    std::cerr << "vantage-ctl: " << error.what() << "\n";
+    return 2;
+  }
+  const auto channel = vantage::MakeChannel(flags.Get("fleet"));
+  if (command == "token") {
+    auto admin = vantage::v1::Admin::NewStub(channel);
+    return vantage::TokenCommand(*admin, token, subcommand, flags);
+  }
+  auto fleet = vantage::v1::Fleet::NewStub(channel);
+  if (command == "robots") return vantage::ListRobots(*fleet, token);
+  if (command == "create-mission") return vantage::CreateMission(*fleet, token, flags);
+  if (command == "watch") return vantage::Watch(*fleet, token, flags);
+  if (command == "abort") return vantage::Abort(*fleet, token, flags);
+  if (command == "export") return vantage::Export(*fleet, token, flags);
+  if (command == "thermal")
+    return vantage::WriteThermalFiles(*fleet, token, flags.Get("mission"), flags.Get("out-dir"));
   if (command == "calibrate" || command == "calibration") {
     std::string robot_id = flags.Get("robot-id");
     if (robot_id.empty())
-      robot_id = vantage::WaitForRobot(*fleet, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
+      robot_id = vantage::WaitForRobot(*fleet, token, flags.Get("robot-name"), flags.GetDouble("timeout-s"));
     if (robot_id.empty()) {
       std::cerr << "vantage-ctl: no robot named '" << flags.Get("robot-name") << "' registered\n";
       return 1;
     }
-    return command == "calibrate" ? vantage::CalibrateRobot(*fleet, flags, robot_id)
-                                  : vantage::PrintCalibration(*fleet, robot_id);
+    return command == "calibrate" ? vantage::CalibrateRobot(*fleet, token, flags, robot_id)
+                                  : vantage::PrintCalibration(*fleet, token, robot_id);
   }
   if (command == "robot" || command == "missions" || command == "mission" || command == "scans" || command == "plans" ||
       command == "planes") {
-    return vantage::Query(*fleet, command, flags);
+    return vantage::Query(*fleet, token, command, flags);
   }
   std::cerr << "vantage-ctl: unknown command '" << command << "'; see --help\n";
   return 2;

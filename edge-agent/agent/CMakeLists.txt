@@ -2,7 +2,7 @@
 add_library(vantage_agent STATIC agent.cpp agent_settings.cpp imu_leg.cpp spool.cpp state_file.cpp thermal_sweep.cpp
                           uuid.cpp)
 target_include_directories(vantage_agent PUBLIC ${PROJECT_SOURCE_DIR}/edge-agent)
-target_link_libraries(vantage_agent PUBLIC vantage_geometry vantage_rpc spdlog::spdlog)
+target_link_libraries(vantage_agent PUBLIC vantage_geometry vantage_rpc vantage_auth spdlog::spdlog)
 vantage_warnings(vantage_agent)
 
 add_executable(vantage-agent ${PROJECT_SOURCE_DIR}/edge-agent/tools/agent_main.cpp)

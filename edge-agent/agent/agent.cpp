@@ -8,6 +8,7 @@
 
 #include "agent/step_times.hpp"
 #include "agent/uuid.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/geometry/settings_check.hpp"
 #include "vantage/rpc/retry.hpp"
@@ -83,6 +84,7 @@ int Agent::Run() {
     request.set_last_scan_sequence(static_cast<std::uint32_t>(std::stoul(state_.Get("last_scan_sequence", "0"))));
     request.set_finished_mission_id(finished_mission_id_);
     grpc::ClientContext context;
+    auth::AttachToken(context, settings_.token);
     context.set_deadline(DeadlineIn(settings_.next_task_deadline_s));
     v1::Task task;
     const grpc::Status status = stub_->NextTask(&context, request, &task);
@@ -153,6 +155,7 @@ bool Agent::EnsureRegistered() {
     request.set_name(settings_.robot_name);
     v1::RegisterRobotResponse response;
     grpc::ClientContext context;
+    auth::AttachToken(context, settings_.token);
     context.set_deadline(DeadlineIn(settings_.call_deadline_s));
     const grpc::Status status = stub_->RegisterRobot(&context, request, &response);
     if (status.ok() && !response.robot_id().empty()) {
@@ -293,6 +296,7 @@ void Agent::EndMissionWithoutData(const std::string& mission_id, const std::stri
     request.set_mission_id(mission_id);
     v1::Mission mission;
     grpc::ClientContext context;
+    auth::AttachToken(context, settings_.token);
     context.set_deadline(DeadlineIn(settings_.call_deadline_s));
     const grpc::Status status = fleet_->AbortMission(&context, request, &mission);
     if (status.ok()) {
@@ -356,6 +360,7 @@ bool Agent::UploadUntilAcknowledged(const std::filesystem::path& path) {
 
 Agent::UploadOutcome Agent::TryUpload(const SpooledScan& scan, std::string& error) {
   grpc::ClientContext context;
+  auth::AttachToken(context, settings_.token);
   context.set_deadline(DeadlineIn(settings_.upload_deadline_s));
   v1::UploadScanResponse response;
   auto writer = stub_->UploadScan(&context, &response);
@@ -424,6 +429,7 @@ void Agent::HeartbeatLoop() {
     *request.mutable_odometry_pose() = ToProto(odometry_pose_, "odom");
     lock.unlock();
     grpc::ClientContext context;
+    auth::AttachToken(context, settings_.token);
     context.set_deadline(DeadlineIn(std::min(settings_.call_deadline_s, settings_.heartbeat_period_s)));
     v1::HeartbeatResponse response;
     const grpc::Status status = stub_->Heartbeat(&context, request, &response);

@@ -30,6 +30,8 @@ namespace vantage::agent {
 
 struct AgentSettings {
   std::string robot_name = "sim-1";
+  // The robot's bearer token (a robot token of the mission service's admin API), sent with every call; never logged.
+  std::string token;
   double next_task_deadline_s = 10.0;  // the long poll
   double call_deadline_s = 10.0;
   double upload_deadline_s = 120.0;

@@ -12,7 +12,7 @@ target_link_libraries(vantage_eval PUBLIC vantage_thermal_model)
 vantage_warnings(vantage_eval)
 
 add_executable(vantage-eval ${PROJECT_SOURCE_DIR}/edge-agent/tools/eval_main.cpp eval_thermal.cpp replay_report.cpp)
-target_link_libraries(vantage-eval PRIVATE vantage_eval vantage_sim vantage_replay vantage_rpc vantage_thermal_model_server
+target_link_libraries(vantage-eval PRIVATE vantage_auth vantage_eval vantage_sim vantage_replay vantage_rpc vantage_thermal_model_server
                       nlohmann_json::nlohmann_json)
 vantage_warnings(vantage-eval)
 

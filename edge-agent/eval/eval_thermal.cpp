@@ -6,6 +6,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/wire/thermal_files.hpp"
 
 namespace vantage::eval {
@@ -21,11 +22,12 @@ Eigen::Vector3d Xyz(const v1::Vector3& vector) { return {vector.x(), vector.y(),
 
 }  // namespace
 
-nlohmann::json EvaluateThermal(v1::Fleet::Stub& fleet, const std::string& mission_id, double timeout_s,
-                               const sim::World& world, const SampledSurface& surface,
+nlohmann::json EvaluateThermal(v1::Fleet::Stub& fleet, const std::string& token, const std::string& mission_id,
+                               double timeout_s, const sim::World& world, const SampledSurface& surface,
                                const std::vector<std::uint8_t>& visible, const Eigen::Isometry3d& world_from_mission,
                                const std::vector<AnomalyPoint>& planted, const std::filesystem::path& out_dir) {
   grpc::ClientContext context;
+  auth::AttachToken(context, token);
   context.set_deadline(std::chrono::system_clock::now() +
                        std::chrono::milliseconds(static_cast<long>(timeout_s * 1000)));
   v1::GetMissionRequest request;
@@ -67,10 +69,10 @@ nlohmann::json EvaluateThermal(v1::Fleet::Stub& fleet, const std::string& missio
       "thermal: %zu points (%zu judged), error median %.3f K, p95 %.3f K, max %.3f K, bias %+.3f K; sensed %.1f %% of "
       "%.1f m2 visible structural area (service: %.1f %%); anomalies %d reported, %zu of %zu planted found, %zu false; "
       "%d orthoimages, %d doors\n",
-      score.points, score.judged, score.median_error_k, score.p95_error_k, score.max_error_k,
-      score.mean_signed_error_k, 100.0 * score.sensed_share, score.visible_structural_area_m2,
-      100.0 * results.sensed_structural_share(), results.anomalies_size(), anomalies.found, planted.size(),
-      anomalies.false_reports, results.orthoimages_size(), results.doors_size());
+      score.points, score.judged, score.median_error_k, score.p95_error_k, score.max_error_k, score.mean_signed_error_k,
+      100.0 * score.sensed_share, score.visible_structural_area_m2, 100.0 * results.sensed_structural_share(),
+      results.anomalies_size(), anomalies.found, planted.size(), anomalies.false_reports, results.orthoimages_size(),
+      results.doors_size());
   nlohmann::json planted_rows = nlohmann::json::array();
   for (std::size_t i = 0; i < planted.size(); ++i) {
     const AnomalyMatch& match = anomalies.planted[i];

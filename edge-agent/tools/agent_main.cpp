@@ -23,6 +23,7 @@
 #include "sim/sensors/sim_thermal_camera.hpp"
 #include "sim/worlds/calibration_target.hpp"
 #include "sim/worlds/world.hpp"
+#include "vantage/auth/secret.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
@@ -59,6 +60,7 @@ class UsageError : public std::runtime_error {
 vantage::agent::AgentSettings SettingsFrom(const vantage::Flags& flags, const vantage::agent::Spool& spool) {
   vantage::agent::AgentSettings settings;
   settings.robot_name = flags.Get("robot-name");
+  settings.token = vantage::auth::SecretFromFileOrEnvironment(flags.Get("token-file"), "VANTAGE_ROBOT_TOKEN");
   settings.max_idle_s = flags.GetDouble("max-idle-s");
   const long missions = flags.GetInt("missions");
   if (missions < 0 || missions > 1'000'000) {
@@ -291,6 +293,8 @@ int main(int argc, char** argv) {
        {"step-times", "", "CSV of simulated drive and scan durations, a row per scan; empty: in --spool-dir", ""},
        {"spool-dir", "agent-spool", "directory for spooled scans and the agent's state", "VANTAGE_SPOOL_DIR"},
        {"robot-name", "sim-1", "name to register the robot under", ""},
+       {"token-file", "", "file holding the robot's bearer token (else env VANTAGE_ROBOT_TOKEN)",
+        "VANTAGE_ROBOT_TOKEN_FILE"},
        {"max-idle-s", "600", "exit (code 3) after this long without a task or an acknowledged upload", ""},
        {"missions", "0", "exit (code 0) after this many missions are done; 0: serve one mission after another", ""},
        {"heartbeat-s", "3", "heartbeat period", ""},

@@ -31,6 +31,8 @@
 #include "model_conversion.hpp"
 #include "replay/replay_folder.hpp"
 #include "sim/worlds/world.hpp"
+#include "vantage/auth/grpc_auth.hpp"
+#include "vantage/auth/secret.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
@@ -44,8 +46,10 @@ namespace {
 
 using vantage::eval::EvalReport;
 
-std::unique_ptr<grpc::ClientContext> ContextWithDeadline(double seconds) {
+// A call's context: its deadline and the evaluator's bearer token (an operator's).
+std::unique_ptr<grpc::ClientContext> ContextWithDeadline(double seconds, const std::string& token) {
   auto context = std::make_unique<grpc::ClientContext>();
+  vantage::auth::AttachToken(*context, token);
   context->set_deadline(std::chrono::system_clock::now() +
                         std::chrono::milliseconds(static_cast<long>(seconds * 1000)));
   return context;
@@ -117,18 +121,21 @@ std::vector<std::string> Failures(const vantage::Flags& flags, const EvalReport&
 int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<vantage::eval::ScanPoses>& poses,
                  vantage::PointCloud& cloud_mission, vantage::v1::PlaneModel& planes) {
   const double timeout_s = flags.GetDouble("timeout-s");
+  const std::string token = vantage::auth::SecretFromFileOrEnvironment(flags.Get("token-file"), "VANTAGE_TOKEN");
   auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
 
   vantage::v1::GetMissionRequest mission_request;
   mission_request.set_mission_id(report.mission_id);
   vantage::v1::Mission mission;
-  if (auto status = fleet->GetMission(ContextWithDeadline(timeout_s).get(), mission_request, &mission); !status.ok()) {
+  if (auto status = fleet->GetMission(ContextWithDeadline(timeout_s, token).get(), mission_request, &mission);
+      !status.ok()) {
     return Fail("GetMission failed: " + status.error_message());
   }
   report.state = vantage::v1::MissionState_Name(mission.state());
 
   vantage::v1::ListScansResponse scans;
-  if (auto status = fleet->ListScans(ContextWithDeadline(timeout_s).get(), mission_request, &scans); !status.ok()) {
+  if (auto status = fleet->ListScans(ContextWithDeadline(timeout_s, token).get(), mission_request, &scans);
+      !status.ok()) {
     return Fail("ListScans failed: " + status.error_message());
   }
   for (const auto& record : scans.scans()) {
@@ -152,7 +159,8 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
             [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
 
   vantage::v1::ListPlansResponse plans;
-  if (auto status = fleet->ListPlans(ContextWithDeadline(timeout_s).get(), mission_request, &plans); !status.ok()) {
+  if (auto status = fleet->ListPlans(ContextWithDeadline(timeout_s, token).get(), mission_request, &plans);
+      !status.ok()) {
     return Fail("ListPlans failed: " + status.error_message());
   }
   for (const auto& plan : plans.plans()) {
@@ -162,7 +170,7 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
   vantage::v1::ExportCloudRequest export_request;
   export_request.set_mission_id(report.mission_id);
   export_request.set_voxel_m(flags.GetDouble("voxel-m"));
-  auto export_context = ContextWithDeadline(timeout_s);
+  auto export_context = ContextWithDeadline(timeout_s, token);
   auto reader = fleet->ExportCloud(export_context.get(), export_request);
   vantage::v1::PackedCloud chunk;
   try {
@@ -173,7 +181,8 @@ int FetchMission(const vantage::Flags& flags, EvalReport& report, std::vector<va
   if (auto status = reader->Finish(); !status.ok()) return Fail("ExportCloud failed: " + status.error_message());
   report.cloud_points = cloud_mission.size();
 
-  if (auto status = fleet->GetPlanes(ContextWithDeadline(timeout_s).get(), mission_request, &planes); !status.ok()) {
+  if (auto status = fleet->GetPlanes(ContextWithDeadline(timeout_s, token).get(), mission_request, &planes);
+      !status.ok()) {
     return Fail("GetPlanes failed: " + status.error_message());
   }
   return 0;
@@ -302,6 +311,7 @@ int ReplayResults(const vantage::Flags& flags, const EvalReport& report, const v
 int main(int argc, char** argv) {
   std::vector<vantage::FlagSpec> specs{
       {"fleet", "127.0.0.1:50060", "address of the vantage.v1.Fleet service", "VANTAGE_FLEET"},
+      {"token-file", "", "file holding an operator's bearer token (else env VANTAGE_TOKEN)", "VANTAGE_TOKEN_FILE"},
       {"mission", "", "mission id", ""},
       {"world", "two_rooms", "simulated world the mission ran in", ""},
       {"seed", "1", "seed of the world", ""},
@@ -409,12 +419,14 @@ int main(int argc, char** argv) {
     nlohmann::json thermal;
     try {
       auto fleet = vantage::v1::Fleet::NewStub(vantage::MakeChannel(flags.Get("fleet")));
+      const std::string token = vantage::auth::SecretFromFileOrEnvironment(flags.Get("token-file"), "VANTAGE_TOKEN");
       // The world's planted anomalies are its thermal patches (a mesh world's side file); built-in worlds have none.
       std::vector<vantage::eval::AnomalyPoint> planted;
       for (const vantage::sim::ThermalPatch& patch : world.thermal.patches)
         planted.push_back({patch.centre, patch.delta_k});
-      thermal = vantage::eval::EvaluateThermal(*fleet, report.mission_id, flags.GetDouble("timeout-s"), world, surface,
-                                               visible_samples, report.errors.world_from_mission, planted, out_dir);
+      thermal =
+          vantage::eval::EvaluateThermal(*fleet, token, report.mission_id, flags.GetDouble("timeout-s"), world, surface,
+                                         visible_samples, report.errors.world_from_mission, planted, out_dir);
     } catch (const std::runtime_error& error) {
       return Fail(error.what());
     }

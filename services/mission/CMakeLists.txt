@@ -29,20 +29,25 @@ add_library(vantage_mission_store STATIC
   store/plans.cpp
   store/planes.cpp
   store/calibrations.cpp
-  store/events.cpp)
+  store/events.cpp
+  store/tokens.cpp)
 target_link_libraries(vantage_mission_store PUBLIC vantage_mission_lib nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::PQXX)
 vantage_warnings(vantage_mission_store)
 
 add_library(vantage_mission_grpc STATIC
   grpc/robot_gateway.cpp
+  grpc/fleet_operations.cpp
   grpc/fleet_service.cpp
+  grpc/admin_operations.cpp
+  grpc/admin_service.cpp
+  grpc/stored_tokens.cpp
   grpc/orchestrator.cpp
   grpc/service_maps.cpp
   grpc/thermal_model_sync.cpp
   grpc/calibration_step.cpp)
-target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc spdlog::spdlog
-                                                  Threads::Threads)
+target_link_libraries(vantage_mission_grpc PUBLIC vantage_mission_store vantage_wire vantage_rpc vantage_auth
+                                                  spdlog::spdlog Threads::Threads)
 vantage_warnings(vantage_mission_grpc)
 
 # The REST + Server-Sent Events gateway and the dashboard's files over Boost.Beast (only http_server.cpp includes
@@ -55,6 +60,7 @@ add_library(vantage_mission_http STATIC
   http/map_view.cpp
   http/event_stream.cpp
   http/rest_api.cpp
+  http/admin_routes.cpp
   http/static_files.cpp
   http/http_gateway.cpp
   http/http_server.cpp
@@ -87,6 +93,7 @@ vantage_unit_test(mission_store_test vantage_test_database vantage_wire)
 vantage_unit_test(mission_gateway_test vantage_mission_grpc vantage_test_database)
 vantage_unit_test(mission_store_thermal_test vantage_mission_grpc vantage_test_database vantage_wire vantage_agent)
 vantage_unit_test(mission_rest_test vantage_mission_http vantage_test_database)
+vantage_unit_test(mission_auth_test vantage_mission_grpc vantage_test_database)
 
 # The orchestrator against the real registration, planner and thermal-model binaries, with simulated scans.
 vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_database vantage_sim vantage_test_support

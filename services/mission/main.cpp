@@ -1,15 +1,19 @@
 // vantage-mission: the robot gateway and fleet gRPC APIs over PostgreSQL, and the orchestrator that drives each
-// mission's scan → register → plan → move loop through the registration, planner and thermal-model services; with an
-// operator token configured, also the REST API, the mission event stream and the dashboard over HTTP.
+// mission's scan → register → plan → move loop through the registration, planner and thermal-model services; the
+// admin API (tokens); with a token configured (at start-up or in the database), also the REST API, the mission event
+// stream and the dashboard over HTTP. Every call but health needs a bearer token (DESIGN §7).
 #include <spdlog/spdlog.h>
 
+#include "mission/grpc/admin_service.hpp"
 #include "mission/grpc/fleet_service.hpp"
 #include "mission/grpc/orchestrator.hpp"
 #include "mission/grpc/robot_gateway.hpp"
+#include "mission/grpc/stored_tokens.hpp"
 #include "mission/http/http_stack.hpp"
 #include "mission/lib/change_notifier.hpp"
 #include "mission/store/connection_pool.hpp"
 #include "mission/store/store.hpp"
+#include "vantage/auth/secret.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
@@ -38,9 +42,13 @@ int main(int argc, char** argv) {
            "VANTAGE_REFINE_POSES"},
           {"http-listen", "127.0.0.1:8060", "address of the REST API and dashboard (port 0: a free one)",
            "VANTAGE_HTTP_LISTEN"},
-          {"operator-token", "", "bearer token of the operators (REST and dashboard); HTTP is off without a token",
-           "VANTAGE_OPERATOR_TOKEN"},
-          {"operator-token-sha256", "", "the operator token's SHA-256 (hex) instead of the token itself",
+          {"admin-token-file", "",
+           "file holding the bootstrap admin token (to create the first tokens); or the token in env "
+           "VANTAGE_ADMIN_TOKEN",
+           "VANTAGE_ADMIN_TOKEN_FILE"},
+          {"operator-token-file", "", "file holding an operator token; or the token in env VANTAGE_OPERATOR_TOKEN",
+           "VANTAGE_OPERATOR_TOKEN_FILE"},
+          {"operator-token-sha256", "", "an operator token's SHA-256 (hex) instead of the token itself",
            "VANTAGE_OPERATOR_TOKEN_SHA256"},
           {"web-dir", "web/dist", "the built dashboard's folder", "VANTAGE_WEB_DIR"},
           {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
@@ -63,8 +71,34 @@ int main(int argc, char** argv) {
     gateway_settings.limits.max_points_per_scan = static_cast<std::uint64_t>(flags.GetInt("max-points-per-scan"));
     gateway_settings.max_long_poll =
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("max-long-poll-s") * 1000));
-    mission::RobotGateway gateway(store, notifier, gateway_settings);
-    mission::FleetService fleet(store, notifier);
+    // Who is calling: the start-up tokens, then the database's (tokens made through the admin API). A plain token is
+    // hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed); no token is taken from the command
+    // line, which `ps` shows.
+    auth::StaticTokens startup_tokens;
+    const std::string admin_token =
+        auth::SecretFromFileOrEnvironment(flags.Get("admin-token-file"), "VANTAGE_ADMIN_TOKEN");
+    if (!admin_token.empty()) {
+      startup_tokens.Add({.role = auth::Role::kAdmin, .robot_id = "", .token_id = "startup-admin"},
+                         auth::DigestOf(admin_token));
+    }
+    const auth::Principal startup_operator{
+        .role = auth::Role::kOperator, .robot_id = "", .token_id = "startup-operator"};
+    const std::string operator_token =
+        auth::SecretFromFileOrEnvironment(flags.Get("operator-token-file"), "VANTAGE_OPERATOR_TOKEN");
+    if (!operator_token.empty()) startup_tokens.Add(startup_operator, auth::DigestOf(operator_token));
+    if (!flags.Get("operator-token-sha256").empty()) {
+      const auto digest = auth::DigestFromHex(flags.Get("operator-token-sha256"));
+      if (!digest) throw std::runtime_error("--operator-token-sha256 must be 64 hex digits");
+      startup_tokens.Add(startup_operator, *digest);
+    }
+    const mission::StoredTokens stored_tokens(store);
+    const auth::FirstOf authenticator({&startup_tokens, &stored_tokens});
+
+    mission::RobotGateway gateway(store, notifier, authenticator, gateway_settings);
+    mission::FleetOperations fleet_operations(store, notifier);
+    mission::FleetService fleet(fleet_operations, authenticator);
+    mission::AdminOperations admin_operations(store);
+    mission::AdminService admin(admin_operations, authenticator);
 
     mission::OrchestratorSettings orchestrator_settings;
     orchestrator_settings.registration_deadline =
@@ -81,24 +115,17 @@ int main(int argc, char** argv) {
         v1::ThermalModel::NewStub(MakeChannel(flags.Get("thermal-model"))), orchestrator_settings);
     orchestrator.Start();
 
-    // The plain token is hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed).
-    const auth::Principal configured_operator{.role = auth::Role::kOperator, .robot_id = "", .token_id = "configured"};
-    auth::StaticTokens auth;
-    if (!flags.Get("operator-token").empty())
-      auth.Add(configured_operator, auth::DigestOf(flags.Get("operator-token")));
-    if (!flags.Get("operator-token-sha256").empty()) {
-      const auto digest = auth::DigestFromHex(flags.Get("operator-token-sha256"));
-      if (!digest) throw std::runtime_error("--operator-token-sha256 must be 64 hex digits");
-      auth.Add(configured_operator, *digest);
-    }
     std::unique_ptr<mission::http::HttpStack> http_stack;
-    if (auth.empty()) {
-      spdlog::info("event=http_disabled reason=\"no operator token (--operator-token or VANTAGE_OPERATOR_TOKEN)\"");
+    if (startup_tokens.empty() && !store.HasLiveTokens()) {
+      spdlog::info(
+          "event=http_disabled reason=\"no token: none at start-up (--admin-token-file, --operator-token-file, "
+          "VANTAGE_ADMIN_TOKEN, VANTAGE_OPERATOR_TOKEN) and none in the database\"");
     } else {
       mission::http::HttpStackSettings http_settings;
       http_settings.server.listen_address = flags.Get("http-listen");
       http_settings.web_dir = flags.Get("web-dir");
-      http_stack = std::make_unique<mission::http::HttpStack>(http_settings, auth, store, notifier, fleet);
+      http_stack = std::make_unique<mission::http::HttpStack>(http_settings, authenticator, store, notifier,
+                                                              fleet_operations, admin_operations);
       const int http_port = http_stack->Start();
       spdlog::info("event=http_listening address={} port={} web_dir={}", http_settings.server.listen_address, http_port,
                    http_settings.web_dir.string());
@@ -106,7 +133,7 @@ int main(int argc, char** argv) {
 
     GrpcServerSettings server_settings;
     server_settings.listen_address = flags.Get("listen");
-    RunGrpcServer(server_settings, {&gateway, &fleet});
+    RunGrpcServer(server_settings, {&gateway, &fleet, &admin});
     if (http_stack) http_stack->Stop();
     orchestrator.Stop();
   } catch (const std::exception& error) {

@@ -45,6 +45,7 @@ thermal-model=127.0.0.1:$THERMAL_MODEL_PORT" \
   node --test tests/node/ || fail "health/reflection check"
 
 echo "== mission on world '$world', seed $seed"
+stack_robot_token it-robot || fail "no robot token made"
 stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
   --spool-dir "$RUN_DIR/spool" --robot-name "it-robot" --max-idle-s 300
 mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSION_PORT" --robot-name it-robot \

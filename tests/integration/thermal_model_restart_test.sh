@@ -43,6 +43,7 @@ modelled_count() { sql "select coalesce(max(scans), 0) from plane_models where m
 # start_mission NAME: an agent for a robot of its own on the world and seed, and a mission for it; prints its id.
 start_mission() {
   local robot=$1
+  stack_robot_token "$robot" || fail "no robot token for $robot"
   stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world "$world" --seed "$seed" \
     --spool-dir "$RUN_DIR/spool-$robot" --robot-name "$robot" --max-idle-s 600
   mv "$RUN_DIR/pids/agent" "$RUN_DIR/pids/agent-$robot"

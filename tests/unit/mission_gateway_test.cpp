@@ -9,6 +9,9 @@
 #include "mission/grpc/fleet_service.hpp"
 #include "mission/grpc/robot_gateway.hpp"
 #include "support/database/store_fixture.hpp"
+#include "support/mission_callers.hpp"
+#include "support/token_channel.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"
@@ -16,18 +19,22 @@
 namespace vantage::mission {
 namespace {
 
-// The gateway and fleet services behind a real gRPC server on a loopback port, over a real database.
+// The gateway and fleet services behind a real gRPC server on a loopback port, over a real database; the robot calls
+// with its robot token, the fleet calls with an operator's.
 class MissionGatewayTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
     StoreFixture::SetUp();
+    callers_ = std::make_unique<testing::MissionCallers>(*store_);
+    robot_token_ = callers_->NewToken("robot", "volta-1");
     RobotGatewaySettings settings;
     settings.limits.max_points_per_chunk = 1000;
     settings.limits.max_chunks_per_scan = 16;
     settings.limits.max_bytes_per_scan = 64 * 1024;
     settings.max_long_poll = std::chrono::milliseconds(300);
-    gateway_ = std::make_unique<RobotGateway>(*store_, notifier_, settings);
-    fleet_ = std::make_unique<FleetService>(*store_, notifier_);
+    gateway_ = std::make_unique<RobotGateway>(*store_, notifier_, callers_->authenticator, settings);
+    fleet_operations_ = std::make_unique<FleetOperations>(*store_, notifier_);
+    fleet_ = std::make_unique<FleetService>(*fleet_operations_, callers_->authenticator);
     grpc::ServerBuilder builder;
     int port = 0;
     builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
@@ -35,9 +42,8 @@ class MissionGatewayTest : public testing::StoreFixture {
     builder.RegisterService(fleet_.get());
     server_ = builder.BuildAndStart();
     ASSERT_NE(port, 0);
-    auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials());
-    robot_api_ = v1::RobotGateway::NewStub(channel);
-    fleet_api_ = v1::Fleet::NewStub(channel);
+    robot_api_ = v1::RobotGateway::NewStub(testing::TokenChannel(port, robot_token_));
+    fleet_api_ = v1::Fleet::NewStub(testing::TokenChannel(port, callers_->operator_token));
 
     grpc::ClientContext context;
     v1::RegisterRobotRequest request;
@@ -110,7 +116,10 @@ class MissionGatewayTest : public testing::StoreFixture {
   }
 
   ChangeNotifier notifier_;
+  std::unique_ptr<testing::MissionCallers> callers_;
+  std::string robot_token_;
   std::unique_ptr<RobotGateway> gateway_;
+  std::unique_ptr<FleetOperations> fleet_operations_;
   std::unique_ptr<FleetService> fleet_;
   std::unique_ptr<grpc::Server> server_;
   std::unique_ptr<v1::RobotGateway::Stub> robot_api_;
@@ -378,7 +387,7 @@ TEST_F(MissionGatewayTest, ExportCloudTransformsEachScanByItsPoseAndDownsamples)
 
 TEST_F(MissionGatewayTest, AFullSizeScanIsStoredDurably) {
   // 2.5 M points (DESIGN §6 target: stored in <= 2 s on loopback) through a gateway with the default limits.
-  RobotGateway gateway(*store_, notifier_);
+  RobotGateway gateway(*store_, notifier_, callers_->authenticator);
   grpc::ServerBuilder builder;
   int port = 0;
   builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
@@ -403,6 +412,7 @@ TEST_F(MissionGatewayTest, AFullSizeScanIsStoredDurably) {
   const std::vector<v1::PackedCloud> chunks = PackChunks(cloud);
   const auto started = std::chrono::steady_clock::now();
   grpc::ClientContext context;
+  auth::AttachToken(context, robot_token_);
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
   v1::UploadScanResponse response;
   auto writer = stub->UploadScan(&context, &response);

@@ -36,13 +36,20 @@ class GatewayTest : public ::testing::Test {
     });
     auth_.Add({.role = auth::Role::kOperator, .robot_id = "", .token_id = "op"}, auth::DigestOf("op-token"));
     auth_.Add({.role = auth::Role::kRobot, .robot_id = "r-1", .token_id = "rb"}, auth::DigestOf("robot-token"));
+    auth_.Add({.role = auth::Role::kAdmin, .robot_id = "", .token_id = "ad"}, auth::DigestOf("admin-token"));
+    admin_router_.Add("GET", "/v1/tokens", [](const HttpRequest&, const PathParams&) {
+      HttpResponse response;
+      response.body = R"({"tokens":[]})";
+      return response;
+    });
     files_ = std::make_unique<StaticFiles>(root_ / "dist");
-    gateway_ = std::make_unique<HttpGateway>(router_, auth_, *files_);
+    gateway_ = std::make_unique<HttpGateway>(router_, admin_router_, auth_, *files_);
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
 
   std::filesystem::path root_;
   Router router_;
+  Router admin_router_;
   auth::StaticTokens auth_;
   std::unique_ptr<StaticFiles> files_;
   std::unique_ptr<HttpGateway> gateway_;
@@ -85,6 +92,20 @@ TEST_F(GatewayTest, ServesTheDashboardButNothingOutsideIt) {
   HttpRequest post = Get("/");
   post.method = "POST";
   EXPECT_EQ(gateway_->Handle(post).status, 405);
+}
+
+TEST_F(GatewayTest, AdminRoutesNeedAnAdminTheOthersAnOperatorOrAdmin) {
+  EXPECT_EQ(gateway_->Handle(Get("/v1/tokens")).status, 401);
+  const HttpResponse operator_call = gateway_->Handle(Get("/v1/tokens", "Bearer op-token"));
+  EXPECT_EQ(operator_call.status, 403);
+  EXPECT_NE(operator_call.body.find("\"code\":\"PERMISSION_DENIED\""), std::string::npos) << operator_call.body;
+  EXPECT_EQ(gateway_->Handle(Get("/v1/tokens", "Bearer robot-token")).status, 403);
+  const HttpResponse admin_call = gateway_->Handle(Get("/v1/tokens", "Bearer admin-token"));
+  EXPECT_EQ(admin_call.status, 200);
+  EXPECT_EQ(admin_call.body, R"({"tokens":[]})");
+  EXPECT_EQ(gateway_->Handle(Get("/v1/robots", "Bearer admin-token")).status, 200)
+      << "an admin may do what operators do";
+  EXPECT_EQ(gateway_->Handle(Get("/v1/robots", "Bearer robot-token")).status, 403);
 }
 
 }  // namespace

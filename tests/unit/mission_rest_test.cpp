@@ -15,6 +15,7 @@
 #include "mission/http/http_stack.hpp"
 #include "support/database/store_fixture.hpp"
 #include "support/http_exchange.hpp"
+#include "support/mission_callers.hpp"
 #include "vantage/wire/codec.hpp"
 
 namespace vantage::mission::http {
@@ -37,15 +38,17 @@ class MissionRestTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
     StoreFixture::SetUp();
-    fleet_ = std::make_unique<FleetService>(*store_, notifier_);
+    fleet_ = std::make_unique<FleetOperations>(*store_, notifier_);
+    callers_ = std::make_unique<testing::MissionCallers>(*store_);
     robot_ = store_->RegisterRobot("rest-robot");
     mission_ = store_->CreateMission(robot_.robot_id(), "rest mission", {});
-    auth_.Add({.role = auth::Role::kOperator, .robot_id = "", .token_id = "op"}, auth::DigestOf(kToken));
+    callers_->startup.Add({.role = auth::Role::kOperator, .robot_id = "", .token_id = "op"}, auth::DigestOf(kToken));
     HttpStackSettings settings;
     settings.server.listen_address = "127.0.0.1:0";
     settings.web_dir = "/nonexistent";
     settings.events.poll_interval = std::chrono::milliseconds(50);
-    http_ = std::make_unique<HttpStack>(settings, auth_, *store_, notifier_, *fleet_);
+    http_ =
+        std::make_unique<HttpStack>(settings, callers_->authenticator, *store_, notifier_, *fleet_, callers_->admin);
     port_ = http_->Start();
   }
   void TearDown() override { http_->Stop(); }
@@ -81,10 +84,10 @@ class MissionRestTest : public testing::StoreFixture {
   std::string MissionPath(const std::string& rest = "") const { return "/v1/missions/" + mission_.mission_id() + rest; }
 
   ChangeNotifier notifier_;
-  std::unique_ptr<FleetService> fleet_;
+  std::unique_ptr<FleetOperations> fleet_;
+  std::unique_ptr<testing::MissionCallers> callers_;
   v1::Robot robot_;
   v1::Mission mission_;
-  auth::StaticTokens auth_;
   std::unique_ptr<HttpStack> http_;
   int port_ = 0;
 };
@@ -294,6 +297,50 @@ TEST_F(MissionRestTest, StopEndsAnOpenEventStream) {
   EXPECT_LT(std::chrono::steady_clock::now() - stopping, std::chrono::milliseconds(2000))
       << "the server stopped and closed the stream";
   EXPECT_EQ(reply.status, 200);
+}
+
+TEST_F(MissionRestTest, TokensAreMadeListedAndRevokedByAdminsOnly) {
+  const auto count_tokens = [this] {
+    pqxx::connection connection(url_);
+    pqxx::work tx(connection);
+    return tx.exec1("SELECT count(*) FROM tokens")[0].as<long>();
+  };
+  const std::string body = R"({"role":"robot","robot_name":"rest-robot-2","label":"bench"})";
+  EXPECT_EQ(Exchange(port_, "POST", "/v1/tokens", "", body).status, 401);
+  const Reply by_operator = Exchange(port_, "POST", "/v1/tokens", kToken, body);
+  EXPECT_EQ(by_operator.status, 403);
+  EXPECT_NE(by_operator.body.find(R"("code":"PERMISSION_DENIED")"), std::string::npos) << by_operator.body;
+  EXPECT_EQ(Exchange(port_, "GET", "/v1/tokens", kToken).status, 403);
+  EXPECT_EQ(count_tokens(), 0);
+  EXPECT_EQ(store_->ListRobots().size(), 1u) << "a refused robot token registers no robot";
+
+  const std::string admin = callers_->admin_token;
+  EXPECT_EQ(Exchange(port_, "POST", "/v1/tokens", admin, R"({"role":"robot","robt_name":"x"})").status, 400);
+  EXPECT_EQ(Exchange(port_, "POST", "/v1/tokens", admin, R"({"role":"service"})").status, 400);
+  EXPECT_EQ(count_tokens(), 0);
+  const Reply created = Exchange(port_, "POST", "/v1/tokens", admin, body);
+  ASSERT_EQ(created.status, 201) << created.body;
+  const nlohmann::json answer = nlohmann::json::parse(created.body);
+  const std::string secret = answer["secret"];
+  const std::string token_id = answer["token"]["token_id"];
+  EXPECT_EQ(secret.rfind("vtk_", 0), 0u);
+  EXPECT_EQ(answer["token"]["role"], "robot");
+  EXPECT_EQ(answer["token"]["robot_name"], "rest-robot-2");
+  EXPECT_EQ(count_tokens(), 1);
+  // A robot token is no key to the REST API.
+  EXPECT_EQ(Exchange(port_, "GET", "/v1/robots", secret).status, 403);
+
+  const Reply listed = Exchange(port_, "GET", "/v1/tokens", admin);
+  ASSERT_EQ(listed.status, 200);
+  EXPECT_EQ(nlohmann::json::parse(listed.body)["tokens"].size(), 1u);
+  EXPECT_EQ(listed.body.find(secret), std::string::npos) << "a listing never shows a secret";
+
+  EXPECT_EQ(Exchange(port_, "DELETE", "/v1/tokens/00000000-0000-0000-0000-000000000000", admin).status, 404);
+  EXPECT_EQ(Exchange(port_, "DELETE", "/v1/tokens/" + token_id, kToken).status, 403);
+  const Reply revoked = Exchange(port_, "DELETE", "/v1/tokens/" + token_id, admin);
+  ASSERT_EQ(revoked.status, 200) << revoked.body;
+  EXPECT_NE(nlohmann::json::parse(revoked.body)["revoked_at"].get<std::string>(), "");
+  EXPECT_FALSE(store_->FindLiveToken(auth::HexOf(auth::DigestOf(secret))).has_value());
 }
 
 }  // namespace

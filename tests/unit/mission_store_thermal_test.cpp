@@ -6,6 +6,8 @@
 #include "mission/grpc/fleet_service.hpp"
 #include "mission/grpc/robot_gateway.hpp"
 #include "support/database/store_fixture.hpp"
+#include "support/mission_callers.hpp"
+#include "support/token_channel.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/thermal_shot_codec.hpp"
 
@@ -17,8 +19,11 @@ class MissionStoreThermalTest : public testing::StoreFixture {
  protected:
   void SetUp() override {
     StoreFixture::SetUp();
-    gateway_ = std::make_unique<RobotGateway>(*store_, notifier_);
-    fleet_ = std::make_unique<FleetService>(*store_, notifier_);
+    callers_ = std::make_unique<testing::MissionCallers>(*store_);
+    const std::string robot_token = callers_->NewToken("robot", "volta-1");
+    gateway_ = std::make_unique<RobotGateway>(*store_, notifier_, callers_->authenticator);
+    fleet_operations_ = std::make_unique<FleetOperations>(*store_, notifier_);
+    fleet_ = std::make_unique<FleetService>(*fleet_operations_, callers_->authenticator);
     grpc::ServerBuilder builder;
     int port = 0;
     builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
@@ -26,8 +31,7 @@ class MissionStoreThermalTest : public testing::StoreFixture {
     builder.RegisterService(fleet_.get());
     server_ = builder.BuildAndStart();
     ASSERT_NE(port, 0);
-    auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials());
-    robot_api_ = v1::RobotGateway::NewStub(channel);
+    robot_api_ = v1::RobotGateway::NewStub(testing::TokenChannel(port, robot_token));
     robot_id_ = store_->RegisterRobot("volta-1").robot_id();
     mission_id_ = store_->CreateMission(robot_id_, "lab", v1::MissionSettings()).mission_id();
   }
@@ -101,7 +105,9 @@ class MissionStoreThermalTest : public testing::StoreFixture {
   }
 
   ChangeNotifier notifier_;
+  std::unique_ptr<testing::MissionCallers> callers_;
   std::unique_ptr<RobotGateway> gateway_;
+  std::unique_ptr<FleetOperations> fleet_operations_;
   std::unique_ptr<FleetService> fleet_;
   std::unique_ptr<grpc::Server> server_;
   std::unique_ptr<v1::RobotGateway::Stub> robot_api_;

@@ -42,12 +42,13 @@ trap 'stop_watchdog; finish' EXIT
 [ -f web/dist/index.html ] || (cd web && npm run --silent build)
 [ -d tests/web/node_modules ] || (cd tests/web && npm ci --no-audit --no-fund --loglevel=error)
 
-# A fresh random token per run, as the demo makes one; the service keeps only its digest.
-VANTAGE_OPERATOR_TOKEN=$(od -An -N16 -tx1 /dev/urandom | tr -d ' \n')
+# Fresh random tokens per run, as the demo makes them (stack.sh: a bootstrap admin token, then an operator and a robot
+# token made with it); the service keeps only their digests.
 HTTP_PORT=$(stack_free_port)
-export VANTAGE_OPERATOR_TOKEN VANTAGE_HTTP_LISTEN="127.0.0.1:$HTTP_PORT" VANTAGE_WEB_DIR="$PWD/web/dist"
+export VANTAGE_HTTP_LISTEN="127.0.0.1:$HTTP_PORT" VANTAGE_WEB_DIR="$PWD/web/dist"
 stack_start || fail "the stack did not start"
 grep -q "event=http_listening" "$RUN_DIR/logs/mission.log" || fail "the mission service does not serve HTTP"
+stack_robot_token web-robot || fail "no robot token made"
 
 stack_service agent --gateway "127.0.0.1:$MISSION_PORT" --world two_rooms --seed 1 \
   --spool-dir "$RUN_DIR/spool" --robot-name web-robot --max-idle-s 120 "${agent_options[@]}"
@@ -60,7 +61,7 @@ mission_id=$("$VANTAGE_BIN/vantage-ctl" create-mission --fleet "127.0.0.1:$MISSI
   --name web-dashboard --timeout-s 60) || fail "could not create the mission"
 echo "mission $mission_id; dashboard on 127.0.0.1:$HTTP_PORT"
 
-VANTAGE_DASHBOARD="http://127.0.0.1:$HTTP_PORT" VANTAGE_TOKEN="$VANTAGE_OPERATOR_TOKEN" VANTAGE_MISSION="$mission_id" \
+VANTAGE_DASHBOARD="http://127.0.0.1:$HTTP_PORT" VANTAGE_TOKEN="$(cat "$VANTAGE_TOKEN_FILE")" VANTAGE_MISSION="$mission_id" \
   VANTAGE_THERMAL="$thermal" VANTAGE_SCREENSHOT="${VANTAGE_SCREENSHOT:-}" node --test --test-reporter=spec tests/web/ \
   || fail "dashboard checks"
 echo "PASS: dashboard test"

@@ -1,25 +1,17 @@
 #pragma once
 
-#include <chrono>
-
-#include "mission/lib/change_notifier.hpp"
-#include "mission/lib/mission_settings.hpp"
-#include "mission/store/store.hpp"
+#include "mission/grpc/fleet_operations.hpp"
+#include "vantage/auth/authenticator.hpp"
 #include "vantage/v1/fleet.grpc.pb.h"
 
 namespace vantage::mission {
 
-struct FleetSettings {
-  MissionDefaults defaults;
-  std::chrono::milliseconds watch_poll_interval{200};
-  double export_voxel_m = 0.01;
-  std::uint32_t export_points_per_chunk = 262144;
-};
-
-// The operators' API: robots, missions, scans, plans, the live event stream, the combined cloud and the planes.
+// The operators' gRPC API: every method needs an operator's or an admin's token, then does what FleetOperations
+// does. The one exception is AbortMission, which a robot may call for a mission of its own (the agent ends a mission
+// it cannot carry out).
 class FleetService final : public v1::Fleet::Service {
  public:
-  FleetService(Store& store, ChangeNotifier& notifier, FleetSettings settings = {});
+  FleetService(FleetOperations& operations, const auth::Authenticator& authenticator);
 
   grpc::Status ListRobots(grpc::ServerContext* context, const v1::ListRobotsRequest* request,
                           v1::ListRobotsResponse* response) override;
@@ -48,9 +40,11 @@ class FleetService final : public v1::Fleet::Service {
                               v1::CameraCalibration* response) override;
 
  private:
-  Store& store_;
-  ChangeNotifier& notifier_;
-  FleetSettings settings_;
+  // OK for an operator's or admin's call; else UNAUTHENTICATED or PERMISSION_DENIED.
+  grpc::Status CheckOperator(const grpc::ServerContext& context) const;
+
+  FleetOperations& operations_;
+  const auth::Authenticator& authenticator_;
 };
 
 }  // namespace vantage::mission

@@ -9,6 +9,7 @@
 
 #include "mission/lib/state_machine.hpp"
 #include "mission/lib/task_pose.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/settings_check.hpp"
 #include "vantage/wire/codec.hpp"
 #include "vantage/wire/pose_conversion.hpp"
@@ -39,27 +40,57 @@ std::optional<std::string> CheckHeaderNumbers(const v1::ScanHeader& header) {
   return check.error();
 }
 
-}  // namespace
-
-RobotGateway::RobotGateway(Store& store, ChangeNotifier& notifier, RobotGatewaySettings settings)
-    : store_(store), notifier_(notifier), settings_(std::move(settings)) {}
-
-grpc::Status RobotGateway::RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest* request,
-                                         v1::RegisterRobotResponse* response) {
-  if (request->name().empty()) return Error(grpc::StatusCode::INVALID_ARGUMENT, "robot name is empty");
-  const v1::Robot robot = store_.RegisterRobot(request->name());
-  response->set_robot_id(robot.robot_id());
-  spdlog::info("event=robot_registered robot={} name={}", robot.robot_id(), robot.name());
+// The robot a call is about is the token's. A message may name it (the agent does) but not another one.
+grpc::Status CheckSameRobot(const auth::Principal& caller, const std::string& claimed_robot_id) {
+  const std::string& robot_id = caller.robot_id;
+  if (!claimed_robot_id.empty() && claimed_robot_id != robot_id) {
+    return Error(grpc::StatusCode::PERMISSION_DENIED, "the token is robot " + robot_id + "'s, the call names robot '" +
+                                                          claimed_robot_id + "'; a robot speaks only for itself");
+  }
   return grpc::Status::OK;
 }
 
-grpc::Status RobotGateway::Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest* request,
+}  // namespace
+
+RobotGateway::RobotGateway(Store& store, ChangeNotifier& notifier, const auth::Authenticator& authenticator,
+                           RobotGatewaySettings settings)
+    : store_(store), notifier_(notifier), authenticator_(authenticator), settings_(std::move(settings)) {}
+
+grpc::Status RobotGateway::RegisterRobot(grpc::ServerContext* context, const v1::RegisterRobotRequest* request,
+                                         v1::RegisterRobotResponse* response) {
+  const auth::Authorization authorization =
+      auth::AuthorizeCall(*context, authenticator_, {auth::Role::kRobot, auth::Role::kAdmin});
+  if (!authorization) return auth::StatusOf(authorization);
+  if (authorization.caller->role == auth::Role::kRobot) {
+    // A robot's token already says which robot it is; registering only tells the agent its id.
+    const std::optional<v1::Robot> robot = store_.GetRobot(authorization.caller->robot_id);
+    if (!robot) return Error(grpc::StatusCode::NOT_FOUND, "the token's robot no longer exists");
+    if (!request->name().empty() && request->name() != robot->name()) {
+      return Error(grpc::StatusCode::PERMISSION_DENIED,
+                   "the token is robot '" + robot->name() + "''s, not '" + request->name() + "''s");
+    }
+    response->set_robot_id(robot->robot_id());
+    return grpc::Status::OK;
+  }
+  if (request->name().empty()) return Error(grpc::StatusCode::INVALID_ARGUMENT, "robot name is empty");
+  const v1::Robot robot = store_.RegisterRobot(request->name());
+  response->set_robot_id(robot.robot_id());
+  spdlog::info("event=robot_registered robot={} name={} by_token={}", robot.robot_id(), robot.name(),
+               authorization.caller->token_id);
+  return grpc::Status::OK;
+}
+
+grpc::Status RobotGateway::Heartbeat(grpc::ServerContext* context, const v1::HeartbeatRequest* request,
                                      v1::HeartbeatResponse*) {
+  const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kRobot});
+  if (!authorization) return auth::StatusOf(authorization);
+  if (grpc::Status refused = CheckSameRobot(*authorization.caller, request->robot_id()); !refused.ok()) return refused;
+  const std::string& robot_id = authorization.caller->robot_id;
   if (std::optional<std::string> invalid = CheckPose(request->odometry_pose(), "odometry_pose")) {
     return Error(grpc::StatusCode::INVALID_ARGUMENT, *invalid);
   }
-  if (!store_.Heartbeat(request->robot_id(), request->odometry_pose())) {
-    return Error(grpc::StatusCode::NOT_FOUND, "robot " + request->robot_id() + " is not registered");
+  if (!store_.Heartbeat(robot_id, request->odometry_pose())) {
+    return Error(grpc::StatusCode::NOT_FOUND, "robot " + robot_id + " is not registered");
   }
   return grpc::Status::OK;
 }
@@ -168,12 +199,19 @@ grpc::Status RobotGateway::CheckChunk(const v1::ScanHeader& header, const v1::Up
 
 grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::ServerReader<v1::UploadScanRequest>* reader,
                                       v1::UploadScanResponse* response) {
+  // Checked before a message is read: an unauthorized stream is not even looked at.
+  const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kRobot});
+  if (!authorization) return auth::StatusOf(authorization);
   v1::UploadScanRequest message;
   if (!reader->Read(&message)) return Error(grpc::StatusCode::INVALID_ARGUMENT, "upload stream has no messages");
   if (!message.has_header()) {
     return Error(grpc::StatusCode::INVALID_ARGUMENT, "the first message of an upload must carry the scan header");
   }
-  const v1::ScanHeader header = message.header();
+  if (grpc::Status refused = CheckSameRobot(*authorization.caller, message.header().robot_id()); !refused.ok()) {
+    return refused;
+  }
+  v1::ScanHeader header = message.header();
+  header.set_robot_id(authorization.caller->robot_id);  // what is stored is the token's robot, whatever the header said
   bool already_complete = false;
   if (grpc::Status status = CheckHeader(header, already_complete, *response); !status.ok()) {
     spdlog::warn("event=upload_rejected mission={} scan={} code={} reason=\"{}\"", header.mission_id(),
@@ -298,8 +336,12 @@ v1::Task RobotGateway::CurrentTask(const std::string& robot_id, const std::strin
 
 grpc::Status RobotGateway::NextTask(grpc::ServerContext* context, const v1::NextTaskRequest* request,
                                     v1::Task* response) {
-  if (!store_.GetRobot(request->robot_id())) {
-    return Error(grpc::StatusCode::NOT_FOUND, "robot '" + request->robot_id() + "' is not registered");
+  const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kRobot});
+  if (!authorization) return auth::StatusOf(authorization);
+  if (grpc::Status refused = CheckSameRobot(*authorization.caller, request->robot_id()); !refused.ok()) return refused;
+  const std::string& robot_id = authorization.caller->robot_id;
+  if (!store_.GetRobot(robot_id)) {
+    return Error(grpc::StatusCode::NOT_FOUND, "robot '" + robot_id + "' is not registered");
   }
   using Clock = std::chrono::system_clock;
   // Answer a little before the caller's deadline so the WAIT reaches it instead of DEADLINE_EXCEEDED.
@@ -309,7 +351,7 @@ grpc::Status RobotGateway::NextTask(grpc::ServerContext* context, const v1::Next
   try {
     for (;;) {
       const std::uint64_t seen = notifier_.Version();
-      *response = CurrentTask(request->robot_id(), request->finished_mission_id());
+      *response = CurrentTask(robot_id, request->finished_mission_id());
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
       if (response->kind() != v1::Task::KIND_WAIT || left.count() <= 0 || context->IsCancelled()) break;
       notifier_.WaitForChange(seen, std::min(left, settings_.poll_interval));

@@ -6,6 +6,7 @@
 #include "mission/lib/change_notifier.hpp"
 #include "mission/lib/mission_settings.hpp"
 #include "mission/store/store.hpp"
+#include "vantage/auth/authenticator.hpp"
 #include "vantage/v1/robot_gateway.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
 
@@ -31,10 +32,13 @@ struct RobotGatewaySettings {
   MissionDefaults defaults;
 };
 
-// The edge agent's API: registration, heartbeats, durable scan upload, and the long-polled next task.
+// The edge agent's API: registration, heartbeats, durable scan upload, and the long-polled next task. Every call
+// needs a robot's token, and the robot is the token's: a robot id in a message must be that one (or empty), else
+// PERMISSION_DENIED. An admin may register robots by name.
 class RobotGateway final : public v1::RobotGateway::Service {
  public:
-  RobotGateway(Store& store, ChangeNotifier& notifier, RobotGatewaySettings settings = {});
+  RobotGateway(Store& store, ChangeNotifier& notifier, const auth::Authenticator& authenticator,
+               RobotGatewaySettings settings = {});
 
   grpc::Status RegisterRobot(grpc::ServerContext* context, const v1::RegisterRobotRequest* request,
                              v1::RegisterRobotResponse* response) override;
@@ -58,6 +62,7 @@ class RobotGateway final : public v1::RobotGateway::Service {
 
   Store& store_;
   ChangeNotifier& notifier_;
+  const auth::Authenticator& authenticator_;
   RobotGatewaySettings settings_;
 };
 

@@ -8,8 +8,9 @@
 
 namespace vantage::mission::http {
 
-HttpGateway::HttpGateway(const Router& api, const auth::Authenticator& authenticator, const StaticFiles& static_files)
-    : api_(api), authenticator_(authenticator), static_files_(static_files) {}
+HttpGateway::HttpGateway(const Router& api, const Router& admin_api, const auth::Authenticator& authenticator,
+                         const StaticFiles& static_files)
+    : api_(api), admin_api_(admin_api), authenticator_(authenticator), static_files_(static_files) {}
 
 HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
   if (request.path == "/healthz") {
@@ -27,14 +28,18 @@ HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
 }
 
 HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
-  const auth::Authorization authorization =
-      auth::Authorize(request.authorization, authenticator_, {auth::Role::kOperator, auth::Role::kAdmin});
-  if (authorization.refusal == auth::Refusal::kUnauthenticated) {
-    return ErrorResponse(401, "UNAUTHENTICATED", authorization.message);
-  }
-  if (!authorization) return ErrorResponse(403, "PERMISSION_DENIED", authorization.message);
   try {
-    return api_.Dispatch(request);
+    // Inside the try: the database's tokens are looked up in the store, which may be unreachable.
+    const bool admin_only = admin_api_.Matches(request.path);
+    const auth::Authorization authorization =
+        admin_only
+            ? auth::Authorize(request.authorization, authenticator_, {auth::Role::kAdmin})
+            : auth::Authorize(request.authorization, authenticator_, {auth::Role::kOperator, auth::Role::kAdmin});
+    if (authorization.refusal == auth::Refusal::kUnauthenticated) {
+      return ErrorResponse(401, "UNAUTHENTICATED", authorization.message);
+    }
+    if (!authorization) return ErrorResponse(403, "PERMISSION_DENIED", authorization.message);
+    return (admin_only ? admin_api_ : api_).Dispatch(request);
   } catch (const store::Unavailable& error) {
     spdlog::error("event=http_error method={} path={} reason=\"{}\"", request.method, request.path, error.what());
     return ErrorResponse(503, "UNAVAILABLE", "the database is not reachable; try again");

@@ -4,7 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "mission/grpc/fleet_service.hpp"
+#include "mission/grpc/admin_operations.hpp"
+#include "mission/grpc/fleet_operations.hpp"
 #include "mission/http/event_stream.hpp"
 #include "mission/http/http_gateway.hpp"
 #include "mission/http/http_server.hpp"
@@ -24,12 +25,13 @@ struct HttpStackSettings {
   EventStreamSettings events;
 };
 
-// The mission service's HTTP side, wired: REST routes over the store and Fleet service, bearer auth, the dashboard's
-// files, served by the Beast server. Owns them all but the authenticator; stops the server first when destroyed.
+// The mission service's HTTP side, wired: REST routes over the store and the Fleet and admin operations, bearer auth,
+// the dashboard's files, served by the Beast server. Owns them all but the authenticator and the operations; stops
+// the server first when destroyed.
 class HttpStack {
  public:
   HttpStack(HttpStackSettings settings, const auth::Authenticator& authenticator, Store& store,
-            const ChangeNotifier& notifier, FleetService& fleet);
+            const ChangeNotifier& notifier, FleetOperations& fleet, AdminOperations& admin);
   ~HttpStack() { server_.Stop(); }
   int Start() { return server_.Start(); }
   void Stop() { server_.Stop(); }
@@ -37,6 +39,7 @@ class HttpStack {
  private:
   MapView map_;
   Router router_;
+  Router admin_router_;
   StaticFiles static_files_;
   HttpGateway gateway_;
   HttpServer server_;

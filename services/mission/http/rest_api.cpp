@@ -25,7 +25,7 @@ HttpResponse JsonBody(const google::protobuf::Message& message, int status = 200
 
 // Calls one unary Fleet method in-process; a context of its own per call, as gRPC would give.
 template <typename Request, typename Response, typename Method>
-HttpResponse CallFleet(FleetService& fleet, Method method, const Request& request, int status = 200) {
+HttpResponse CallFleet(FleetOperations& fleet, Method method, const Request& request, int status = 200) {
   grpc::ServerContext context;
   Response response;
   const grpc::Status result = (fleet.*method)(&context, &request, &response);
@@ -105,7 +105,7 @@ HttpResponse Map(Store& store, MapView& map, const HttpRequest& request, const s
 }
 
 // The planes answer in planes.json's own schema (the file `make demo` writes), not protobuf's JSON mapping.
-HttpResponse Planes(FleetService& fleet, const std::string& mission_id) {
+HttpResponse Planes(FleetOperations& fleet, const std::string& mission_id) {
   v1::GetMissionRequest request;
   request.set_mission_id(mission_id);
   grpc::ServerContext context;
@@ -120,7 +120,7 @@ HttpResponse Planes(FleetService& fleet, const std::string& mission_id) {
 // The thermal results as files: what `make demo THERMAL=1` writes into runs/<id>/ (thermal_files.hpp).
 enum class ThermalFile { kCloudPly, kAnomaliesJson, kDoorsJson };
 
-HttpResponse Thermal(FleetService& fleet, const std::string& mission_id, ThermalFile file) {
+HttpResponse Thermal(FleetOperations& fleet, const std::string& mission_id, ThermalFile file) {
   v1::GetMissionRequest request;
   request.set_mission_id(mission_id);
   grpc::ServerContext context;
@@ -143,10 +143,11 @@ HttpResponse Thermal(FleetService& fleet, const std::string& mission_id, Thermal
   return response;
 }
 
-HttpResponse OrthoimagePng(FleetService& fleet, const std::string& mission_id, const std::string& file) {
+HttpResponse OrthoimagePng(FleetOperations& fleet, const std::string& mission_id, const std::string& file) {
   const std::string suffix = ".png";
   std::uint32_t plane_id = 0;
-  const bool named = file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool named =
+      file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
   const char* end = file.data() + file.size() - suffix.size();
   if (!named || std::from_chars(file.data(), end, plane_id).ptr != end) {
     return ErrorResponse(400, "INVALID_ARGUMENT", "an orthoimage is named <plane_id>.png, not '" + file + "'");
@@ -168,7 +169,7 @@ HttpResponse OrthoimagePng(FleetService& fleet, const std::string& mission_id, c
   return response;
 }
 
-HttpResponse CreateMission(FleetService& fleet, const HttpRequest& request) {
+HttpResponse CreateMission(FleetOperations& fleet, const HttpRequest& request) {
   v1::CreateMissionRequest create;
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;  // a misspelt setting is an error, not a silent default
@@ -184,7 +185,7 @@ HttpResponse CreateMission(FleetService& fleet, const HttpRequest& request) {
                          "the body is not a mission request as JSON: " + std::string(parsed.message()));
   }
   HttpResponse response =
-      CallFleet<v1::CreateMissionRequest, v1::Mission>(fleet, &FleetService::CreateMission, create, 201);
+      CallFleet<v1::CreateMissionRequest, v1::Mission>(fleet, &FleetOperations::CreateMission, create, 201);
   return response;
 }
 
@@ -201,33 +202,33 @@ std::string RestJson(const google::protobuf::Message& message) {
   return RestWordsFromEnumNames(std::move(json));
 }
 
-void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier, FleetService& fleet, MapView& map,
+void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier, FleetOperations& fleet, MapView& map,
                    EventStreamSettings event_settings) {
   router.Add("GET", "/v1/robots", [&fleet](const HttpRequest&, const PathParams&) {
-    return CallFleet<v1::ListRobotsRequest, v1::ListRobotsResponse>(fleet, &FleetService::ListRobots, {});
+    return CallFleet<v1::ListRobotsRequest, v1::ListRobotsResponse>(fleet, &FleetOperations::ListRobots, {});
   });
   router.Add("GET", "/v1/robots/{id}", [&fleet](const HttpRequest&, const PathParams& params) {
     v1::GetRobotRequest request;
     request.set_robot_id(params.at("id"));
-    return CallFleet<v1::GetRobotRequest, v1::Robot>(fleet, &FleetService::GetRobot, request);
+    return CallFleet<v1::GetRobotRequest, v1::Robot>(fleet, &FleetOperations::GetRobot, request);
   });
   router.Add("GET", "/v1/missions", [&fleet](const HttpRequest& http_request, const PathParams&) {
     v1::ListMissionsRequest request;
     if (const auto robot = http_request.query.find("robot_id"); robot != http_request.query.end()) {
       request.set_robot_id(robot->second);
     }
-    return CallFleet<v1::ListMissionsRequest, v1::ListMissionsResponse>(fleet, &FleetService::ListMissions, request);
+    return CallFleet<v1::ListMissionsRequest, v1::ListMissionsResponse>(fleet, &FleetOperations::ListMissions, request);
   });
   router.Add("POST", "/v1/missions",
              [&fleet](const HttpRequest& request, const PathParams&) { return CreateMission(fleet, request); });
   router.Add("GET", "/v1/missions/{id}", [&fleet](const HttpRequest&, const PathParams& params) {
-    return CallFleet<v1::GetMissionRequest, v1::Mission>(fleet, &FleetService::GetMission, MissionRequest(params));
+    return CallFleet<v1::GetMissionRequest, v1::Mission>(fleet, &FleetOperations::GetMission, MissionRequest(params));
   });
   router.Add("POST", "/v1/missions/{id}/abort", [&fleet](const HttpRequest&, const PathParams& params) {
-    return CallFleet<v1::GetMissionRequest, v1::Mission>(fleet, &FleetService::AbortMission, MissionRequest(params));
+    return CallFleet<v1::GetMissionRequest, v1::Mission>(fleet, &FleetOperations::AbortMission, MissionRequest(params));
   });
   router.Add("GET", "/v1/missions/{id}/scans", [&fleet](const HttpRequest&, const PathParams& params) {
-    return CallFleet<v1::GetMissionRequest, v1::ListScansResponse>(fleet, &FleetService::ListScans,
+    return CallFleet<v1::GetMissionRequest, v1::ListScansResponse>(fleet, &FleetOperations::ListScans,
                                                                    MissionRequest(params));
   });
   router.Add("GET", "/v1/missions/{id}/plans",
@@ -249,7 +250,7 @@ void AddRestRoutes(Router& router, Store& store, const ChangeNotifier& notifier,
   router.Add("GET", "/v1/robots/{id}/calibration", [&fleet](const HttpRequest&, const PathParams& params) {
     v1::GetRobotRequest request;
     request.set_robot_id(params.at("id"));
-    return CallFleet<v1::GetRobotRequest, v1::CameraCalibration>(fleet, &FleetService::GetCalibration, request);
+    return CallFleet<v1::GetRobotRequest, v1::CameraCalibration>(fleet, &FleetOperations::GetCalibration, request);
   });
   router.Add("GET", "/v1/missions/{id}/map", [&store, &map](const HttpRequest& request, const PathParams& params) {
     return Map(store, map, request, params.at("id"));

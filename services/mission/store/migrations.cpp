@@ -153,6 +153,22 @@ CREATE TABLE thermal_results (
 );
 )sql";
 
+// Issue 12: bearer tokens, kept as the hex of their SHA-256 digest (the token itself is shown once, at creation, and
+// stored nowhere). A robot token is bound to one robot; the other roles to none.
+const char* kTokens = R"sql(
+CREATE TABLE tokens (
+  token_id   uuid PRIMARY KEY DEFAULT gen_random_uuid(),
+  digest     text NOT NULL UNIQUE CHECK (digest ~ '^[0-9a-f]{64}$'),
+  role       text NOT NULL CHECK (role IN ('robot', 'operator', 'admin')),
+  robot_id   uuid REFERENCES robots(robot_id),
+  label      text NOT NULL DEFAULT '',
+  created_at timestamptz NOT NULL DEFAULT now(),
+  expires_at timestamptz,
+  revoked_at timestamptz,
+  CHECK ((role = 'robot') = (robot_id IS NOT NULL))
+);
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& Migrations() {
@@ -168,6 +184,7 @@ const std::vector<Migration>& Migrations() {
       {6, "the latest plane model (the thermal-model service's structural planes) per mission", kPlaneModels},
       {7, "the thermal shots of each scan, and how many a scan has", kThermalShots},
       {8, "each robot's thermal camera calibration and each mission's latest thermal results", kThermal},
+      {9, "bearer tokens as SHA-256 digests, with role, robot, expiry and revocation", kTokens},
   };
   return migrations;
 }

@@ -12,6 +12,7 @@
 
 #include "mission/lib/mission_records.hpp"
 #include "mission/store/store_errors.hpp"
+#include "vantage/v1/admin.pb.h"
 #include "vantage/v1/fleet.pb.h"
 #include "vantage/v1/mission.pb.h"
 #include "vantage/v1/planner.pb.h"
@@ -43,10 +44,21 @@ class MissionLease {
 
 class ConnectionPool;
 
+// A token to store: the hex of its SHA-256 digest (the token itself is never stored), its role ("robot", "operator",
+// "admin"), the robot a robot token is for (by name; registered if new), and its lifetime (0: no expiry).
+constexpr std::uint64_t kMaxTokenLifetimeS = 10ull * 366 * 24 * 3600;
+struct NewToken {
+  std::string digest_hex;
+  std::string role;
+  std::string robot_name;
+  std::string label;
+  std::uint64_t expires_in_s = 0;
+};
+
 // All SQL of the project. Plain structs and proto messages in and out; each method is one transaction. Errors leave
 // as the types in store_errors.hpp (and TransitionError), never as the database library's. The methods are defined
 // one aggregate a file: robots.cpp, missions.cpp, scans.cpp, thermal_shots.cpp, registrations.cpp, plans.cpp,
-// planes.cpp, events.cpp.
+// planes.cpp, events.cpp, tokens.cpp.
 class Store : public ChunkSource {
  public:
   explicit Store(ConnectionPool& pool);
@@ -58,6 +70,16 @@ class Store : public ChunkSource {
   std::optional<v1::Robot> GetRobot(const std::string& robot_id);
   std::vector<v1::Robot> ListRobots();
   bool Heartbeat(const std::string& robot_id, const v1::Pose& odometry_pose);
+
+  // Tokens (tokens.cpp). Creating one checks role and robot (store::Invalid); a digest already stored is
+  // store::Concurrent. Revoking is idempotent (nullopt: no such token); expiry and revocation are the database's
+  // clock.
+  v1::Token CreateToken(const NewToken& token);
+  // The token with this digest, unless it is unknown, expired or revoked.
+  std::optional<v1::Token> FindLiveToken(const std::string& digest_hex);
+  bool HasLiveTokens();
+  std::vector<v1::Token> ListTokens();
+  std::optional<v1::Token> RevokeToken(const std::string& token_id);
 
   // Missions.
   v1::Mission CreateMission(const std::string& robot_id, const std::string& name, const v1::MissionSettings& settings);

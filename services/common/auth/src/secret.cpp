@@ -1,10 +1,20 @@
 #include "vantage/auth/secret.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 
 namespace vantage::auth {
+namespace {
+
+void CutTrailingWhiteSpace(std::string& text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ' || text.back() == '\t')) {
+    text.pop_back();
+  }
+}
+
+}  // namespace
 
 std::string ReadSecretFile(const std::filesystem::path& path) {
   constexpr std::uintmax_t kMaxBytes = 4096;
@@ -18,11 +28,16 @@ std::string ReadSecretFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::string secret((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) throw std::runtime_error("cannot read the secret file " + path.string());
-  while (!secret.empty() &&
-         (secret.back() == '\n' || secret.back() == '\r' || secret.back() == ' ' || secret.back() == '\t')) {
-    secret.pop_back();
-  }
+  CutTrailingWhiteSpace(secret);
   if (secret.empty()) throw std::runtime_error("the secret file " + path.string() + " is empty");
+  return secret;
+}
+
+std::string SecretFromFileOrEnvironment(const std::filesystem::path& file, const char* variable) {
+  if (!file.empty()) return ReadSecretFile(file);
+  const char* value = std::getenv(variable);
+  std::string secret = value == nullptr ? std::string() : std::string(value);
+  CutTrailingWhiteSpace(secret);
   return secret;
 }
 

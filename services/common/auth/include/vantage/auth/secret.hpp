@@ -10,4 +10,8 @@ namespace vantage::auth {
 // than 4 KiB.
 std::string ReadSecretFile(const std::filesystem::path& path);
 
+// A secret from `file` when one is named, else from the environment variable `variable` (trailing white space cut),
+// else "" (none configured). The two places a secret may come from that `ps` does not show.
+std::string SecretFromFileOrEnvironment(const std::filesystem::path& file, const char* variable);
+
 }  // namespace vantage::auth

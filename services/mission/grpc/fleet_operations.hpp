@@ -1,0 +1,58 @@
+#pragma once
+
+#include <chrono>
+
+#include <grpcpp/grpcpp.h>
+#include "mission/lib/change_notifier.hpp"
+#include "mission/lib/mission_settings.hpp"
+#include "mission/store/store.hpp"
+
+#include "vantage/v1/fleet.pb.h"
+
+namespace vantage::mission {
+
+struct FleetSettings {
+  MissionDefaults defaults;
+  std::chrono::milliseconds watch_poll_interval{200};
+  double export_voxel_m = 0.01;
+  std::uint32_t export_points_per_chunk = 262144;
+};
+
+// What the operators' API does: robots, missions, scans, plans, the live event stream, the combined cloud and the
+// planes. One implementation for both doors: the Fleet gRPC service (fleet_service.hpp) and REST (http/rest_api.hpp)
+// each check the caller first, then call these. The signatures are gRPC's; the context is read only for
+// cancellation.
+class FleetOperations {
+ public:
+  FleetOperations(Store& store, ChangeNotifier& notifier, FleetSettings settings = {});
+
+  grpc::Status ListRobots(grpc::ServerContext* context, const v1::ListRobotsRequest* request,
+                          v1::ListRobotsResponse* response);
+  grpc::Status GetRobot(grpc::ServerContext* context, const v1::GetRobotRequest* request, v1::Robot* response);
+  grpc::Status CreateMission(grpc::ServerContext* context, const v1::CreateMissionRequest* request,
+                             v1::Mission* response);
+  grpc::Status GetMission(grpc::ServerContext* context, const v1::GetMissionRequest* request, v1::Mission* response);
+  grpc::Status ListMissions(grpc::ServerContext* context, const v1::ListMissionsRequest* request,
+                            v1::ListMissionsResponse* response);
+  grpc::Status AbortMission(grpc::ServerContext* context, const v1::GetMissionRequest* request, v1::Mission* response);
+  grpc::Status ListScans(grpc::ServerContext* context, const v1::GetMissionRequest* request,
+                         v1::ListScansResponse* response);
+  grpc::Status ListPlans(grpc::ServerContext* context, const v1::GetMissionRequest* request,
+                         v1::ListPlansResponse* response);
+  grpc::Status WatchMission(grpc::ServerContext* context, const v1::WatchMissionRequest* request,
+                            grpc::ServerWriter<v1::MissionEvent>* writer);
+  grpc::Status ExportCloud(grpc::ServerContext* context, const v1::ExportCloudRequest* request,
+                           grpc::ServerWriter<v1::PackedCloud>* writer);
+  grpc::Status GetPlanes(grpc::ServerContext* context, const v1::GetMissionRequest* request, v1::PlaneModel* response);
+  grpc::Status GetThermal(grpc::ServerContext* context, const v1::GetMissionRequest* request,
+                          v1::ThermalResults* response);
+  grpc::Status GetCalibration(grpc::ServerContext* context, const v1::GetRobotRequest* request,
+                              v1::CameraCalibration* response);
+
+ private:
+  Store& store_;
+  ChangeNotifier& notifier_;
+  FleetSettings settings_;
+};
+
+}  // namespace vantage::mission
