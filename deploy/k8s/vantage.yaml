@@ -92,6 +92,9 @@ spec:
           env:
             - name: VANTAGE_DATABASE_URL
               valueFrom: {secretKeyRef: {name: vantage-db, key: url}}
+            # The bootstrap admin token (README "Tokens"): make the others with vantage-ctl token create, then it may go.
+            - name: VANTAGE_ADMIN_TOKEN
+              valueFrom: {secretKeyRef: {name: vantage-admin-token, key: token, optional: true}}
           ports: [{containerPort: 50060}]
           readinessProbe: {grpc: {port: 50060}}
           livenessProbe: {grpc: {port: 50060}}

@@ -2,6 +2,9 @@
 // allow is PERMISSION_DENIED, and the caller comes from the token; secrets are read from files.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -62,6 +65,22 @@ TEST(SecretFile, ReadsTheSecretWithoutItsNewlineAndRefusesEmptyOrHugeFiles) {
   EXPECT_THROW(ReadSecretFile(write("huge", std::string(5000, 'a'))), std::runtime_error);
   EXPECT_THROW(ReadSecretFile(folder / "absent"), std::runtime_error);
   std::filesystem::remove_all(folder);
+}
+
+TEST(SecretFile, AFileWinsOverTheEnvironmentAndNeitherIsNoSecret) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("vantage-secret-env-" + std::to_string(::getpid()) + ".token");
+  std::ofstream(file) << "vtk_from_file\n";
+  constexpr char kVariable[] = "VANTAGE_AUTH_TEST_SECRET";
+  ::unsetenv(kVariable);
+  EXPECT_EQ(SecretFromFileOrEnvironment("", kVariable), "") << "nothing configured";
+  ::setenv(kVariable, "vtk_from_env \n", 1);
+  EXPECT_EQ(SecretFromFileOrEnvironment("", kVariable), "vtk_from_env");
+  EXPECT_EQ(SecretFromFileOrEnvironment(file, kVariable), "vtk_from_file");
+  EXPECT_THROW(SecretFromFileOrEnvironment(file.string() + ".absent", kVariable), std::runtime_error)
+      << "a file named but missing is an error, not a fall back to the environment";
+  ::unsetenv(kVariable);
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ class MissionAuthTest : public testing::StoreFixture {
   void TearDown() override { server_->Shutdown(In(1)); }
 
   Client As(const std::string& token) const {
-    const auto channel = testing::TokenChannel(port_, token);
+    const auto channel = vantage::testing::TokenChannel(port_, token);
     return {v1::RobotGateway::NewStub(channel), v1::Fleet::NewStub(channel), v1::Admin::NewStub(channel)};
   }
 

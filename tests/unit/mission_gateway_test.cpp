@@ -42,8 +42,8 @@ class MissionGatewayTest : public testing::StoreFixture {
     builder.RegisterService(fleet_.get());
     server_ = builder.BuildAndStart();
     ASSERT_NE(port, 0);
-    robot_api_ = v1::RobotGateway::NewStub(testing::TokenChannel(port, robot_token_));
-    fleet_api_ = v1::Fleet::NewStub(testing::TokenChannel(port, callers_->operator_token));
+    robot_api_ = v1::RobotGateway::NewStub(vantage::testing::TokenChannel(port, robot_token_));
+    fleet_api_ = v1::Fleet::NewStub(vantage::testing::TokenChannel(port, callers_->operator_token));
 
     grpc::ClientContext context;
     v1::RegisterRobotRequest request;

@@ -31,7 +31,7 @@ class MissionStoreThermalTest : public testing::StoreFixture {
     builder.RegisterService(fleet_.get());
     server_ = builder.BuildAndStart();
     ASSERT_NE(port, 0);
-    robot_api_ = v1::RobotGateway::NewStub(testing::TokenChannel(port, robot_token));
+    robot_api_ = v1::RobotGateway::NewStub(vantage::testing::TokenChannel(port, robot_token));
     robot_id_ = store_->RegisterRobot("volta-1").robot_id();
     mission_id_ = store_->CreateMission(robot_id_, "lab", v1::MissionSettings()).mission_id();
   }
