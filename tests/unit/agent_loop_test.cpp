@@ -4,9 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <mutex>
+#include <set>
 
 #include <grpcpp/grpcpp.h>
+
 #include <gtest/gtest.h>
 
 #include "agent/agent.hpp"
@@ -33,18 +36,21 @@ class FlakyGateway final : public v1::RobotGateway::Service {
     std::vector<v1::ThermalShot> shots;  // in the order they came
   };
 
-  grpc::Status RegisterRobot(grpc::ServerContext*, const v1::RegisterRobotRequest* request,
+  grpc::Status RegisterRobot(grpc::ServerContext* context, const v1::RegisterRobotRequest* request,
                              v1::RegisterRobotResponse* response) override {
+    Saw(*context, "RegisterRobot");
     std::lock_guard lock(mutex_);
     names_.push_back(request->name());
     response->set_robot_id("robot-1");
     return grpc::Status::OK;
   }
-  grpc::Status Heartbeat(grpc::ServerContext*, const v1::HeartbeatRequest*, v1::HeartbeatResponse*) override {
+  grpc::Status Heartbeat(grpc::ServerContext* context, const v1::HeartbeatRequest*, v1::HeartbeatResponse*) override {
+    Saw(*context, "Heartbeat");
     return grpc::Status::OK;
   }
-  grpc::Status UploadScan(grpc::ServerContext*, grpc::ServerReader<v1::UploadScanRequest>* reader,
+  grpc::Status UploadScan(grpc::ServerContext* context, grpc::ServerReader<v1::UploadScanRequest>* reader,
                           v1::UploadScanResponse* response) override {
+    Saw(*context, "UploadScan");
     v1::UploadScanRequest request;
     v1::ScanHeader header;
     google::protobuf::RepeatedPtrField<v1::PackedCloud> chunks;
@@ -74,7 +80,8 @@ class FlakyGateway final : public v1::RobotGateway::Service {
     response->set_complete(true);
     return grpc::Status::OK;
   }
-  grpc::Status NextTask(grpc::ServerContext*, const v1::NextTaskRequest* request, v1::Task* task) override {
+  grpc::Status NextTask(grpc::ServerContext* context, const v1::NextTaskRequest* request, v1::Task* task) override {
+    Saw(*context, "NextTask");
     std::lock_guard lock(mutex_);
     if (next_task_calls_++ == 0) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "restarting");
     last_sequences_.push_back(request->last_scan_sequence());
@@ -99,7 +106,17 @@ class FlakyGateway final : public v1::RobotGateway::Service {
     return grpc::Status::OK;
   }
 
+  // The authorization metadata of every call, by method ("" when a call had none).
+  void Saw(const grpc::ServerContext& context, const std::string& method) {
+    const auto found = context.client_metadata().find("authorization");
+    const std::string header =
+        found == context.client_metadata().end() ? "" : std::string(found->second.data(), found->second.size());
+    std::lock_guard lock(mutex_);
+    authorizations_[method].insert(header);
+  }
+
   std::mutex mutex_;
+  std::map<std::string, std::set<std::string>> authorizations_;
   std::vector<std::string> names_;
   std::vector<Received> received_;
   std::vector<std::uint32_t> last_sequences_;
@@ -141,6 +158,7 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
   settings.max_idle_s = 20;
   settings.max_missions = 1;  // this fake serves one mission; its DONE ends the run
   settings.heartbeat_period_s = 0.2;
+  settings.token = "vtk_robot-1-token";
   {
     Agent agent(settings, grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()),
                 base, scanner, spool, state);
@@ -150,6 +168,11 @@ TEST(AgentLoop, ScansDriveAndUploadThroughFailures) {
 
   ASSERT_EQ(gateway.received_.size(), 2u);
   EXPECT_EQ(gateway.names_, std::vector<std::string>{"sim-1"});
+  // Every call of every method carried the robot's token (a heartbeat, timed, may not have come).
+  EXPECT_GE(gateway.authorizations_.size(), 3u);
+  for (const auto& [method, headers] : gateway.authorizations_) {
+    EXPECT_EQ(headers, std::set<std::string>{"Bearer vtk_robot-1-token"}) << method;
+  }
   for (std::uint32_t i = 0; i < 2; ++i) {
     const auto& [header, cloud, shots] = gateway.received_[i];
     EXPECT_EQ(header.sequence(), i + 1);
