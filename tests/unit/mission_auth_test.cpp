@@ -3,6 +3,7 @@
 // robot's token, an operator's token on admin calls. Each refused call gets its code and leaves the database as it
 // was (every row of every table compared before and after).
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <thread>
 
@@ -445,6 +446,7 @@ TEST_F(MissionAuthTest, AnAdminCreatesListsAndRevokesTokens) {
   const double refused_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - revoked_at).count();
   EXPECT_EQ(status.error_code(), Code::UNAUTHENTICATED);
   EXPECT_LE(refused_after_s, 1.2);
+  std::printf("a revoked token was refused over gRPC %.2f s after its revocation\n", refused_after_s);
 }
 
 // The cache alone, without a server: a revoked token keeps working at most cache_for, and not after.
@@ -464,6 +466,7 @@ TEST_F(MissionAuthTest, StoredTokensForgetARevokedTokenWithinASecond) {
   const double refused_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - revoked_at).count();
   EXPECT_FALSE(tokens.Authenticate(robot_a_token_).has_value());
   EXPECT_LE(refused_after_s, 1.2);
+  std::printf("StoredTokens refused a revoked token %.2f s after its revocation\n", refused_after_s);
   EXPECT_FALSE(tokens.Authenticate("").has_value());
   EXPECT_THROW({ const StoredTokens too_long(*store_, {.cache_for = std::chrono::milliseconds(5000)}); },
                std::invalid_argument);
