@@ -16,7 +16,7 @@ POSES ?=
 GT ?=
 BUILD_TYPE ?= Release
 
-.PHONY: all deps configure build node-deps web test fuzz unit-test demo bench format clean
+.PHONY: all deps configure build node-deps web test fuzz sanitize unit-test demo bench format clean
 
 all: build
 
@@ -58,6 +58,11 @@ test: build node-deps web
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash scripts/fuzz.sh
+
+# The unit and db tests under ASan + UBSan, in build-sanitize (scripts/sanitize.sh): not part of `make test`, whose
+# CI budget a second full build does not fit.
+sanitize: deps
+	@JOBS=$(JOBS) bash scripts/sanitize.sh
 
 # The tests that need no database, process or socket (tests/test_kinds.cmake): under a minute.
 unit-test: build

@@ -26,6 +26,9 @@
 #include "support/database/test_database.hpp"
 #include "support/http_exchange.hpp"
 #include "support/service_process.hpp"
+#include "support/token_channel.hpp"
+#include "vantage/auth/token.hpp"
+#include "vantage/v1/admin.grpc.pb.h"
 #include "vantage/v1/fleet.grpc.pb.h"
 #include "vantage/v1/robot_gateway.grpc.pb.h"
 #include "vantage/wire/codec.hpp"
@@ -92,32 +95,80 @@ class AttackTable : public ::testing::Test {
     database_url_ = new std::string(mission::testing::TestDatabaseUrl());
     mission::testing::ResetTestDatabase(*database_url_);
     http_port_ = testing::FreePort();
-    token_ = new std::string("attack-operator-" + std::to_string(getpid()));
+    token_ = new std::string(auth::NewToken());
+    admin_token_ = new std::string(auth::NewToken());
     // The mission service reads these as its flags' environment variables; no registration or planner is running,
     // so nothing but the attacks below touches the database.
     setenv("VANTAGE_DATABASE_URL", database_url_->c_str(), 1);
     setenv("VANTAGE_HTTP_LISTEN", ("127.0.0.1:" + std::to_string(http_port_)).c_str(), 1);
     setenv("VANTAGE_OPERATOR_TOKEN", token_->c_str(), 1);
+    setenv("VANTAGE_ADMIN_TOKEN", admin_token_->c_str(), 1);
     setenv("VANTAGE_WEB_DIR", "/nonexistent", 1);
     setenv("VANTAGE_REGISTRATION", ("127.0.0.1:" + std::to_string(testing::FreePort())).c_str(), 1);
     setenv("VANTAGE_PLANNER", ("127.0.0.1:" + std::to_string(testing::FreePort())).c_str(), 1);
     setenv("VANTAGE_THERMAL_MODEL", ("127.0.0.1:" + std::to_string(testing::FreePort())).c_str(), 1);
     mission_ = new testing::ServiceProcess(VANTAGE_MISSION_BINARY);
-    for (const char* name : {"VANTAGE_DATABASE_URL", "VANTAGE_HTTP_LISTEN", "VANTAGE_OPERATOR_TOKEN", "VANTAGE_WEB_DIR",
-                             "VANTAGE_REGISTRATION", "VANTAGE_PLANNER", "VANTAGE_THERMAL_MODEL"}) {
+    for (const char* name :
+         {"VANTAGE_DATABASE_URL", "VANTAGE_HTTP_LISTEN", "VANTAGE_OPERATOR_TOKEN", "VANTAGE_ADMIN_TOKEN",
+          "VANTAGE_WEB_DIR", "VANTAGE_REGISTRATION", "VANTAGE_PLANNER", "VANTAGE_THERMAL_MODEL"}) {
       unsetenv(name);
     }
   }
   static void TearDownTestSuite() {
     delete mission_;
     delete token_;
+    delete admin_token_;
     delete database_url_;
   }
 
-  void SetUp() override {
-    const auto channel = grpc::CreateChannel(mission_->address(), grpc::InsecureChannelCredentials());
-    robot_api_ = v1::RobotGateway::NewStub(channel);
-    fleet_api_ = v1::Fleet::NewStub(channel);
+  int Port() const { return std::stoi(mission_->address().substr(mission_->address().rfind(':') + 1)); }
+  // Each caller on a channel of its own that presents its token on every call ("" for anonymous calls).
+  template <typename Service>
+  std::unique_ptr<typename Service::Stub> Api(const std::string& token) const {
+    return Service::NewStub(testing::TokenChannel(Port(), token));
+  }
+
+  // A token made through the admin API, as `vantage-ctl token create` makes it.
+  v1::CreateTokenResponse NewToken(const std::string& role, const std::string& robot_name, std::uint64_t expires_in_s) {
+    grpc::ClientContext context;
+    v1::CreateTokenRequest request;
+    request.set_role(role);
+    request.set_robot_name(robot_name);
+    request.set_expires_in_s(expires_in_s);
+    request.set_label("attack table");
+    v1::CreateTokenResponse response;
+    const grpc::Status status = Api<v1::Admin>(*admin_token_)->CreateToken(Context(context), request, &response);
+    EXPECT_TRUE(status.ok()) << status.error_message();
+    return response;
+  }
+  std::string RevokedToken() {
+    const v1::CreateTokenResponse made = NewToken("operator", "", 0);
+    grpc::ClientContext context;
+    v1::RevokeTokenRequest request;
+    request.set_token_id(made.token().token_id());
+    v1::Token revoked;
+    EXPECT_TRUE(Api<v1::Admin>(*admin_token_)->RevokeToken(Context(context), request, &revoked).ok());
+    return made.secret();
+  }
+  std::string ListMissionsCode(const std::string& token) {
+    grpc::ClientContext context;
+    v1::ListMissionsRequest request;
+    v1::ListMissionsResponse response;
+    return CodeName(Api<v1::Fleet>(token)->ListMissions(Context(context), request, &response));
+  }
+  std::string CreateTokenCode(const std::string& token) {
+    grpc::ClientContext context;
+    v1::CreateTokenRequest request;
+    request.set_role("admin");
+    v1::CreateTokenResponse response;
+    return CodeName(Api<v1::Admin>(token)->CreateToken(Context(context), request, &response));
+  }
+  std::string NextTaskCode(const std::string& robot_id) {
+    grpc::ClientContext context;
+    v1::NextTaskRequest request;
+    request.set_robot_id(robot_id);
+    v1::Task task;
+    return CodeName(robot_api_->NextTask(Context(context), request, &task));
   }
 
   grpc::ClientContext* Context(grpc::ClientContext& context) const {
@@ -125,14 +176,6 @@ class AttackTable : public ::testing::Test {
     return &context;
   }
 
-  std::string RegisterRobot(const std::string& name) {
-    grpc::ClientContext context;
-    v1::RegisterRobotRequest request;
-    request.set_name(name);
-    v1::RegisterRobotResponse response;
-    EXPECT_TRUE(robot_api_->RegisterRobot(Context(context), request, &response).ok());
-    return response.robot_id();
-  }
   v1::Mission CreateMission(const std::string& robot_id, const v1::MissionSettings& settings, grpc::Status* status) {
     grpc::ClientContext context;
     v1::CreateMissionRequest request;
@@ -167,10 +210,11 @@ class AttackTable : public ::testing::Test {
     for (int i = 0; i < points; ++i) cloud.points.emplace_back(1.0 + 0.01 * i, 2.0, 0.5);
     return PackCloud(cloud);
   }
-  std::string UploadCode(const v1::ScanHeader& header, const std::vector<v1::PackedCloud>& chunks) {
+  std::string UploadCode(const v1::ScanHeader& header, const std::vector<v1::PackedCloud>& chunks,
+                         v1::RobotGateway::Stub* api = nullptr) {
     grpc::ClientContext context;
     v1::UploadScanResponse response;
-    auto writer = robot_api_->UploadScan(Context(context), &response);
+    auto writer = (api ? api : robot_api_.get())->UploadScan(Context(context), &response);
     for (std::size_t i = 0; i < chunks.size(); ++i) {
       v1::UploadScanRequest message;
       if (i == 0) *message.mutable_header() = header;
@@ -236,7 +280,8 @@ class AttackTable : public ::testing::Test {
   }
 
   static std::string* database_url_;
-  static std::string* token_;
+  static std::string* token_;  // the operators'
+  static std::string* admin_token_;
   static int http_port_;
   static testing::ServiceProcess* mission_;
   std::unique_ptr<v1::RobotGateway::Stub> robot_api_;
@@ -249,11 +294,18 @@ class AttackTable : public ::testing::Test {
 
 std::string* AttackTable::database_url_ = nullptr;
 std::string* AttackTable::token_ = nullptr;
+std::string* AttackTable::admin_token_ = nullptr;
 int AttackTable::http_port_ = 0;
 testing::ServiceProcess* AttackTable::mission_ = nullptr;
 
 TEST_F(AttackTable, EveryAttackGetsItsDocumentedErrorAndLeavesTheDatabaseUnchanged) {
-  robot_id_ = RegisterRobot("attack-robot");
+  const v1::CreateTokenResponse robot = NewToken("robot", "attack-robot", 0);
+  robot_id_ = robot.token().robot_id();
+  const std::string other_robot_id = NewToken("robot", "other-robot", 0).token().robot_id();
+  const std::string expired_token = NewToken("operator", "", 1).secret();
+  const std::string revoked_token = RevokedToken();
+  robot_api_ = Api<v1::RobotGateway>(robot.secret());
+  fleet_api_ = Api<v1::Fleet>(*token_);
   grpc::Status status;
   mission_id_ = CreateMission(robot_id_, {}, &status).mission_id();
   ASSERT_TRUE(status.ok()) << status.error_message();
@@ -363,7 +415,36 @@ TEST_F(AttackTable, EveryAttackGetsItsDocumentedErrorAndLeavesTheDatabaseUnchang
          return CodeName(writer->Finish());
        }},
       {"Heartbeat: NaN pose", "INVALID_ARGUMENT", [&] { return HeartbeatCode(robot_id_, kNaN); }},
-      {"Heartbeat: unknown robot", "NOT_FOUND", [&] { return HeartbeatCode("no-such-robot", 0.0); }},
+      {"Heartbeat: for another robot", "PERMISSION_DENIED", [&] { return HeartbeatCode(other_robot_id, 0.0); }},
+      // Tokens (DESIGN §7): the caller and its rights come from the token alone.
+      {"Fleet: no token", "UNAUTHENTICATED", [&] { return ListMissionsCode(""); }},
+      {"Fleet: a made-up token", "UNAUTHENTICATED", [&] { return ListMissionsCode(auth::NewToken()); }},
+      {"Fleet: an expired token", "UNAUTHENTICATED",
+       [&] {
+         std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // it was made to expire in 1 s
+         return ListMissionsCode(expired_token);
+       }},
+      {"Fleet: a revoked token", "UNAUTHENTICATED", [&] { return ListMissionsCode(revoked_token); }},
+      {"Fleet: a robot's token", "PERMISSION_DENIED", [&] { return ListMissionsCode(robot.secret()); }},
+      {"Admin: an operator's token", "PERMISSION_DENIED", [&] { return CreateTokenCode(*token_); }},
+      {"Admin: a robot's token", "PERMISSION_DENIED", [&] { return CreateTokenCode(robot.secret()); }},
+      {"Admin: no token", "UNAUTHENTICATED", [&] { return CreateTokenCode(""); }},
+      {"UploadScan: no token", "UNAUTHENTICATED",
+       [&] {
+         const auto anonymous = Api<v1::RobotGateway>("");
+         return UploadCode(Header(mission_id_, 10), {Chunk(10)}, anonymous.get());
+       }},
+      {"UploadScan: an operator's token", "PERMISSION_DENIED",
+       [&] {
+         const auto operator_api = Api<v1::RobotGateway>(*token_);
+         return UploadCode(Header(mission_id_, 10), {Chunk(10)}, operator_api.get());
+       }},
+      {"UploadScan: a robot's token, the header naming another robot", "PERMISSION_DENIED",
+       [&] { return UploadOne([&](v1::ScanHeader& h, v1::PackedCloud&) { h.set_robot_id(other_robot_id); }); }},
+      {"NextTask: for another robot", "PERMISSION_DENIED", [&] { return NextTaskCode(other_robot_id); }},
+      {"REST: an operator's token on /v1/tokens", "HTTP 403", [&] { return Http("GET", "/v1/tokens", token); }},
+      {"REST: a robot's token", "HTTP 403", [&] { return Http("GET", "/v1/missions", robot.secret()); }},
+      {"REST: a revoked token", "HTTP 401", [&] { return Http("GET", "/v1/missions", revoked_token); }},
       // REST.
       {"REST: no token", "HTTP 401", [&] { return Http("GET", "/v1/missions", ""); }},
       {"REST: wrong token", "HTTP 401", [&] { return Http("GET", "/v1/missions", token + "x"); }},
