@@ -102,6 +102,7 @@ vantage_unit_test(mission_orchestrator_test vantage_mission_grpc vantage_test_da
               VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>"
   RUNS vantage-registration vantage-nbv vantage-thermal-model)
 # Hostile input against the mission binary over gRPC and REST, the database compared before and after each attack.
-vantage_unit_test(mission_attack_table_test vantage_test_database vantage_wire vantage_grpc vantage_auth vantage_test_support
+vantage_unit_test(mission_attack_table_test vantage_test_database vantage_wire vantage_grpc vantage_auth
+  vantage_test_support
   DEFINITIONS VANTAGE_MISSION_BINARY="$<TARGET_FILE:vantage-mission>"
   RUNS vantage-mission)
