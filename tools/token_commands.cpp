@@ -1,8 +1,9 @@
 #include "token_commands.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
-#include <cstdio>
 #include <iostream>
 
 #include <google/protobuf/util/json_util.h>
@@ -21,14 +22,19 @@ std::string JsonLine(const google::protobuf::Message& message) {
   return json;
 }
 
-// The secret into a file only its owner may read, created so: never a moment with wider permissions.
+// The secret into a file only its owner may read: created 0600, and an existing file made 0600 before a byte of the
+// secret is written to it.
 bool WriteSecretFile(const std::string& path, const std::string& secret) {
-  const mode_t previous = umask(077);
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  umask(previous);
-  if (file == nullptr) return false;
-  const bool written = std::fputs((secret + "\n").c_str(), file) >= 0;
-  return std::fclose(file) == 0 && written && chmod(path.c_str(), 0600) == 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (fd < 0) return false;
+  const std::string line = secret + "\n";
+  bool written = ::fchmod(fd, 0600) == 0;
+  for (std::size_t done = 0; written && done < line.size();) {
+    const ssize_t wrote = ::write(fd, line.data() + done, line.size() - done);
+    written = wrote > 0;
+    if (written) done += static_cast<std::size_t>(wrote);
+  }
+  return ::close(fd) == 0 && written;
 }
 
 int Create(v1::Admin::Stub& admin, const std::string& token, const Flags& flags) {
