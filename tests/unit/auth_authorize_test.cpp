@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "vantage/auth/authorize.hpp"
 #include "vantage/auth/secret.hpp"
@@ -40,6 +41,22 @@ TEST(Authorize, RefusesMissingUnknownAndWrongRoleTokens) {
   EXPECT_EQ(robot.refusal, Refusal::kPermissionDenied);
   EXPECT_NE(robot.message.find("operator or admin"), std::string::npos) << robot.message;
   EXPECT_NE(robot.message.find("is robot"), std::string::npos) << robot.message;
+}
+
+// A token store that cannot be reached, as the database's is when PostgreSQL is down.
+class UnreachableTokens final : public Authenticator {
+ public:
+  std::optional<Principal> Authenticate(std::string_view) const override {
+    throw std::runtime_error("connection refused");
+  }
+};
+
+TEST(Authorize, ATokenThatCannotBeCheckedIsUnavailableNotUnauthenticated) {
+  const Authorization authorization = Authorize("Bearer any", UnreachableTokens(), {Role::kOperator});
+  EXPECT_FALSE(authorization);
+  EXPECT_EQ(authorization.refusal, Refusal::kUnavailable);
+  EXPECT_NE(authorization.message.find("try again"), std::string::npos) << authorization.message;
+  EXPECT_EQ(Authorize("", UnreachableTokens(), {Role::kOperator}).refusal, Refusal::kUnauthenticated);
 }
 
 TEST(Authorize, AcceptsAnAllowedRoleAndNamesTheCaller) {

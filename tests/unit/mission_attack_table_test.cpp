@@ -414,6 +414,24 @@ TEST_F(AttackTable, EveryAttackGetsItsDocumentedErrorAndLeavesTheDatabaseUnchang
          writer->WritesDone();
          return CodeName(writer->Finish());
        }},
+      {"UploadScan: a third upload while the robot has two open", "RESOURCE_EXHAUSTED",
+       [&] {
+         // Two streams opened and left waiting (no message yet), as a robot flooding the gateway would.
+         std::vector<std::unique_ptr<grpc::ClientContext>> contexts;
+         std::vector<std::unique_ptr<grpc::ClientWriter<v1::UploadScanRequest>>> writers;
+         v1::UploadScanResponse ignored;
+         for (int i = 0; i < 2; ++i) {
+           contexts.push_back(std::make_unique<grpc::ClientContext>());
+           writers.push_back(robot_api_->UploadScan(Context(*contexts.back()), &ignored));
+         }
+         std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the gateway has taken both
+         const std::string third = UploadOne([](v1::ScanHeader&, v1::PackedCloud&) {});
+         for (std::size_t i = 0; i < writers.size(); ++i) {
+           contexts[i]->TryCancel();
+           writers[i]->Finish();
+         }
+         return third;
+       }},
       {"Heartbeat: NaN pose", "INVALID_ARGUMENT", [&] { return HeartbeatCode(robot_id_, kNaN); }},
       {"Heartbeat: for another robot", "PERMISSION_DENIED", [&] { return HeartbeatCode(other_robot_id, 0.0); }},
       // Tokens (DESIGN §7): the caller and its rights come from the token alone.

@@ -197,11 +197,36 @@ grpc::Status RobotGateway::CheckChunk(const v1::ScanHeader& header, const v1::Up
   return grpc::Status::OK;
 }
 
+bool RobotGateway::TakeUploadSlot(const std::string& robot_id) {
+  const std::lock_guard lock(uploads_mutex_);
+  std::uint32_t& uploads = uploads_in_progress_[robot_id];
+  if (uploads >= settings_.limits.max_concurrent_uploads_per_robot) return false;
+  ++uploads;
+  return true;
+}
+
+void RobotGateway::GiveBackUploadSlot(const std::string& robot_id) {
+  const std::lock_guard lock(uploads_mutex_);
+  if (--uploads_in_progress_[robot_id] == 0) uploads_in_progress_.erase(robot_id);
+}
+
 grpc::Status RobotGateway::UploadScan(grpc::ServerContext* context, grpc::ServerReader<v1::UploadScanRequest>* reader,
                                       v1::UploadScanResponse* response) {
   // Checked before a message is read: an unauthorized stream is not even looked at.
   const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kRobot});
   if (!authorization) return auth::StatusOf(authorization);
+  const std::string& robot_id = authorization.caller->robot_id;
+  if (!TakeUploadSlot(robot_id)) {
+    return Error(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                 "robot " + robot_id + " already has " +
+                     std::to_string(settings_.limits.max_concurrent_uploads_per_robot) +
+                     " uploads in progress, the most it may; try again when one has ended");
+  }
+  struct SlotGivenBack {  // however the upload ends
+    RobotGateway& gateway;
+    const std::string& robot_id;
+    ~SlotGivenBack() { gateway.GiveBackUploadSlot(robot_id); }
+  } slot{*this, robot_id};
   v1::UploadScanRequest message;
   if (!reader->Read(&message)) return Error(grpc::StatusCode::INVALID_ARGUMENT, "upload stream has no messages");
   if (!message.has_header()) {

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
 
 #include "mission/lib/change_notifier.hpp"
 #include "mission/lib/mission_settings.hpp"
@@ -23,6 +26,9 @@ struct UploadLimits {
   std::uint64_t max_bytes_per_scan = 56ull << 20;
   std::uint32_t max_thermal_shots_per_scan = 360;        // a shot per degree of pan
   std::uint64_t max_pixels_per_thermal_shot = 1u << 21;  // 2 Mpx; a FLIR A65 is 0.33 Mpx
+  // A robot uploads one scan at a time (its spool sends in order); two leave room for a retry whose first stream has
+  // not yet been seen to drop. More would let one robot's streams take the server's threads and memory.
+  std::uint32_t max_concurrent_uploads_per_robot = 2;
 };
 
 struct RobotGatewaySettings {
@@ -59,11 +65,16 @@ class RobotGateway final : public v1::RobotGateway::Service {
   // What the robot should do now, without waiting; KIND_WAIT when the mission is busy, or when the robot's latest
   // mission is the one it says it finished (it waits for its next mission).
   v1::Task CurrentTask(const std::string& robot_id, const std::string& finished_mission_id);
+  // One of the robot's concurrent upload slots (max_concurrent_uploads_per_robot); false when all are taken.
+  bool TakeUploadSlot(const std::string& robot_id);
+  void GiveBackUploadSlot(const std::string& robot_id);
 
   Store& store_;
   ChangeNotifier& notifier_;
   const auth::Authenticator& authenticator_;
   RobotGatewaySettings settings_;
+  std::mutex uploads_mutex_;
+  std::map<std::string, std::uint32_t> uploads_in_progress_;  // per robot id
 };
 
 }  // namespace vantage::mission

@@ -29,7 +29,6 @@ HttpResponse HttpGateway::Handle(const HttpRequest& request) const {
 
 HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
   try {
-    // Inside the try: the database's tokens are looked up in the store, which may be unreachable.
     const bool admin_only = admin_api_.Matches(request.path);
     const auth::Authorization authorization =
         admin_only
@@ -37,6 +36,11 @@ HttpResponse HttpGateway::HandleApi(const HttpRequest& request) const {
             : auth::Authorize(request.authorization, authenticator_, {auth::Role::kOperator, auth::Role::kAdmin});
     if (authorization.refusal == auth::Refusal::kUnauthenticated) {
       return ErrorResponse(401, "UNAUTHENTICATED", authorization.message);
+    }
+    if (authorization.refusal == auth::Refusal::kUnavailable) {
+      spdlog::error("event=http_error method={} path={} reason=\"{}\"", request.method, request.path,
+                    authorization.message);
+      return ErrorResponse(503, "UNAVAILABLE", "the database is not reachable; try again");
     }
     if (!authorization) return ErrorResponse(403, "PERMISSION_DENIED", authorization.message);
     return (admin_only ? admin_api_ : api_).Dispatch(request);

@@ -15,7 +15,14 @@ Authorization Authorize(std::string_view authorization_header, const Authenticat
                                 : "the authorization is not a bearer token (Authorization: Bearer <token>)";
     return authorization;
   }
-  std::optional<Principal> caller = authenticator.Authenticate(*token);
+  std::optional<Principal> caller;
+  try {
+    caller = authenticator.Authenticate(*token);
+  } catch (const std::exception& error) {
+    authorization.refusal = Refusal::kUnavailable;
+    authorization.message = std::string("the token cannot be checked now (") + error.what() + "); try again";
+    return authorization;
+  }
   if (!caller) {
     authorization.refusal = Refusal::kUnauthenticated;
     authorization.message = "the bearer token is not valid (unknown, expired or revoked)";

@@ -21,6 +21,8 @@ grpc::Status StatusOf(const Authorization& authorization) {
       return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, authorization.message);
     case Refusal::kPermissionDenied:
       return grpc::Status(grpc::StatusCode::PERMISSION_DENIED, authorization.message);
+    case Refusal::kUnavailable:
+      return grpc::Status(grpc::StatusCode::UNAVAILABLE, authorization.message);
   }
   return grpc::Status(grpc::StatusCode::INTERNAL, "unknown refusal");
 }

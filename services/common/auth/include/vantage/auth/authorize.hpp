@@ -9,7 +9,8 @@
 
 namespace vantage::auth {
 
-enum class Refusal { kNone, kUnauthenticated, kPermissionDenied };
+// kUnavailable: the token could not be checked now (its store is down); the caller should retry, not give up.
+enum class Refusal { kNone, kUnauthenticated, kPermissionDenied, kUnavailable };
 
 // The outcome of checking a call: its caller, or why it is refused and a message that says what to do.
 struct Authorization {
