@@ -20,6 +20,10 @@ add_executable(vantage-sim-scan ${PROJECT_SOURCE_DIR}/edge-agent/tools/sim_scan_
 target_link_libraries(vantage-sim-scan PRIVATE vantage_eval vantage_sim vantage_wire vantage_rpc)
 vantage_warnings(vantage-sim-scan)
 
+add_executable(vantage-world-obj ${PROJECT_SOURCE_DIR}/edge-agent/tools/world_obj_main.cpp)
+target_link_libraries(vantage-world-obj PRIVATE vantage_sim vantage_rpc)
+vantage_warnings(vantage-world-obj)
+
 vantage_unit_test(eval_coverage_test vantage_eval)
 vantage_unit_test(eval_errors_test vantage_eval)
 vantage_unit_test(eval_visibility_test vantage_eval)

@@ -8,7 +8,7 @@ add_library(vantage_sim STATIC
   mesh_io/ply_mesh.cpp mesh_io/stl_reader.cpp mesh_io/assimp_reader.cpp
   worlds/floor_grid.cpp worlds/world.cpp worlds/two_rooms.cpp worlds/thermal_field.cpp worlds/box_model.cpp
   worlds/building.cpp worlds/corridor_building.cpp worlds/lab.cpp worlds/basement.cpp worlds/narrow.cpp worlds/hall.cpp
-  worlds/mesh_world.cpp worlds/calibration_target.cpp
+  worlds/mesh_world.cpp worlds/calibration_target.cpp worlds/generated_plan.cpp worlds/generated_building.cpp
   worlds/thermal_side_file.cpp
   sensors/sweep.cpp sensors/huge_pages.cpp sensors/ray_caster.cpp sensors/sim_scanner.cpp sensors/sim_lidar.cpp
   sensors/sim_imu.cpp sensors/sim_thermal_camera.cpp sensors/sim_flat_target.cpp
@@ -20,6 +20,7 @@ vantage_warnings(vantage_sim)
 
 vantage_unit_test(sim_world_test vantage_sim vantage_test_support)
 vantage_unit_test(sim_building_test vantage_sim vantage_test_support)
+vantage_unit_test(sim_generated_building_test vantage_sim vantage_test_support)
 vantage_unit_test(sim_mesh_file_test vantage_sim vantage_test_support)
 vantage_unit_test(sim_ray_caster_test vantage_sim)
 vantage_unit_test(sim_scanner_test vantage_sim TBB::tbb)

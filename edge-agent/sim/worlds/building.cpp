@@ -16,9 +16,10 @@ bool AlongX(Side side) { return side == Side::kMinY || side == Side::kMaxY; }
 BuildingBuilder::BuildingBuilder(std::string name, std::uint64_t seed, BuildingSettings settings)
     : name_(std::move(name)), seed_(seed), settings_(settings), rng_(seed) {}
 
-int BuildingBuilder::AddRoom(const PlanRect& rect) {
+int BuildingBuilder::AddRoom(const PlanRect& rect, double height_m) {
   rooms_.push_back(rect);
-  Carve({V(rect.min_x, rect.min_y, 0), V(rect.max_x, rect.max_y, settings_.height_m), false});
+  room_heights_m_.push_back(height_m);
+  Carve({V(rect.min_x, rect.min_y, 0), V(rect.max_x, rect.max_y, height_m), false});
   return static_cast<int>(rooms_.size()) - 1;
 }
 
@@ -59,17 +60,17 @@ void BuildingBuilder::Carve(BoxStep step) {
   carves_.push_back(step);
 }
 
-void BuildingBuilder::AddDoor(int room, Side side, double offset_m, bool open) {
-  doors_.push_back({room, side, offset_m, open});
+void BuildingBuilder::AddDoor(int room, Side side, double offset_m, bool open, double width_m) {
+  doors_.push_back({room, side, offset_m, open, width_m});
   // Keep both approaches clear of furniture, a metre deep.
-  const double t = settings_.wall_thickness_m, w = settings_.door_width_m;
+  const double t = settings_.wall_thickness_m, w = width_m;
   const BoxStep approach = SideBox(room, side, offset_m - 0.3, offset_m + w + 0.3, -1.2, t + 1.2, 0, 1);
   KeepClear({approach.min.x(), approach.min.y(), approach.max.x(), approach.max.y()});
 }
 
 void BuildingBuilder::AddDoorSteps(const Door& door, bool exterior) {
   const BuildingSettings& s = settings_;
-  const double t = s.wall_thickness_m, f = s.door_frame_m, w = s.door_width_m, h = s.door_height_m;
+  const double t = s.wall_thickness_m, f = s.door_frame_m, w = door.width_m, h = s.door_height_m;
   const double o = door.offset_m;
   Carve(SideBox(door.room, door.side, o - f, o + w + f, 0, t, 0, h + f));
   // The frame lines the opening: its faces are the door's jambs and head, flush with both wall faces.
@@ -121,7 +122,7 @@ void BuildingBuilder::AddColumn(double centre_x_m, double centre_y_m, double sid
 
 void BuildingBuilder::AddBeam(int room, Axis along, double position_m, double width_m, double depth_m) {
   const PlanRect& r = rooms_.at(static_cast<std::size_t>(room));
-  const double h = settings_.height_m;
+  const double h = room_height_m(room);
   if (along == Axis::kX) {
     AddSolid(V(r.min_x, position_m - width_m / 2, h - depth_m), V(r.max_x, position_m + width_m / 2, h),
              SurfaceClass::kBeam, settings_.structure_k);
@@ -246,13 +247,19 @@ World BuildingBuilder::Build() {
     if (exterior && door.open) throw std::logic_error(name_ + ": a door in the outer wall must be closed");
     AddDoorSteps(door, exterior);
   }
-  const double h = s.height_m;
+  const double h = *std::max_element(room_heights_m_.begin(), room_heights_m_.end());
   std::vector<BoxStep> steps = {
       {V(mass.min_x, mass.min_y, -s.slab_m), V(mass.max_x, mass.max_y, 0), true, SurfaceClass::kFloor, s.floor_k},
       {V(mass.min_x, mass.min_y, 0), V(mass.max_x, mass.max_y, h), true, SurfaceClass::kWall, s.wall_k},
       {V(mass.min_x, mass.min_y, h), V(mass.max_x, mass.max_y, h + s.slab_m), true, SurfaceClass::kCeiling,
        s.ceiling_k}};
   steps.insert(steps.end(), room_carves.begin(), room_carves.end());
+  for (std::size_t i = 0; i < rooms_.size(); ++i) {
+    const PlanRect& r = rooms_[i];
+    if (room_heights_m_[i] >= h) continue;
+    steps.push_back(
+        {V(r.min_x, r.min_y, room_heights_m_[i]), V(r.max_x, r.max_y, h), true, SurfaceClass::kCeiling, s.ceiling_k});
+  }
   steps.insert(steps.end(), carves_.begin(), carves_.end());
   steps.insert(steps.end(), fills_.begin(), fills_.end());
   steps.insert(steps.end(), object_fills.begin(), object_fills.end());
@@ -270,7 +277,9 @@ World BuildingBuilder::Build() {
     thermal_.base_k.resize(world.mesh.triangle_count(), static_cast<float>(pipe.temperature_k));
   }
   // Thermal bridges where the envelope's walls meet the slabs, and down the envelope's corners.
-  for (const PlanRect& r : rooms_) {
+  for (std::size_t room = 0; room < rooms_.size(); ++room) {
+    const PlanRect& r = rooms_[room];
+    const double room_h = room_heights_m_[room];
     const V corners[4] = {V(r.min_x, r.min_y, 0), V(r.max_x, r.min_y, 0), V(r.max_x, r.max_y, 0),
                           V(r.min_x, r.max_y, 0)};
     const bool exterior[4] = {on_outline(r.min_y, outline.min_y), on_outline(r.max_x, outline.max_x),
@@ -279,13 +288,13 @@ World BuildingBuilder::Build() {
       const V& a = corners[i];
       const V& b = corners[(i + 1) % 4];
       if (exterior[i]) {
-        for (double z : {0.0, h}) {
+        for (double z : {0.0, room_h}) {
           thermal_.lines.push_back(
               {a + V(0, 0, z), b + V(0, 0, z), s.envelope_joint_delta_k, s.envelope_joint_width_m});
         }
       }
       if (exterior[i] && exterior[(i + 3) % 4]) {
-        thermal_.lines.push_back({a, a + V(0, 0, h), s.envelope_joint_delta_k, s.envelope_joint_width_m});
+        thermal_.lines.push_back({a, a + V(0, 0, room_h), s.envelope_joint_delta_k, s.envelope_joint_width_m});
       }
     }
   }

@@ -68,12 +68,19 @@ class BuildingBuilder {
   std::mt19937_64& rng() { return rng_; }
   double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
   const PlanRect& room(int index) const { return rooms_.at(static_cast<std::size_t>(index)); }
+  double room_height_m(int index) const { return room_heights_m_.at(static_cast<std::size_t>(index)); }
 
-  int AddRoom(const PlanRect& rect);
+  int AddRoom(const PlanRect& rect) { return AddRoom(rect, settings_.height_m); }
+  // A room of its own height: the building is as high as its highest room, and a lower room's ceiling is a slab of
+  // ceiling class filling the storey above it. Beams hang from the room's own ceiling.
+  int AddRoom(const PlanRect& rect, double height_m);
   // A door in a room's side, `offset_m` from the side's lower end, through the wall; an open door's leaf stands
   // swung into this room at the far end of the opening, a closed one blocks the opening. The outdoors is not part of
   // a world, so a door in the outer wall must be closed (Build throws otherwise); its leaf is flush with the outside.
-  void AddDoor(int room, Side side, double offset_m, bool open);
+  void AddDoor(int room, Side side, double offset_m, bool open) {
+    AddDoor(room, side, offset_m, open, settings_.door_width_m);
+  }
+  void AddDoor(int room, Side side, double offset_m, bool open, double width_m);
   void AddWindow(int room, Side side, double offset_m, double width_m);
   void AddRadiator(int room, Side side, double offset_m, double width_m);
   void AddColumn(double centre_x_m, double centre_y_m, double side_m);
@@ -102,6 +109,7 @@ class BuildingBuilder {
     Side side;
     double offset_m;
     bool open;
+    double width_m;
   };
   void AddDoorSteps(const Door& door, bool exterior);
   struct Pipe {
@@ -120,6 +128,7 @@ class BuildingBuilder {
   BuildingSettings settings_;
   std::mt19937_64 rng_;
   std::vector<PlanRect> rooms_;
+  std::vector<double> room_heights_m_;
   std::vector<BoxStep> carves_;  // rooms and openings, applied before the fills
   std::vector<BoxStep> fills_;
   std::vector<Door> doors_;

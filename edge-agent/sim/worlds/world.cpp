@@ -1,8 +1,10 @@
 #include "sim/worlds/world.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "sim/worlds/generated_building.hpp"
 #include "sim/worlds/mesh_world.hpp"
 
 namespace vantage::sim {
@@ -33,14 +35,20 @@ World MakeWorld(const std::string& name, std::uint64_t seed) {
   if (name == "basement") return MakeBasement(seed);
   if (name == "narrow") return MakeNarrow(seed);
   if (name == "hall") return MakeHall(seed);
+  if (const std::optional<std::uint64_t> building = GeneratedWorldSeed(name)) {
+    // The name is the building, contents included, so a mission's seed varies the mission, not the building.
+    World world = MakeGeneratedBuilding(GeneratedBuildingSettings{}, *building);
+    world.seed = seed;
+    return world;
+  }
   if (IsMeshFilePath(name)) {
     World world = LoadMeshWorld(name);
     world.seed = seed;
     return world;
   }
-  throw std::invalid_argument(
-      "unknown world '" + name +
-      "' (known: two_rooms, lab, basement, narrow, hall, or a mesh file: .obj, .ply, .stl, .ifc, .gltf...)");
+  throw std::invalid_argument("unknown world '" + name +
+                              "' (known: two_rooms, lab, basement, narrow, hall, gen:SEED for a generated building, or "
+                              "a mesh file: .obj, .ply, .stl, .ifc, .gltf...)");
 }
 
 }  // namespace vantage::sim

@@ -36,8 +36,9 @@ bool IsFreeInterior(const World& world, double x_m, double y_m);
 bool FootprintFree(const World& world, double x_m, double y_m, double yaw_rad, const Footprint& footprint = {});
 
 // Builds a named world; throws std::invalid_argument for an unknown name. Worlds: "two_rooms", "lab", "basement",
-// "narrow", "hall", or a mesh file (see mesh_world.hpp). The seed places furniture; the building itself is the same
-// for every seed.
+// "narrow", "hall", "gen:SEED" (a generated building, see generated_building.hpp) or a mesh file (see mesh_world.hpp).
+// The seed places furniture in the built-in worlds; the building itself is the same for every seed. A generated
+// building is the same for every seed (its own seed is in its name).
 World MakeWorld(const std::string& name, std::uint64_t seed);
 
 // Two 7 × 5 × 3 m rooms side by side, joined by an open door in a 0.2 m wall; a column and furniture placed by seed.
