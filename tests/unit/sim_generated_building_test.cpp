@@ -112,6 +112,9 @@ TEST(GeneratedBuilding, NamesAndSettingsAreChecked) {
   GeneratedBuildingSettings area;
   area.max_floor_area_m2 = std::numeric_limits<double>::infinity();
   EXPECT_THROW(PlanGeneratedBuilding(area, 1), std::invalid_argument);
+  GeneratedPlan plan = PlanGeneratedBuilding({}, 101);
+  plan.rect_room.pop_back();
+  EXPECT_THROW(BuildGeneratedBuilding(plan, {}, "broken", 101), std::invalid_argument);
 }
 
 TEST_F(TrainingBuildings, RoomCountsAndFloorAreasAreInRange) {

@@ -17,6 +17,7 @@ BuildingBuilder::BuildingBuilder(std::string name, std::uint64_t seed, BuildingS
     : name_(std::move(name)), seed_(seed), settings_(settings), rng_(seed) {}
 
 int BuildingBuilder::AddRoom(const PlanRect& rect, double height_m) {
+  if (!(height_m > 0.0 && std::isfinite(height_m))) throw std::logic_error(name_ + ": a room needs a positive height");
   rooms_.push_back(rect);
   room_heights_m_.push_back(height_m);
   Carve({V(rect.min_x, rect.min_y, 0), V(rect.max_x, rect.max_y, height_m), false});

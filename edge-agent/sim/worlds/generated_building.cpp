@@ -139,6 +139,14 @@ void AddFurniture(BuildingBuilder& b, int rect) {
 
 World BuildGeneratedBuilding(const GeneratedPlan& plan, const GeneratedBuildingSettings& settings,
                              const std::string& name, std::uint64_t seed) {
+  const bool consistent =
+      !plan.rects.empty() && plan.rect_room.size() == plan.rects.size() &&
+      std::all_of(plan.rect_room.begin(), plan.rect_room.end(),
+                  [&](int room) { return room >= 0 && static_cast<std::size_t>(room) < plan.rooms.size(); }) &&
+      std::all_of(plan.doors.begin(), plan.doors.end(), [&](const PlanDoor& d) {
+        return d.rect >= 0 && static_cast<std::size_t>(d.rect) < plan.rects.size();
+      });
+  if (!consistent) throw std::invalid_argument(name + ": the plan's rooms, rectangles and doors do not match");
   // Columns reach the top of the building; in the lower rooms the ceiling slab hides what is above their ceiling.
   BuildingBuilder b(name, seed, {.height_m = plan.MaxHeightM(), .wall_thickness_m = plan.wall_thickness_m});
   PlanRect outline = plan.rects.front();

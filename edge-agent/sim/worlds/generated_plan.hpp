@@ -28,8 +28,9 @@ struct GeneratedBuildingSettings {
   double min_double_height_m = 5.5;
   double max_double_height_m = 7.0;
   double wall_thickness_m = 0.2;
-  std::vector<double> door_widths_m = {0.8, 0.9, 1.0, 1.2};  // drawn from; at least one open door is the first
-  double two_sided_chance = 0.75;                            // rooms on both sides of the corridor (4 rooms or more)
+  // Drawn from, evenly; at least one open door has the narrowest (0.8 m is common in housing).
+  std::vector<double> door_widths_m = {0.8, 0.9, 1.0, 1.2};
+  double two_sided_chance = 0.75;  // rooms on both sides of the corridor (4 rooms or more)
   double l_shaped_chance = 0.5;
   double double_height_chance = 0.4;
   double through_neighbour_chance = 0.35;  // one room has no corridor door, only one from its neighbour
