@@ -4,6 +4,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -158,6 +159,47 @@ TEST_F(TrainingBuildings, EveryRoomIsReachableByTheBase) {
       EXPECT_GT(got, 0u) << "room " << room;
       // Furniture never shuts off a part of a room: the base reaches nearly all of where it could stand.
       EXPECT_GE(static_cast<double>(got), 0.97 * static_cast<double>(free)) << "room " << room;
+    }
+  }
+}
+
+// A reached spot inside the room, or none.
+std::optional<Eigen::Vector2d> SpotIn(const FloorGrid& reached, const GeneratedPlan& plan, int room) {
+  for (int rect_index : plan.rooms[static_cast<std::size_t>(room)].rects) {
+    const PlanRect& rect = plan.rects[static_cast<std::size_t>(rect_index)];
+    for (double y = rect.min_y + 0.5; y < rect.max_y; y += 0.25) {
+      for (double x = rect.min_x + 0.5; x < rect.max_x; x += 0.25)
+        if (reached.IsFree(x, y)) return Eigen::Vector2d(x, y);
+    }
+  }
+  return std::nullopt;
+}
+
+TEST_F(TrainingBuildings, EveryRoomIsClosedAndItsSurfacesFaceInwards) {
+  for (const Generated& g : buildings()) {
+    SCOPED_TRACE(g.world.name);
+    const RayCaster caster(g.world.mesh);
+    const FloorGrid reached = Turnable(g.world).ReachableFrom(g.world.default_start.x, g.world.default_start.y);
+    for (int room = 0; room < static_cast<int>(g.plan.rooms.size()); ++room) {
+      const std::optional<Eigen::Vector2d> spot = SpotIn(reached, g.plan, room);
+      ASSERT_TRUE(spot) << "room " << room;
+      // Rays in all directions from eye height: none escapes the building, none meets a surface from behind.
+      int escaped = 0, back_faces = 0;
+      for (int i = 0; i < 2000; ++i) {
+        const double azimuth = i * 2.399963, z = -1.0 + 2.0 * (i + 0.5) / 2000.0;
+        const Eigen::Vector3d direction(std::sqrt(1 - z * z) * std::cos(azimuth),
+                                        std::sqrt(1 - z * z) * std::sin(azimuth), z);
+        const RayHit hit = caster.Cast(Eigen::Vector3d(spot->x(), spot->y(), 1.4), direction, 200.0);
+        if (!hit.hit) {
+          ++escaped;
+        } else {
+          const auto& tri = g.world.mesh.triangles[hit.triangle];
+          const auto& v = g.world.mesh.vertices;
+          back_faces += (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]).dot(direction) > 0;
+        }
+      }
+      EXPECT_EQ(escaped, 0) << "room " << room;
+      EXPECT_EQ(back_faces, 0) << "room " << room;
     }
   }
 }
