@@ -263,7 +263,8 @@ int main(int argc, char** argv) {
       {{"gateway", "127.0.0.1:50060", "address of the vantage.v1.RobotGateway service", "VANTAGE_GATEWAY"},
        {"driver", "sim", "sim: simulated TLS and base in --world; replay: recorded scans from --replay-dir", ""},
        {"world", "two_rooms",
-        "sim: a built-in world (two_rooms, lab, basement, narrow, hall) or a mesh file (.obj, .ply, .stl, .ifc, "
+        "sim: a built-in world (two_rooms, lab, basement, narrow, hall), gen:SEED (a generated building) or a mesh "
+        "file (.obj, .ply, .stl, .ifc, "
         ".gltf...)",
         "VANTAGE_WORLD"},
        {"seed", "1", "sim: seed of the world and of the simulated sensors", "VANTAGE_SEED"},

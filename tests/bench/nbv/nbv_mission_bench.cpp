@@ -2,9 +2,9 @@
 // -> drive the planned path -> ...), per world, planner strategy and seed. Prints the headline table (scans, coverage
 // of the visible surface per class group, path length, planning and insertion times per phase) and writes a CSV of
 // coverage against scans. Run by hand: nbv_mission_bench --worlds=lab --strategies=vantage,bimbot,random --seeds=1,2,3
-// On basement it also measures what the simulated thermal camera's shots of each scan sensed of every room's
-// structural surface and which doors the robot drove through, and sets the planners beside MoPATD's figures:
-// nbv_mission_bench --worlds=basement --strategies=nbts,vantage --seeds=1
+// On basement and the generated buildings (gen:SEED) it also measures what the simulated thermal camera's shots of each
+// scan sensed of every room's structural surface and which doors the robot drove through, and sets the planners beside
+// MoPATD's figures: nbv_mission_bench --worlds=basement --strategies=nbts,vantage --seeds=1
 
 #include <algorithm>
 #include <cstdio>
@@ -19,7 +19,9 @@
 #include "eval/coverage.hpp"
 #include "eval/sampled_surface.hpp"
 #include "eval/visibility.hpp"
+#include "generated_rooms.hpp"
 #include "sim/mesh_io/surface_sampling.hpp"
+#include "sim/worlds/generated_building.hpp"
 #include "support/sim_mission.hpp"
 #include "thermal_coverage.hpp"
 #include "vantage/nbv/candidate_scoring.hpp"
@@ -74,6 +76,7 @@ struct RunSummary {
   std::vector<double> room_thermal;
   int rooms_thermal_scan = 0;
   std::vector<std::uint8_t> door_passed;
+  std::vector<std::string> room_names, door_names;
   double plan_total_s = 0.0;
 };
 
@@ -166,8 +169,16 @@ int main(int argc, char** argv) {
       std::printf("# %s seed %lu: %zu samples, %zu viewpoints for the visible surface (%.1f s)\n", world_name.c_str(),
                   static_cast<unsigned long>(seed), samples.size(), visible.viewpoints.size(),
                   nbv::testing::SecondsSince(visible_start));
-      const std::vector<nbv::bench::RoomOutline> rooms =
-          world_name == "basement" ? nbv::bench::CorridorBuildingRooms() : std::vector<nbv::bench::RoomOutline>{};
+      std::vector<nbv::bench::RoomOutline> rooms;
+      std::vector<nbv::bench::DoorOutline> doors;
+      if (world_name == "basement") {
+        rooms = nbv::bench::CorridorBuildingRooms();
+        doors = nbv::bench::CorridorBuildingOpenDoors();
+      } else if (const std::optional<std::uint64_t> building = sim::GeneratedWorldSeed(world_name)) {
+        const sim::GeneratedPlan plan = sim::PlanGeneratedBuilding({}, *building);
+        rooms = nbv::bench::GeneratedBuildingRooms(plan);
+        doors = nbv::bench::GeneratedBuildingOpenDoors(plan);
+      }
       std::vector<std::vector<std::uint8_t>> room_masks(rooms.size(), std::vector<std::uint8_t>(samples.size(), 0));
       for (std::size_t r = 0; r < rooms.size(); ++r)
         for (std::size_t i = 0; i < samples.size(); ++i)
@@ -185,8 +196,6 @@ int main(int argc, char** argv) {
         }
         if (any) thermal_candidates.push_back(i);
       }
-      const std::vector<nbv::bench::DoorOutline> doors =
-          world_name == "basement" ? nbv::bench::CorridorBuildingOpenDoors() : std::vector<nbv::bench::DoorOutline>{};
       for (const std::string& strategy_name : Split(flags.Get("strategies"))) {
         const std::optional<nbv::Strategy> strategy = nbv::ParseStrategy(strategy_name);
         if (!strategy) {
@@ -205,6 +214,8 @@ int main(int argc, char** argv) {
         run.room_entered.assign(rooms.size(), 0);
         run.room_thermal.assign(rooms.size(), 0.0);
         run.door_passed.assign(doors.size(), 0);
+        for (const auto& room : rooms) run.room_names.push_back(room.name);
+        for (const auto& door : doors) run.door_names.push_back(door.name);
         std::vector<std::uint8_t> covered(samples.size(), 0), thermal_sensed(samples.size(), 0);
         nbv::testing::RunSimMission(world, caster, settings, [&](nbv::testing::SimStep& step) {
           const std::vector<std::uint8_t> now = eval::CoveredSamples(samples, step.world_points.points);
@@ -359,17 +370,15 @@ int main(int argc, char** argv) {
         "|---|---|---|---|---|---|---|\n",
         run.world.c_str(), run.strategy.c_str(), static_cast<unsigned long>(run.seed),
         run.rooms_target_scan > 0 ? std::to_string(run.rooms_target_scan).c_str() : "never");
-    const std::vector<nbv::bench::RoomOutline> rooms = nbv::bench::CorridorBuildingRooms();
     for (std::size_t r = 0; r < run.room_coverage.size(); ++r) {
       const eval::CoverageResult& room = run.room_coverage[r];
-      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %.1f %% | %d | %s |\n", rooms[r].name.c_str(),
+      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %.1f %% | %d | %s |\n", run.room_names[r].c_str(),
                   100 * room.by_group[kStructural].share(), room.by_group[kStructural].total_m2,
                   100 * room.by_group[kMep].share(), 100 * room.by_group[kFurniture].share(), 100 * run.room_thermal[r],
                   run.room_scans[r], run.room_entered[r] ? "yes" : "no");
     }
-    const std::vector<nbv::bench::DoorOutline> doors = nbv::bench::CorridorBuildingOpenDoors();
     for (std::size_t d = 0; d < run.door_passed.size(); ++d)
-      std::printf("  door %s: %s\n", doors[d].name.c_str(), run.door_passed[d] ? "passed" : "NOT passed");
+      std::printf("  door %s: %s\n", run.door_names[d].c_str(), run.door_passed[d] ? "passed" : "NOT passed");
   }
   // The thermal survey beside MoPATD's (58.5: 14 positions for the 858 m² basement; NBTS took 15.3 % of the 1.29 h
   // scanning session). The thermal camera: the simulated FLIR A65's fields of view, the planner's shots and tilt.
