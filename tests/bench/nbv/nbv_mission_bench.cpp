@@ -372,10 +372,15 @@ int main(int argc, char** argv) {
         run.rooms_target_scan > 0 ? std::to_string(run.rooms_target_scan).c_str() : "never");
     for (std::size_t r = 0; r < run.room_coverage.size(); ++r) {
       const eval::CoverageResult& room = run.room_coverage[r];
-      std::printf("| %s | %.1f %% (%.0f m2) | %.1f %% | %.1f %% | %.1f %% | %d | %s |\n", run.room_names[r].c_str(),
-                  100 * room.by_group[kStructural].share(), room.by_group[kStructural].total_m2,
-                  100 * room.by_group[kMep].share(), 100 * room.by_group[kFurniture].share(), 100 * run.room_thermal[r],
-                  run.room_scans[r], run.room_entered[r] ? "yes" : "no");
+      // A room without ducts or pipes (some generated ones) has no MEP share, not 0 %.
+      auto share = [&](int group) {
+        const eval::AreaShare& a = room.by_group[group];
+        return a.total_m2 > 0.0 ? fmt::format("{:.1f} %", 100 * a.share()) : std::string("-");
+      };
+      std::printf("| %s | %.1f %% (%.0f m2) | %s | %s | %.1f %% | %d | %s |\n", run.room_names[r].c_str(),
+                  100 * room.by_group[kStructural].share(), room.by_group[kStructural].total_m2, share(kMep).c_str(),
+                  share(kFurniture).c_str(), 100 * run.room_thermal[r], run.room_scans[r],
+                  run.room_entered[r] ? "yes" : "no");
     }
     for (std::size_t d = 0; d < run.door_passed.size(); ++d)
       std::printf("  door %s: %s\n", run.door_names[d].c_str(), run.door_passed[d] ? "passed" : "NOT passed");
