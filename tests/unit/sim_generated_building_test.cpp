@@ -272,6 +272,48 @@ TEST_F(TrainingBuildings, TheSetHoldsEveryKindOfRoom) {
   EXPECT_GT(with_columns, 0);
 }
 
+// The plans alone are cheap: over many seeds (neither training nor held-out ones), every plan is in range, its
+// rectangles are apart by a wall or touch (an L-shaped room), and every room is joined to the corridor by open doors.
+TEST(GeneratedBuilding, PlansOfManySeedsAreInRangeAndConnected) {
+  const GeneratedBuildingSettings settings;
+  const Footprint footprint;
+  for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
+    SCOPED_TRACE(seed);
+    const GeneratedPlan plan = PlanGeneratedBuilding(settings, seed);
+    ASSERT_GE(plan.RoomCount(), settings.min_rooms);
+    ASSERT_LE(plan.RoomCount(), settings.max_rooms);
+    ASSERT_GE(plan.FloorAreaM2(), settings.min_floor_area_m2);
+    ASSERT_LE(plan.FloorAreaM2(), settings.max_floor_area_m2);
+    for (std::size_t a = 0; a < plan.rects.size(); ++a) {
+      ASSERT_GE(plan.rects[a].max_x - plan.rects[a].min_x, 1.5);
+      ASSERT_GE(plan.rects[a].max_y - plan.rects[a].min_y, 1.5);
+      for (std::size_t b = a + 1; b < plan.rects.size(); ++b) {
+        // Apart by at least a wall, or touching when they are the same room.
+        const bool same_room = plan.rect_room[a] == plan.rect_room[b];
+        const PlanRect grown = plan.rects[a].Grown(same_room ? 0.0 : plan.wall_thickness_m - 1e-6);
+        ASSERT_FALSE(grown.Overlaps(plan.rects[b])) << a << " and " << b;
+      }
+    }
+    std::vector<std::uint8_t> reached(plan.rooms.size(), 0);
+    reached[0] = 1;  // the corridor, where the base starts
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const PlanDoor& door : plan.doors) {
+        if (!door.open || door.other_room < 0) continue;
+        ASSERT_GE(door.width_m, footprint.width_m + 2 * footprint.clearance_m);
+        const auto from = static_cast<std::size_t>(door.room), to = static_cast<std::size_t>(door.other_room);
+        if (reached[from] != reached[to]) {
+          reached[from] = reached[to] = 1;
+          grew = true;
+        }
+      }
+    }
+    for (std::size_t room = 0; room < plan.rooms.size(); ++room) ASSERT_TRUE(reached[room]) << "room " << room;
+    ASSERT_TRUE(std::any_of(plan.doors.begin(), plan.doors.end(),
+                            [](const PlanDoor& d) { return d.open && d.width_m <= 0.8 + 1e-9; }));
+  }
+}
+
 TEST(GeneratedBuilding, ObjKeepsTheClassesForOtherTools) {
   const World world = MakeGeneratedBuilding({}, 103);
   const std::string path =

@@ -32,6 +32,7 @@ void CheckSettings(const GeneratedBuildingSettings& s) {
   Require(s.min_rooms >= 1 && s.min_rooms <= s.max_rooms && s.max_rooms <= 40,
           "rooms must satisfy 1 <= min <= max <= 40");
   RequireRange(s.min_floor_area_m2, s.max_floor_area_m2, 10.0, 5000.0, "floor area");
+  Require(s.max_floor_area_m2 >= 1.1 * s.min_floor_area_m2, "the floor area's range must be at least 10 % wide");
   RequireRange(s.min_room_width_m, s.max_room_width_m, 2.0, 50.0, "room width");
   RequireRange(s.min_room_depth_m, s.max_room_depth_m, 2.5, 50.0, "room depth");
   RequireRange(s.min_corridor_width_m, s.max_corridor_width_m, 1.2, 10.0, "corridor width");
@@ -121,9 +122,10 @@ GeneratedPlan PlanGeneratedBuilding(const GeneratedBuildingSettings& s, std::uin
     double area = length * corridor_width;
     for (const Row& row : rows)
       area += (length - static_cast<double>(row.widths_m.size() - 1) * t) * row.depth_m * scale;
-    if (area >= s.min_floor_area_m2 && area <= s.max_floor_area_m2) break;
+    // A margin inside the range: an L-shaped room, cut later, changes the area by up to a wall's width times a room's.
+    if (area >= s.min_floor_area_m2 * 1.03 && area <= s.max_floor_area_m2 * 0.97) break;
     if (iteration == 20) throw std::invalid_argument("generated building settings: floor area out of reach");
-    const double target = std::clamp(area, s.min_floor_area_m2 * 1.02, s.max_floor_area_m2 * 0.98);
+    const double target = std::clamp(area, s.min_floor_area_m2 * 1.04, s.max_floor_area_m2 * 0.96);
     scale *= std::sqrt(target / area);
   }
 
