@@ -26,8 +26,11 @@ void PrintPlan(const vantage::sim::GeneratedPlan& plan) {
     std::printf("\n");
   }
   for (const vantage::sim::PlanDoor& door : plan.doors) {
-    std::printf("  door %.2f m %s: room %d to %s\n", door.width_m, door.open ? "open" : "closed", door.room,
-                door.other_room < 0 ? "outside" : std::to_string(door.other_room).c_str());
+    static const char* const kSides[] = {"-x", "+x", "-y", "+y"};
+    std::printf("  door %.2f m %s: room %d to %s, in side %s of rectangle %d at %.2f m\n", door.width_m,
+                door.open ? "open" : "closed", door.room,
+                door.other_room < 0 ? "outside" : std::to_string(door.other_room).c_str(),
+                kSides[static_cast<int>(door.side)], door.rect, door.offset_m);
   }
 }
 

@@ -158,7 +158,7 @@ TEST_F(TrainingBuildings, EveryRoomIsReachableByTheBase) {
       const std::size_t free = CellsIn(turnable, g.plan, room), got = CellsIn(reached, g.plan, room);
       EXPECT_GT(got, 0u) << "room " << room;
       // Furniture never shuts off a part of a room: the base reaches nearly all of where it could stand.
-      EXPECT_GE(static_cast<double>(got), 0.97 * static_cast<double>(free)) << "room " << room;
+      EXPECT_GE(static_cast<double>(got), 0.99 * static_cast<double>(free)) << "room " << room;
     }
   }
 }

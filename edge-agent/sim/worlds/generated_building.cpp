@@ -105,7 +105,9 @@ void AddMep(BuildingBuilder& b, int rect, double beam_depth_m, bool always) {
 void AddFurniture(BuildingBuilder& b, int rect) {
   const double area = b.room(rect).Area();
   const double k = b.settings().furniture_k;
-  constexpr double kWallGap = 0.6, kGap = 0.9;  // the base passes between any two objects
+  // The base, turned any way (a 0.7 m square), passes between any two objects and between an object and a wall, so
+  // no object shuts off part of a narrow room.
+  constexpr double kWallGap = 0.8, kGap = 0.9;
   try {
     for (int i = 0; i < std::min(6, static_cast<int>(area / 20)); ++i) {
       const PlanRect spot = b.Place(rect, 1.6, 1.45, kWallGap, kGap);

@@ -240,9 +240,17 @@ GeneratedPlan PlanGeneratedBuilding(const GeneratedBuildingSettings& s, std::uin
   auto door_width = [&] {
     return s.door_widths_m[static_cast<std::size_t>(draw.Int(0, static_cast<int>(s.door_widths_m.size()) - 1))];
   };
-  auto add_door = [&](int rect, Side side, double wall_length_m, bool open, int other_room) {
+  // Open leaves stand into the room at the +x or +y end of their opening, as long as the door is wide (up to 1.2 m).
+  // A door between neighbours sits in the room's +x wall; its leaf stays `kLeafClearance_m` from the corridor wall,
+  // and the leaf of the room's corridor door as far from the +x wall, where the rooms are large enough, so the two
+  // leaves never close off the corner between them (the base, turned any way, needs 0.7 m).
+  constexpr double kLeafClearance_m = 2.0;
+  enum class Keep { kNone, kHighEndClear, kLowEndClear };
+  auto add_door = [&](int rect, Side side, double wall_length_m, bool open, int other_room, Keep keep) {
     const double width = door_width();
-    const double offset = draw.Uniform(0.4, std::max(0.4, wall_length_m - width - 0.4));
+    const double lo = keep == Keep::kLowEndClear ? std::max(0.4, kLeafClearance_m - width) : 0.4;
+    const double hi = wall_length_m - width - (keep == Keep::kHighEndClear ? kLeafClearance_m : 0.4);
+    const double offset = draw.Uniform(lo, std::max(lo, hi));
     plan.doors.push_back({rect, side, offset, width, open, plan.rect_room[static_cast<std::size_t>(rect)], other_room});
   };
   int via_row = -1, via_slot = -1, via_neighbour = -1;
@@ -269,7 +277,10 @@ GeneratedPlan PlanGeneratedBuilding(const GeneratedBuildingSettings& s, std::uin
     for (std::size_t i = 0; i < row.rects.size(); ++i) {
       if (static_cast<int>(r) == via_row && static_cast<int>(i) == via_slot) continue;
       const PlanRect& rect = plan.rects[static_cast<std::size_t>(row.rects[i])];
-      add_door(row.rects[i], row.south ? Side::kMaxY : Side::kMinY, rect.max_x - rect.min_x, /*open=*/true, corridor);
+      const bool right_neighbour = i + 1 < row.rects.size() && !in_l_pair(static_cast<int>(r), static_cast<int>(i)) &&
+                                   !in_l_pair(static_cast<int>(r), static_cast<int>(i) + 1);
+      add_door(row.rects[i], row.south ? Side::kMaxY : Side::kMinY, rect.max_x - rect.min_x, /*open=*/true, corridor,
+               right_neighbour ? Keep::kHighEndClear : Keep::kNone);
     }
     for (std::size_t i = 0; i + 1 < row.rects.size(); ++i) {
       if (in_l_pair(static_cast<int>(r), static_cast<int>(i)) ||
@@ -278,7 +289,8 @@ GeneratedPlan PlanGeneratedBuilding(const GeneratedBuildingSettings& s, std::uin
       const bool via = static_cast<int>(r) == via_row && std::min(via_slot, via_neighbour) == static_cast<int>(i);
       if (!via && !draw.Chance(s.neighbour_door_chance)) continue;
       const PlanRect& rect = plan.rects[static_cast<std::size_t>(row.rects[i])];
-      add_door(row.rects[i], Side::kMaxX, rect.max_y - rect.min_y, /*open=*/via || draw.Chance(0.5), row.rooms[i + 1]);
+      add_door(row.rects[i], Side::kMaxX, rect.max_y - rect.min_y, /*open=*/via || draw.Chance(0.5), row.rooms[i + 1],
+               row.south ? Keep::kHighEndClear : Keep::kLowEndClear);
     }
   }
   // The narrowest door width on at least one open door (the first room's), so every building has one.
