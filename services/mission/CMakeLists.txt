@@ -1,6 +1,7 @@
 # The mission service, in layers: lib/ (the mission's pure logic: state machine, step decision, poses and routes),
 # store/ (PostgreSQL, the only SQL in the project), grpc/ (the robot gateway and fleet APIs, the orchestrator that
 # calls registration and planning), http/ (REST, Server-Sent Events, the dashboard's files) and main.cpp.
+# export/ writes the survey files (LAS, E57) from plain scans.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(absl CONFIG REQUIRED)
 
@@ -16,6 +17,8 @@ add_library(vantage_mission_lib STATIC
 target_include_directories(vantage_mission_lib PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(vantage_mission_lib PUBLIC vantage_proto vantage_wire Threads::Threads)
 vantage_warnings(vantage_mission_lib)
+
+add_subdirectory(export)
 
 add_library(vantage_mission_store STATIC
   store/connection_pool.cpp

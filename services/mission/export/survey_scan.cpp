@@ -1,0 +1,67 @@
+#include "mission/export/survey_scan.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vantage::mission {
+namespace {
+
+[[noreturn]] void Fail(std::size_t index, const SurveyScan& scan, const std::string& what) {
+  throw std::invalid_argument("export: scan " + std::to_string(index) + " ('" + scan.name + "'): " + what);
+}
+
+void CheckPose(std::size_t index, const SurveyScan& scan) {
+  const Eigen::Matrix4d& matrix = scan.pose_in_mission.matrix();
+  if (!matrix.allFinite()) Fail(index, scan, "pose is not finite");
+  const Eigen::Matrix3d rotation = scan.pose_in_mission.linear();
+  // A writer stores the rotation as a unit quaternion: anything but a rotation would be silently changed.
+  const double orthogonality_error = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm();
+  if (orthogonality_error > 1e-6 || rotation.determinant() < 0.0) Fail(index, scan, "pose is not a rigid motion");
+}
+
+}  // namespace
+
+void CheckSurveyScans(const std::vector<SurveyScan>& scans) {
+  if (scans.empty()) throw std::invalid_argument("export: no scans");
+  for (std::size_t index = 0; index < scans.size(); ++index) {
+    const SurveyScan& scan = scans[index];
+    CheckPose(index, scan);
+    for (const Eigen::Vector3d& point : scan.points_in_scan) {
+      if (!point.allFinite()) Fail(index, scan, "a point is not finite");
+    }
+    if (!scan.intensities.empty() && scan.intensities.size() != scan.points_in_scan.size()) {
+      Fail(index, scan,
+           "intensities: " + std::to_string(scan.intensities.size()) + " for " +
+               std::to_string(scan.points_in_scan.size()) + " points");
+    }
+    for (float intensity : scan.intensities) {
+      if (!std::isfinite(intensity) || intensity < 0.0F) Fail(index, scan, "an intensity is negative or not finite");
+    }
+    if (!scan.temperatures_k.empty() && scan.temperatures_k.size() != scan.points_in_scan.size()) {
+      Fail(index, scan,
+           "temperatures: " + std::to_string(scan.temperatures_k.size()) + " for " +
+               std::to_string(scan.points_in_scan.size()) + " points");
+    }
+    for (float temperature_k : scan.temperatures_k) {
+      if (!std::isfinite(temperature_k) || temperature_k <= 0.0F) {
+        Fail(index, scan, "a temperature is not a positive finite kelvin value");
+      }
+    }
+  }
+}
+
+bool AllHaveIntensity(const std::vector<SurveyScan>& scans) {
+  for (const SurveyScan& scan : scans) {
+    if (scan.intensities.empty() && !scan.points_in_scan.empty()) return false;
+  }
+  return true;
+}
+
+bool AllHaveTemperature(const std::vector<SurveyScan>& scans) {
+  for (const SurveyScan& scan : scans) {
+    if (scan.temperatures_k.empty() && !scan.points_in_scan.empty()) return false;
+  }
+  return true;
+}
+
+}  // namespace vantage::mission

@@ -1,0 +1,297 @@
+// The survey writers against independent readers from npm (tests/node/read_exports.mjs): LAS by @loaders.gl/las,
+// E57 by web-e57 (the Rust e57 crate in WebAssembly, which verifies every page checksum). Ground truth is the
+// synthetic input: each point's mission-frame position is the scan pose applied to its scan-frame point.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "mission/export/crc32c.hpp"
+#include "mission/export/e57_writer.hpp"
+#include "mission/export/las_writer.hpp"
+
+namespace vantage::mission {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kReader = "tests/node/read_exports.mjs";
+constexpr const char* kNodeModules = "tests/node/node_modules";
+
+// Three scans with rotations about tilted axes and translations far from the origin (the LAS offset matters); the
+// last has more points than one E57 data packet holds, so the reader must join packets.
+std::vector<SurveyScan> SyntheticScans() {
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> coordinate(-8.0, 8.0);
+  std::uniform_real_distribution<float> intensity(0.0F, 1.0F);
+  std::uniform_real_distribution<float> temperature(275.0F, 310.0F);
+  const std::vector<std::size_t> sizes = {300, 451, 5000};
+  const std::vector<Eigen::Vector3d> axes = {{0.2, 0.3, 1.0}, {1.0, -0.4, 0.3}, {-0.3, 0.9, 0.5}};
+  const std::vector<double> angles = {0.7, -2.1, 2.9};
+  const std::vector<Eigen::Vector3d> translations = {{12.25, -4.5, 1.2}, {-3.0, 7.75, 0.4}, {512.3, 1033.9, -2.6}};
+  std::vector<SurveyScan> scans;
+  for (std::size_t s = 0; s < sizes.size(); ++s) {
+    SurveyScan scan;
+    scan.name = "scan " + std::to_string(s + 1) + " <&>";
+    scan.pose_in_mission = Eigen::Isometry3d::Identity();
+    scan.pose_in_mission.linear() = Eigen::AngleAxisd(angles[s], axes[s].normalized()).toRotationMatrix();
+    scan.pose_in_mission.translation() = translations[s];
+    for (std::size_t i = 0; i < sizes[s]; ++i) {
+      scan.points_in_scan.emplace_back(coordinate(random), coordinate(random), coordinate(random) / 4.0);
+      scan.intensities.push_back(intensity(random));
+      scan.temperatures_k.push_back(temperature(random));
+    }
+    scans.push_back(scan);
+  }
+  return scans;
+}
+
+fs::path TempDirectory() {
+  const fs::path directory = fs::temp_directory_path() / ("vantage_export_test_" + std::to_string(::getpid()));
+  fs::create_directories(directory);
+  return directory;
+}
+
+// Runs the reader; its stdout is one JSON document. Fails (not skips) when the npm packages are absent.
+nlohmann::json ReadBack(const fs::path& las, const fs::path& e57) {
+  if (!fs::exists(kNodeModules)) {
+    ADD_FAILURE() << kNodeModules << " is missing: run `make node-deps` (or `cd tests/node && npm ci`) first";
+    return {};
+  }
+  const std::string command = std::string("node ") + kReader + " '" + las.string() + "' '" + e57.string() + "'";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "cannot run " << command;
+    return {};
+  }
+  std::string output;
+  char buffer[65536];
+  std::size_t count = 0;
+  while ((count = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) output.append(buffer, count);
+  const int status = ::pclose(pipe);
+  if (status != 0) {
+    ADD_FAILURE() << command << " exited with status " << status;
+    return {};
+  }
+  return nlohmann::json::parse(output);
+}
+
+std::vector<std::uint8_t> FileBytes(const fs::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+}
+
+std::vector<Eigen::Vector3d> MissionPoints(const std::vector<SurveyScan>& scans) {
+  std::vector<Eigen::Vector3d> points;
+  for (const SurveyScan& scan : scans) {
+    for (const Eigen::Vector3d& point : scan.points_in_scan) points.push_back(scan.pose_in_mission * point);
+  }
+  return points;
+}
+
+Eigen::Vector3d AsVector(const nlohmann::json& xyz) {
+  return {xyz.at(0).get<double>(), xyz.at(1).get<double>(), xyz.at(2).get<double>()};
+}
+
+// The files are written and read back once for the suite: the readers are WebAssembly modules Node loads in ~1 s.
+class MissionExportTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    directory_ = TempDirectory();
+    scans_ = SyntheticScans();
+    WriteLas((directory_ / "mission.las").string(), scans_);
+    E57Settings settings;
+    settings.file_guid = "mission-14";
+    WriteE57((directory_ / "mission.e57").string(), scans_, settings);
+    read_ = ReadBack(directory_ / "mission.las", directory_ / "mission.e57");
+  }
+  static void TearDownTestSuite() { fs::remove_all(directory_); }
+  void SetUp() override { ASSERT_FALSE(read_.is_null()) << "the readers gave nothing back"; }
+
+  static inline fs::path directory_;
+  static inline std::vector<SurveyScan> scans_;
+  static inline nlohmann::json read_;
+};
+
+TEST_F(MissionExportTest, LasReadBackByLoadersGlMatchesTheMissionFramePoints) {
+  const std::vector<Eigen::Vector3d> expected = MissionPoints(scans_);
+  const nlohmann::json& las = read_.at("las");
+  ASSERT_EQ(las.at("point_count").get<std::size_t>(), expected.size());
+  ASSERT_EQ(las.at("positions").size(), expected.size());
+  EXPECT_EQ(las.at("point_format").get<int>(), 6);
+  EXPECT_EQ(las.at("version").get<std::string>(), "1.4");
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    worst_m = std::max(worst_m, (AsVector(las.at("positions").at(i)) - expected[i]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_m, 0.001) << "worst coordinate error " << worst_m << " m";
+  std::printf("LAS: %zu points, worst coordinate error %.6f mm\n", expected.size(), worst_m * 1000.0);
+
+  std::size_t index = 0;
+  int worst_intensity_step = 0;
+  for (const SurveyScan& scan : scans_) {
+    for (float intensity : scan.intensities) {
+      const int expected_step = static_cast<int>(std::lround(intensity * 65535.0));
+      worst_intensity_step =
+          std::max(worst_intensity_step, std::abs(las.at("intensities").at(index++).get<int>() - expected_step));
+    }
+  }
+  EXPECT_LE(worst_intensity_step, 1);
+
+  Eigen::Vector3d min = expected.front();
+  Eigen::Vector3d max = expected.front();
+  for (const Eigen::Vector3d& point : expected) {
+    min = min.cwiseMin(point);
+    max = max.cwiseMax(point);
+  }
+  EXPECT_LT((AsVector(las.at("mins")) - min).cwiseAbs().maxCoeff(), 0.001);
+  EXPECT_LT((AsVector(las.at("maxs")) - max).cwiseAbs().maxCoeff(), 0.001);
+}
+
+TEST_F(MissionExportTest, LasHeaderHasWktAndTemperatureExtraBytes) {
+  // The header fields loaders.gl does not interpret, read here from the bytes against the LAS 1.4 layout.
+  const std::vector<std::uint8_t> bytes = FileBytes(directory_ / "mission.las");
+  ASSERT_GE(bytes.size(), 375U);
+  std::uint16_t global_encoding = 0;
+  std::memcpy(&global_encoding, &bytes[6], 2);
+  EXPECT_EQ(global_encoding & 0x10, 0x10) << "WKT bit";
+  std::uint32_t legacy_count = 1;
+  std::memcpy(&legacy_count, &bytes[107], 4);
+  EXPECT_EQ(legacy_count, 0U) << "LAS 1.4 wants the legacy count zero for format 6";
+  std::uint64_t first_return_count = 0;
+  std::memcpy(&first_return_count, &bytes[255], 8);
+  EXPECT_EQ(first_return_count, MissionPoints(scans_).size());
+  // point_source_id (bytes 20-21 of each 34-byte record) is the scan's position plus one.
+  std::uint32_t point_data_offset = 0;
+  std::memcpy(&point_data_offset, &bytes[96], 4);
+  std::size_t record = 0;
+  for (std::size_t s = 0; s < scans_.size(); ++s) {
+    for (std::size_t i = 0; i < scans_[s].points_in_scan.size(); ++i, ++record) {
+      std::uint16_t source = 0;
+      std::memcpy(&source, &bytes[point_data_offset + record * 34 + 20], 2);
+      ASSERT_EQ(source, s + 1) << "record " << record;
+    }
+  }
+  EXPECT_EQ(bytes.size(), point_data_offset + record * 34);
+  const std::string text(bytes.begin(), bytes.end());
+  EXPECT_NE(text.find("LASF_Projection"), std::string::npos);
+  EXPECT_NE(text.find("LOCAL_CS[\"Vantage mission frame\""), std::string::npos);
+  EXPECT_NE(text.find("LASF_Spec"), std::string::npos);
+  EXPECT_NE(text.find("temperature"), std::string::npos);
+}
+
+TEST_F(MissionExportTest, E57ReadBackByWebE57HasEveryScanWithItsPoseAndPoints) {
+  const nlohmann::json& e57 = read_.at("e57");
+  ASSERT_EQ(e57.at("scans").size(), scans_.size());
+  for (std::size_t s = 0; s < scans_.size(); ++s) {
+    const nlohmann::json& scan = e57.at("scans").at(s);
+    EXPECT_EQ(scan.at("name").get<std::string>(), scans_[s].name);
+    EXPECT_EQ(scan.at("guid").get<std::string>(), "mission-14/scan/" + std::to_string(s));
+    EXPECT_EQ(scan.at("record_count").get<std::size_t>(), scans_[s].points_in_scan.size());
+    EXPECT_EQ(scan.at("points_read").get<std::size_t>(), scans_[s].points_in_scan.size());
+    const Eigen::Quaterniond expected_rotation(scans_[s].pose_in_mission.linear());
+    const nlohmann::json& rotation = scan.at("rotation");
+    const Eigen::Quaterniond read_rotation(rotation.at("w").get<double>(), rotation.at("x").get<double>(),
+                                           rotation.at("y").get<double>(), rotation.at("z").get<double>());
+    // q and -q are the same rotation.
+    EXPECT_GT(std::abs(read_rotation.dot(expected_rotation)), 1.0 - 1e-12);
+    EXPECT_LT(read_rotation.angularDistance(expected_rotation), 1e-6);
+    EXPECT_LT((AsVector(scan.at("translation")) - scans_[s].pose_in_mission.translation()).norm(), 1e-6);
+  }
+
+  const std::vector<Eigen::Vector3d> expected = MissionPoints(scans_);
+  ASSERT_EQ(e57.at("points").size(), expected.size());
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    worst_m = std::max(worst_m, (AsVector(e57.at("points").at(i)) - expected[i]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_m, 0.001) << "worst coordinate error " << worst_m << " m";
+  std::printf("E57: %zu scans, %zu points, worst coordinate error %.6f mm\n", scans_.size(), expected.size(),
+              worst_m * 1000.0);
+  EXPECT_TRUE(e57.at("declares_temperature").get<bool>());
+}
+
+TEST_F(MissionExportTest, E57PosesTheReaderAppliedEqualTheScanPoses) {
+  // The reader places each scan's points with the pose it parsed; the rigid motion from the written scan-frame points
+  // to the points it returned is that pose, recovered without reading the XML text.
+  const nlohmann::json& points = read_.at("e57").at("points");
+  std::size_t first = 0;
+  for (const SurveyScan& scan : scans_) {
+    const auto count = static_cast<Eigen::Index>(scan.points_in_scan.size());
+    ASSERT_GE(points.size(), first + scan.points_in_scan.size());
+    Eigen::Matrix3Xd in_scan(3, count);
+    Eigen::Matrix3Xd read(3, count);
+    for (Eigen::Index i = 0; i < count; ++i) {
+      in_scan.col(i) = scan.points_in_scan[static_cast<std::size_t>(i)];
+      read.col(i) = AsVector(points.at(first + static_cast<std::size_t>(i)));
+    }
+    const Eigen::Matrix4d fitted = Eigen::umeyama(in_scan, read, false);
+    EXPECT_LT((fitted.topLeftCorner<3, 3>() - scan.pose_in_mission.linear()).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((fitted.topRightCorner<3, 1>() - scan.pose_in_mission.translation()).cwiseAbs().maxCoeff(), 1e-6);
+    first += scan.points_in_scan.size();
+  }
+}
+
+TEST_F(MissionExportTest, E57EveryPageEndsInItsCrc32c) {
+  const std::uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  ASSERT_EQ(Crc32c(check, sizeof(check)), 0xE3069283U);  // the CRC-32C check value
+  const std::vector<std::uint8_t> bytes = FileBytes(directory_ / "mission.e57");
+  ASSERT_EQ(bytes.size() % 1024, 0U);
+  ASSERT_GT(bytes.size(), 1024U * 4);
+  for (std::size_t page = 0; page < bytes.size() / 1024; ++page) {
+    const std::uint8_t* start = &bytes[page * 1024];
+    const std::uint32_t stored = (std::uint32_t{start[1020]} << 24) | (std::uint32_t{start[1021]} << 16) |
+                                 (std::uint32_t{start[1022]} << 8) | std::uint32_t{start[1023]};
+    ASSERT_EQ(Crc32c(start, 1020), stored) << "page " << page;
+  }
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "ASTM-E57");
+  std::uint64_t physical_length = 0;
+  std::memcpy(&physical_length, &bytes[16], 8);
+  EXPECT_EQ(physical_length, bytes.size());
+}
+
+TEST_F(MissionExportTest, E57WithOneFlippedByteIsRefusedByTheReader) {
+  // The reader really checks the pages: one changed data byte and it refuses the file.
+  std::vector<std::uint8_t> bytes = FileBytes(directory_ / "mission.e57");
+  bytes[2 * 1024 + 100] ^= 0x01;
+  const fs::path broken = directory_ / "broken.e57";
+  std::ofstream(broken, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  const std::string command = std::string("node ") + kReader + " --e57-only '" + broken.string() + "' 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char sink[4096];
+  while (std::fread(sink, 1, sizeof(sink), pipe) > 0) {
+  }
+  EXPECT_NE(::pclose(pipe), 0);
+}
+
+TEST(MissionExportInput, BadScansThrowAndWriteNothing) {
+  const fs::path directory = TempDirectory();
+  std::vector<SurveyScan> scans = SyntheticScans();
+  scans[1].points_in_scan[7].y() = std::nan("");
+  EXPECT_THROW(WriteLas((directory / "bad.las").string(), scans), std::invalid_argument);
+  EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
+  scans = SyntheticScans();
+  scans[0].intensities.pop_back();
+  EXPECT_THROW(WriteLas((directory / "bad.las").string(), scans), std::invalid_argument);
+  scans = SyntheticScans();
+  scans[2].pose_in_mission.linear() *= 1.01;
+  EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
+  EXPECT_THROW(WriteLas((directory / "bad.las").string(), {}), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(directory / "bad.las"));
+  EXPECT_FALSE(fs::exists(directory / "bad.e57"));
+  fs::remove_all(directory);
+}
+
+}  // namespace
+}  // namespace vantage::mission
