@@ -77,6 +77,9 @@ async function readE57(path) {
   const data = new Uint8Array(readFileSync(path));
   const perScan = JSON.parse(glue.convertE57(data, 'JSON'));
   const xml = glue.convertE57(data, 'XML');
+  // XYZ lines are "x y z r g b"; without colours the reader writes intensity as grey, 0-255 across intensityLimits.
+  const grey = glue.convertE57(data, 'XYZ').split('\n').filter((line) => line.trim() !== '')
+                   .map((line) => Number(line.trim().split(/\s+/)[3]));
   const data3D = xml.match(/<data3D [^>]*>(.*)<\/data3D>/s);
   if (!data3D) throw new Error('E57 XML: no data3D');
   const children = data3D[1].split('</vectorChild>').filter((part) => part.includes('<vectorChild'));
@@ -85,6 +88,7 @@ async function readE57(path) {
   return {
     scans,
     points: perScan.flat().map((point) => [point.x, point.y, point.z]),
+    intensity_grey: grey,
     declares_temperature: /xmlns:vantage="[^"]+"/.test(xml) && xml.includes('<vantage:temperature '),
   };
 }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -27,8 +28,8 @@ namespace fs = std::filesystem;
 constexpr const char* kReader = "tests/node/read_exports.mjs";
 constexpr const char* kNodeModules = "tests/node/node_modules";
 
-// Three scans with rotations about tilted axes and translations far from the origin (the LAS offset matters); the
-// last has more points than one E57 data packet holds, so the reader must join packets.
+// Three scans (and an empty one) with rotations about tilted axes and translations far from the origin (the LAS offset
+// matters); the last has more points than one E57 data packet holds, so the reader must join packets.
 std::vector<SurveyScan> SyntheticScans() {
   std::mt19937 random(14);
   std::uniform_real_distribution<double> coordinate(-8.0, 8.0);
@@ -52,6 +53,10 @@ std::vector<SurveyScan> SyntheticScans() {
     }
     scans.push_back(scan);
   }
+  SurveyScan empty;  // a scan that returned nothing still has its place, pose and name
+  empty.name = "empty scan";
+  empty.pose_in_mission.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
+  scans.insert(scans.begin() + 1, empty);
   return scans;
 }
 
@@ -182,6 +187,15 @@ TEST_F(MissionExportTest, LasHeaderHasWktAndTemperatureExtraBytes) {
     }
   }
   EXPECT_EQ(bytes.size(), point_data_offset + record * 34);
+  // The extra bytes after the 30 of format 6: each point's temperature, bit for bit.
+  record = 0;
+  for (const SurveyScan& scan : scans_) {
+    for (float temperature_k : scan.temperatures_k) {
+      float stored = 0.0F;
+      std::memcpy(&stored, &bytes[point_data_offset + record++ * 34 + 30], 4);
+      ASSERT_EQ(stored, temperature_k);
+    }
+  }
   const std::string text(bytes.begin(), bytes.end());
   EXPECT_NE(text.find("LASF_Projection"), std::string::npos);
   EXPECT_NE(text.find("LOCAL_CS[\"Vantage mission frame\""), std::string::npos);
@@ -218,6 +232,23 @@ TEST_F(MissionExportTest, E57ReadBackByWebE57HasEveryScanWithItsPoseAndPoints) {
   std::printf("E57: %zu scans, %zu points, worst coordinate error %.6f mm\n", scans_.size(), expected.size(),
               worst_m * 1000.0);
   EXPECT_TRUE(e57.at("declares_temperature").get<bool>());
+
+  // Intensity as the reader scales it for its grey output: (i - min) / (max - min) * 255 over each scan's limits,
+  // which the writer sets to the scan's own intensity range.
+  ASSERT_EQ(e57.at("intensity_grey").size(), expected.size());
+  std::size_t index = 0;
+  int worst_grey_step = 0;
+  for (const SurveyScan& scan : scans_) {
+    if (scan.intensities.empty()) continue;
+    const auto [min, max] = std::minmax_element(scan.intensities.begin(), scan.intensities.end());
+    for (float intensity : scan.intensities) {
+      const double grey = (intensity - *min) / (*max - *min) * 255.0;
+      worst_grey_step =
+          std::max(worst_grey_step,
+                   static_cast<int>(std::ceil(std::abs(e57.at("intensity_grey").at(index++).get<double>() - grey))));
+    }
+  }
+  EXPECT_LE(worst_grey_step, 1);
 }
 
 TEST_F(MissionExportTest, E57PosesTheReaderAppliedEqualTheScanPoses) {
@@ -227,6 +258,7 @@ TEST_F(MissionExportTest, E57PosesTheReaderAppliedEqualTheScanPoses) {
   std::size_t first = 0;
   for (const SurveyScan& scan : scans_) {
     const auto count = static_cast<Eigen::Index>(scan.points_in_scan.size());
+    if (count == 0) continue;
     ASSERT_GE(points.size(), first + scan.points_in_scan.size());
     Eigen::Matrix3Xd in_scan(3, count);
     Eigen::Matrix3Xd read(3, count);
@@ -278,18 +310,31 @@ TEST_F(MissionExportTest, E57WithOneFlippedByteIsRefusedByTheReader) {
 TEST(MissionExportInput, BadScansThrowAndWriteNothing) {
   const fs::path directory = TempDirectory();
   std::vector<SurveyScan> scans = SyntheticScans();
-  scans[1].points_in_scan[7].y() = std::nan("");
+  scans[2].points_in_scan[7].y() = std::nan("");
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), scans), std::invalid_argument);
   EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
   scans = SyntheticScans();
   scans[0].intensities.pop_back();
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), scans), std::invalid_argument);
   scans = SyntheticScans();
-  scans[2].pose_in_mission.linear() *= 1.01;
+  scans[3].pose_in_mission.linear() *= 1.01;
   EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), {}), std::invalid_argument);
+  LasSettings coarse;
+  coarse.scale_m = 0.01;  // would lose the millimetre
+  EXPECT_THROW(WriteLas((directory / "bad.las").string(), SyntheticScans(), coarse), std::invalid_argument);
   EXPECT_FALSE(fs::exists(directory / "bad.las"));
   EXPECT_FALSE(fs::exists(directory / "bad.e57"));
+
+  // A failed export leaves an earlier file of the same name as it was.
+  const fs::path kept = directory / "kept.e57";
+  WriteE57(kept.string(), SyntheticScans());
+  const std::vector<std::uint8_t> before = FileBytes(kept);
+  scans = SyntheticScans();
+  scans[3].temperatures_k[10] = -1.0F;
+  EXPECT_THROW(WriteE57(kept.string(), scans), std::invalid_argument);
+  EXPECT_EQ(FileBytes(kept), before);
+  EXPECT_FALSE(fs::exists(directory / "kept.e57.part"));
   fs::remove_all(directory);
 }
 

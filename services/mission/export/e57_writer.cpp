@@ -58,7 +58,7 @@ void WriteE57(const std::string& path, const std::vector<SurveyScan>& scans, con
     if (with_intensity && !scan.intensities.empty()) {
       const auto [min, max] = std::minmax_element(scan.intensities.begin(), scan.intensities.end());
       section.intensity_min = *min;
-      section.intensity_max = std::max(*max, *min + 1.0F);  // E57 limits must span a range
+      section.intensity_max = *max > *min ? *max : *min + 1.0F;  // limits span a range even when all are equal
     }
     pages.Append(E57CompressedVectorSection(scan, with_intensity, with_temperature, pages.logical_size()));
     sections.push_back(section);

@@ -16,7 +16,7 @@ struct E57ScanSection {
   bool with_intensity = false;
   bool with_temperature = false;
   float intensity_min = 0.0F;
-  float intensity_max = 0.0F;
+  float intensity_max = 1.0F;
 };
 
 // The XML section: e57Root with one data3D child per scan (guid, name, pose as unit quaternion + translation, the
