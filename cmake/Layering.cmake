@@ -2,7 +2,9 @@
 # (services/*/lib) and the geometry library reach no protobuf, gRPC, pqxx or Beast, by include or by link.
 # Included from the root CMakeLists after every target exists: the pure libraries are found, not listed, so a new
 # service's lib/ is checked without anyone remembering to add it.
-set(vantage_pure_dirs ${PROJECT_SOURCE_DIR}/services/common/geometry)
+# Folders that are pure as a whole (every library built there): geometry, and the survey export writers.
+set(vantage_whole_pure_dirs ${PROJECT_SOURCE_DIR}/services/common/geometry ${PROJECT_SOURCE_DIR}/services/mission/export)
+set(vantage_pure_dirs ${vantage_whole_pure_dirs})
 file(GLOB vantage_service_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/services/*)
 foreach(dir ${vantage_service_dirs})
   if(IS_DIRECTORY ${dir}/lib AND EXISTS ${dir}/CMakeLists.txt)
@@ -21,7 +23,7 @@ foreach(dir ${vantage_pure_dirs})
     # In a service folder only the targets built from lib/ alone are algorithm libraries (server/ is not).
     get_target_property(sources ${target} SOURCES)
     set(pure TRUE)
-    if(NOT dir STREQUAL "${PROJECT_SOURCE_DIR}/services/common/geometry")
+    if(NOT dir IN_LIST vantage_whole_pure_dirs)
       foreach(source ${sources})
         if(IS_ABSOLUTE "${source}")
           file(RELATIVE_PATH source ${dir} ${source})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Fails when an algorithm library (services/*/lib) or the geometry library (services/common/geometry) reaches
-# protobuf, gRPC, pqxx or Beast (DESIGN §3). The mission service's lib/ is held to a rule one step looser, because its
-# inputs are the stored mission records, which are the generated protobuf messages: it may use those messages (and
+# Fails when an algorithm library (services/*/lib), the geometry library (services/common/geometry) or the survey
+# export writers (services/mission/export) reach protobuf, gRPC, pqxx or Beast (DESIGN §3). The mission service's
+# lib/ is held to a rule one step looser, because its inputs are the stored mission records, which are the generated protobuf messages: it may use those messages (and
 # services/common/wire), but no gRPC, no pqxx, no Beast and none of the mission's own store/, grpc/ or http/ code.
 #   - by include: every #include of their files, followed through the project's own headers, is matched against the
 #     forbidden headers (the chain that reaches one is printed);
@@ -31,7 +31,7 @@ MESSAGE_LEVEL_ALLOWED_LINK = {"vantage_proto", "vantage_wire", "vantage_geometry
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.MULTILINE)
 SOURCE_SUFFIXES = {".h", ".hpp", ".cc", ".cpp"}
 
-pure_roots = [Path("services/common/geometry")] + sorted(p for p in Path("services").glob("*/lib") if p.is_dir())
+pure_roots = [Path("services/common/geometry"), Path("services/mission/export")] + sorted(p for p in Path("services").glob("*/lib") if p.is_dir())
 # Quoted includes resolve against every include folder of the project, so a chain through any project header is seen.
 include_dirs = sorted(p for p in Path("services").glob("**/include") if p.is_dir()) + [Path("services")]
 
