@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fails when an algorithm library (services/*/lib), the geometry library (services/common/geometry) or the survey
 # export writers (services/mission/export) reach protobuf, gRPC, pqxx or Beast (DESIGN §3). The mission service's
-# lib/ is held to a rule one step looser, because its inputs are the stored mission records, which are the generated protobuf messages: it may use those messages (and
-# services/common/wire), but no gRPC, no pqxx, no Beast and none of the mission's own store/, grpc/ or http/ code.
+# lib/ is held to a rule one step looser, because its inputs are the stored mission records, which are the generated
+# protobuf messages: it may use those messages (and services/common/wire), but no gRPC, no pqxx, no Beast and none of
+# the mission's own store/, grpc/ or http/ code.
 #   - by include: every #include of their files, followed through the project's own headers, is matched against the
 #     forbidden headers (the chain that reaches one is printed);
 #   - by link: each of their CMake targets' LINK_LIBRARIES (written by cmake/Layering.cmake at configure time) must
