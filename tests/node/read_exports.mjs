@@ -66,6 +66,7 @@ function scanFromXml(child) {
     guid: unescape(value(/<guid type="String">([^<]*)<\/guid>/)),
     name: unescape(value(/<name type="String">([^<]*)<\/name>/)),
     record_count: Number(value(/recordCount="(\d+)"/)),
+    file_offset: Number(value(/fileOffset="(\d+)"/)),
     rotation: {w: number('rotation', 'w'), x: number('rotation', 'x'), y: number('rotation', 'y'),
                z: number('rotation', 'z')},
     translation: [number('translation', 'x'), number('translation', 'y'), number('translation', 'z')],

@@ -67,12 +67,14 @@ fs::path TempDirectory() {
 }
 
 // Runs the reader; its stdout is one JSON document. Fails (not skips) when the npm packages are absent.
+// An empty `las` reads the E57 alone.
 nlohmann::json ReadBack(const fs::path& las, const fs::path& e57) {
   if (!fs::exists(kNodeModules)) {
     ADD_FAILURE() << kNodeModules << " is missing: run `make node-deps` (or `cd tests/node && npm ci`) first";
     return {};
   }
-  const std::string command = std::string("node ") + kReader + " '" + las.string() + "' '" + e57.string() + "'";
+  const std::string first = las.empty() ? std::string("--e57-only") : "'" + las.string() + "'";
+  const std::string command = std::string("node ") + kReader + " " + first + " '" + e57.string() + "'";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) {
     ADD_FAILURE() << "cannot run " << command;
@@ -108,6 +110,53 @@ Eigen::Vector3d AsVector(const nlohmann::json& xyz) {
 }
 
 // The files are written and read back once for the suite: the readers are WebAssembly modules Node loads in ~1 s.
+// An E57 file's logical bytes (the page checksums taken out), addressed by the physical offsets E57 stores.
+class E57LogicalBytes {
+ public:
+  explicit E57LogicalBytes(const std::vector<std::uint8_t>& file) {
+    for (std::size_t page = 0; page + 1024 <= file.size(); page += 1024) {
+      bytes_.insert(bytes_.end(), file.begin() + static_cast<std::ptrdiff_t>(page),
+                    file.begin() + static_cast<std::ptrdiff_t>(page + 1020));
+    }
+  }
+  template <typename Number>
+  Number At(std::uint64_t physical_offset, std::uint64_t logical_delta = 0) const {
+    const std::uint64_t logical = physical_offset - physical_offset / 1024 * 4 + logical_delta;
+    Number value{};
+    if (logical + sizeof(Number) <= bytes_.size()) std::memcpy(&value, &bytes_[logical], sizeof(Number));
+    return value;
+  }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+struct IndexChunk {
+  std::uint64_t first_record = 0;
+  std::uint64_t physical_offset = 0;
+};
+
+// The level-0 entries under the index packet at `offset`, in order, descending through higher levels.
+void CollectIndex(const E57LogicalBytes& file, std::uint64_t offset, int expected_level, std::vector<IndexChunk>& out) {
+  ASSERT_EQ(file.At<std::uint8_t>(offset), 0) << "not an index packet at " << offset;
+  ASSERT_EQ(file.At<std::uint8_t>(offset, 6), expected_level);
+  const auto entries = file.At<std::uint16_t>(offset, 4);
+  ASSERT_GE(entries, 1);
+  ASSERT_LE(entries, 2048);
+  ASSERT_EQ(file.At<std::uint16_t>(offset, 2) + 1U, 16U + 16U * entries) << "index packet length";
+  for (std::uint16_t i = 0; i < entries; ++i) {
+    const IndexChunk chunk{file.At<std::uint64_t>(offset, 16 + 16 * i), file.At<std::uint64_t>(offset, 24 + 16 * i)};
+    if (expected_level == 0) {
+      out.push_back(chunk);
+    } else {
+      const std::size_t before = out.size();
+      CollectIndex(file, chunk.physical_offset, expected_level - 1, out);
+      ASSERT_GT(out.size(), before);
+      ASSERT_EQ(out[before].first_record, chunk.first_record);
+    }
+  }
+}
+
 class MissionExportTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -305,6 +354,51 @@ TEST_F(MissionExportTest, E57WithOneFlippedByteIsRefusedByTheReader) {
   while (std::fread(sink, 1, sizeof(sink), pipe) > 0) {
   }
   EXPECT_NE(::pclose(pipe), 0);
+}
+
+TEST(MissionExportE57Index, OneRecordPacketsAreReadAndIndexedOnTwoLevels) {
+  // 64-byte packets hold one record each: the 5000-point scan needs 5000 data packets, more than one index packet
+  // holds (2048), so a level-1 packet points at three level-0 ones. The reader still reads every point.
+  const fs::path directory = TempDirectory() / "index";
+  fs::create_directories(directory);
+  const std::vector<SurveyScan> scans = SyntheticScans();
+  E57Settings settings;
+  settings.max_data_packet_bytes = 64;
+  WriteE57((directory / "small.e57").string(), scans, settings);
+  const nlohmann::json read = ReadBack({}, directory / "small.e57");
+  ASSERT_FALSE(read.is_null());
+  const std::vector<Eigen::Vector3d> expected = MissionPoints(scans);
+  ASSERT_EQ(read.at("e57").at("points").size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_LT((AsVector(read.at("e57").at("points").at(i)) - expected[i]).norm(), 1e-9) << "point " << i;
+  }
+
+  const E57LogicalBytes file(FileBytes(directory / "small.e57"));
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    const auto section = read.at("e57").at("scans").at(s).at("file_offset").get<std::uint64_t>();
+    ASSERT_EQ(file.At<std::uint8_t>(section), 1) << "compressed vector section id";
+    const auto data_offset = file.At<std::uint64_t>(section, 16);
+    const auto index_offset = file.At<std::uint64_t>(section, 24);
+    const std::size_t count = scans[s].points_in_scan.size();
+    if (count == 0) {
+      EXPECT_EQ(index_offset, 0U);
+      continue;
+    }
+    const int top_level = count > 2048 ? 1 : 0;
+    std::vector<IndexChunk> chunks;
+    CollectIndex(file, index_offset, top_level, chunks);
+    ASSERT_EQ(chunks.size(), count);
+    EXPECT_EQ(chunks.front().physical_offset, data_offset);
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      ASSERT_EQ(chunks[i].first_record, i);
+      ASSERT_EQ(file.At<std::uint8_t>(chunks[i].physical_offset), 1) << "not a data packet, chunk " << i;
+      ASSERT_EQ(file.At<std::uint16_t>(chunks[i].physical_offset, 4), 5) << "bytestreams, chunk " << i;
+      // The packet's x bytestream holds this record's x.
+      const double x = file.At<double>(chunks[i].physical_offset, 16);
+      ASSERT_EQ(x, scans[s].points_in_scan[i].x()) << "chunk " << i;
+    }
+  }
+  fs::remove_all(directory);
 }
 
 TEST(MissionExportInput, BadScansThrowAndWriteNothing) {

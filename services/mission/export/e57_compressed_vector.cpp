@@ -10,7 +10,6 @@ namespace vantage::mission {
 namespace {
 
 constexpr std::size_t kSectionHeaderSize = 32;
-constexpr std::size_t kMaxPacketSize = 65536;  // the packets' length field is 16-bit (length minus one)
 constexpr std::size_t kIndexHeaderSize = 16;
 constexpr std::size_t kIndexEntrySize = 16;
 constexpr std::size_t kMaxIndexEntries = 2048;
@@ -80,12 +79,16 @@ std::vector<IndexEntry> PutIndexLevel(LittleEndianBytes& out, const std::vector<
 }  // namespace
 
 std::vector<std::uint8_t> E57CompressedVectorSection(const SurveyScan& scan, bool with_intensity, bool with_temperature,
-                                                     std::uint64_t logical_offset) {
+                                                     std::uint64_t logical_offset, std::size_t max_data_packet_bytes) {
   if (logical_offset % 4 != 0) throw std::logic_error("E57 section not 4-byte aligned");
   const std::size_t stream_count = 3 + (with_intensity ? 1 : 0) + (with_temperature ? 1 : 0);
   const std::size_t bytes_per_record = 24 + (with_intensity ? 4 : 0) + (with_temperature ? 4 : 0);
   const std::size_t packet_header_size = 6 + 2 * stream_count;
-  const std::size_t records_per_packet = (kMaxPacketSize - packet_header_size - 3) / bytes_per_record;
+  // The packets' length field is 16-bit (length minus one): 65536 bytes at most, padding included.
+  if (max_data_packet_bytes > 65536 || max_data_packet_bytes < packet_header_size + 3 + bytes_per_record) {
+    throw std::logic_error("E57 data packet size out of range");
+  }
+  const std::size_t records_per_packet = (max_data_packet_bytes - packet_header_size - 3) / bytes_per_record;
 
   LittleEndianBytes out;
   out.PutZeros(kSectionHeaderSize);  // written once the offsets are known

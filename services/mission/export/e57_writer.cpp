@@ -33,6 +33,9 @@ void CheckSettings(const E57Settings& settings) {
   if (!std::isfinite(settings.creation_gps_time_s) || settings.creation_gps_time_s < 0.0) {
     throw std::invalid_argument("export: E57 creation_gps_time_s must be finite and >= 0");
   }
+  if (settings.max_data_packet_bytes < 64 || settings.max_data_packet_bytes > 65536) {
+    throw std::invalid_argument("export: E57 max_data_packet_bytes must be in [64, 65536]");
+  }
 }
 
 }  // namespace
@@ -60,7 +63,8 @@ void WriteE57(const std::string& path, const std::vector<SurveyScan>& scans, con
       section.intensity_min = *min;
       section.intensity_max = *max > *min ? *max : *min + 1.0F;  // limits span a range even when all are equal
     }
-    pages.Append(E57CompressedVectorSection(scan, with_intensity, with_temperature, pages.logical_size()));
+    pages.Append(E57CompressedVectorSection(scan, with_intensity, with_temperature, pages.logical_size(),
+                                            static_cast<std::size_t>(settings.max_data_packet_bytes)));
     sections.push_back(section);
   }
 
