@@ -414,6 +414,9 @@ TEST(MissionExportInput, BadScansThrowAndWriteNothing) {
   scans[3].pose_in_mission.linear() *= 1.01;
   EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), {}), std::invalid_argument);
+  scans = SyntheticScans();
+  scans[0].name = "scan\x01";
+  EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
   LasSettings coarse;
   coarse.scale_m = 0.01;  // would lose the millimetre
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), SyntheticScans(), coarse), std::invalid_argument);

@@ -6,8 +6,12 @@
 namespace vantage::mission {
 namespace {
 
+[[noreturn]] void Fail(std::size_t index, const std::string& name, const std::string& what) {
+  throw std::invalid_argument("export: scan " + std::to_string(index) + " ('" + name + "'): " + what);
+}
+
 [[noreturn]] void Fail(std::size_t index, const SurveyScan& scan, const std::string& what) {
-  throw std::invalid_argument("export: scan " + std::to_string(index) + " ('" + scan.name + "'): " + what);
+  Fail(index, scan.name, what);
 }
 
 void CheckPose(std::size_t index, const SurveyScan& scan) {
@@ -25,6 +29,11 @@ void CheckSurveyScans(const std::vector<SurveyScan>& scans) {
   if (scans.empty()) throw std::invalid_argument("export: no scans");
   for (std::size_t index = 0; index < scans.size(); ++index) {
     const SurveyScan& scan = scans[index];
+    // Names go into E57's XML, where control characters are not allowed at all.
+    if (scan.name.size() > 1024) Fail(index, scan.name.substr(0, 64), "name longer than 1024 bytes");
+    for (char c : scan.name) {
+      if (static_cast<unsigned char>(c) < 0x20) Fail(index, "", "name has a control character");
+    }
     CheckPose(index, scan);
     for (const Eigen::Vector3d& point : scan.points_in_scan) {
       if (!point.allFinite()) Fail(index, scan, "a point is not finite");
