@@ -7,12 +7,13 @@
 # A vantage_unit_test named in none of the lists below is `unit`.
 set(VANTAGE_DB_TESTS mission_store_test mission_store_thermal_test mission_gateway_test mission_rest_test
     mission_orchestrator_test mission_attack_table_test)
-# mission_export_test runs Node (tests/node/read_exports.mjs: the npm LAS and E57 readers) on the files it writes.
 set(VANTAGE_PROCESS_TESTS registration_server_test nbv_server_test thermal_model_server_test mission_orchestrator_test
-    thermal_service_test mission_attack_table_test mission_export_test)
+    thermal_service_test mission_attack_table_test)
 # The agent loop against a fake mission service (an in-process gRPC server on a loopback port), and the retry policy
 # against a closed loopback port; the HTTP server against slow and greedy socket clients.
 set(VANTAGE_INTEGRATION_TESTS agent_loop_test agent_missions_test agent_replay_test rpc_retry_test mission_http_server_test)
+# The survey exports read back by Node (tests/node/read_exports.mjs: the npm LAS and E57 readers).
+list(APPEND VANTAGE_PROCESS_TESTS mission_export_test)
 
 # The labels of the test `name`, from the lists above.
 function(vantage_test_labels name out_variable)
