@@ -60,8 +60,10 @@ std::vector<SurveyScan> SyntheticScans() {
   return scans;
 }
 
-fs::path TempDirectory() {
-  const fs::path directory = fs::temp_directory_path() / ("vantage_export_test_" + std::to_string(::getpid()));
+// One folder per suite, so no suite removes another's files whatever order they run in.
+fs::path TempDirectory(const std::string& suite) {
+  const fs::path directory =
+      fs::temp_directory_path() / ("vantage_export_test_" + std::to_string(::getpid()) + "_" + suite);
   fs::create_directories(directory);
   return directory;
 }
@@ -160,7 +162,7 @@ void CollectIndex(const E57LogicalBytes& file, std::uint64_t offset, int expecte
 class MissionExportTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    directory_ = TempDirectory();
+    directory_ = TempDirectory("read_back");
     scans_ = SyntheticScans();
     WriteLas((directory_ / "mission.las").string(), scans_);
     E57Settings settings;
@@ -359,8 +361,7 @@ TEST_F(MissionExportTest, E57WithOneFlippedByteIsRefusedByTheReader) {
 TEST(MissionExportE57Index, OneRecordPacketsAreReadAndIndexedOnTwoLevels) {
   // 64-byte packets hold one record each: the 5000-point scan needs 5000 data packets, more than one index packet
   // holds (2048), so a level-1 packet points at three level-0 ones. The reader still reads every point.
-  const fs::path directory = TempDirectory() / "index";
-  fs::create_directories(directory);
+  const fs::path directory = TempDirectory("index");
   const std::vector<SurveyScan> scans = SyntheticScans();
   E57Settings settings;
   settings.max_data_packet_bytes = 64;
@@ -402,7 +403,7 @@ TEST(MissionExportE57Index, OneRecordPacketsAreReadAndIndexedOnTwoLevels) {
 }
 
 TEST(MissionExportInput, BadScansThrowAndWriteNothing) {
-  const fs::path directory = TempDirectory();
+  const fs::path directory = TempDirectory("input");
   std::vector<SurveyScan> scans = SyntheticScans();
   scans[2].points_in_scan[7].y() = std::nan("");
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), scans), std::invalid_argument);
