@@ -418,6 +418,10 @@ TEST(MissionExportInput, BadScansThrowAndWriteNothing) {
   scans = SyntheticScans();
   scans[0].name = "scan\x01";
   EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
+  scans[0].name = "scan \xff";
+  EXPECT_THROW(WriteE57((directory / "bad.e57").string(), scans), std::invalid_argument);
+  scans[0].name = "Raum \xc3\xa4";  // UTF-8 is fine
+  EXPECT_NO_THROW(WriteE57((directory / "good.e57").string(), scans));
   LasSettings coarse;
   coarse.scale_m = 0.01;  // would lose the millimetre
   EXPECT_THROW(WriteLas((directory / "bad.las").string(), SyntheticScans(), coarse), std::invalid_argument);

@@ -14,6 +14,25 @@ namespace {
   Fail(index, scan.name, what);
 }
 
+// E57's XML must be UTF-8: a name that is not would make the whole file unreadable.
+bool IsUtf8(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xE  ? 3
+                               : (lead >> 3) == 0x1E ? 4
+                                                     : 0;
+    if (length == 0 || i + length > text.size()) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
+    }
+    i += length;
+  }
+  return true;
+}
+
 void CheckPose(std::size_t index, const SurveyScan& scan) {
   const Eigen::Matrix4d& matrix = scan.pose_in_mission.matrix();
   if (!matrix.allFinite()) Fail(index, scan, "pose is not finite");
@@ -34,6 +53,7 @@ void CheckSurveyScans(const std::vector<SurveyScan>& scans) {
     for (char c : scan.name) {
       if (static_cast<unsigned char>(c) < 0x20) Fail(index, "", "name has a control character");
     }
+    if (!IsUtf8(scan.name)) Fail(index, "", "name is not UTF-8");
     CheckPose(index, scan);
     for (const Eigen::Vector3d& point : scan.points_in_scan) {
       if (!point.allFinite()) Fail(index, scan, "a point is not finite");

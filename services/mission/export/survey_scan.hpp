@@ -18,9 +18,9 @@ struct SurveyScan {
   std::vector<float> temperatures_k;  // empty, or one per point, > 0
 };
 
-// Throws std::invalid_argument naming the scan and the value when a scan is unusable: a name with control characters
-// or over 1 KiB, a non-finite or non-rigid pose, a non-finite point, intensities or temperatures of the wrong count or
-// out of range, or no scan at all.
+// Throws std::invalid_argument naming the scan and the value when a scan is unusable: a name that is not UTF-8, has
+// control characters or is over 1 KiB, a non-finite or non-rigid pose, a non-finite point, intensities or temperatures
+// of the wrong count or out of range, or no scan at all.
 void CheckSurveyScans(const std::vector<SurveyScan>& scans);
 
 // True when every scan has intensities (temperatures): a file has one layout for all its points.
