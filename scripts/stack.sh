@@ -1,6 +1,8 @@
 # Starts and stops the Vantage stack on loopback: a throwaway PostgreSQL cluster and one process per service.
 # Sourced by scripts/demo.sh and tests/integration/*.sh.  Needs VANTAGE_BIN (the build's bin folder) and RUN_DIR.
-# Every server listens on 127.0.0.1 only, on ports picked free at start.
+# Every server listens on 127.0.0.1 only, on ports picked free at start. The services accept only the mission
+# service's calls: a fresh random service token, in a 0600 file of the run folder, reaches every process through
+# VANTAGE_SERVICE_TOKEN_FILE (the file's path, not the token, is what the environment and `ps` show).
 
 stack_free_port() {
   python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
@@ -41,8 +43,18 @@ stack_start_thermal_model() {
   stack_service thermal-model --listen "127.0.0.1:$THERMAL_MODEL_PORT"
 }
 
+# stack_service_token: writes a fresh 256-bit token to RUN_DIR/service-token (mode 0600) and exports its path.
+stack_service_token() {
+  (umask 077 && od -An -N32 -tx1 /dev/urandom | tr -d ' \n' >"$RUN_DIR/service-token")
+  export VANTAGE_SERVICE_TOKEN_FILE="$RUN_DIR/service-token"
+}
+# Reflection lists every method to any caller, so the binaries serve it only when asked: this loopback stack asks
+# (tests/node checks it on every server; grpcurl works against the demo). VANTAGE_REFLECTION=false turns it off.
+export VANTAGE_REFLECTION=${VANTAGE_REFLECTION:-true}
+
 stack_start() {
   mkdir -p "$RUN_DIR/logs" "$RUN_DIR/pids"
+  stack_service_token
   PG_DIR=$(mktemp -d "${TMPDIR:-/tmp}/vantage-pg.XXXXXX")
   DATABASE_URL=$(scripts/pg-start.sh "$PG_DIR") || return 1
   REGISTRATION_PORT=$(stack_free_port)

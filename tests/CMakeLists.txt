@@ -29,3 +29,14 @@ set_tests_properties(web_dashboard_thermal PROPERTIES WORKING_DIRECTORY ${PROJEC
 
 add_subdirectory(support)
 add_subdirectory(bench)
+
+# Who may call the registration, nbv and thermal-model binaries (processes on loopback): every method enumerated by
+# reflection and called anonymously, with a wrong token and with the service token; health anonymous; reflection off
+# unless enabled; no start without a service token. Then TLS and mutual TLS with a throwaway CA made by openssl.
+vantage_unit_test(service_auth_test vantage_rpc vantage_grpc vantage_test_support vantage_test_reflection
+  DEFINITIONS VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>"
+              VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
+              VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>"
+  RUNS vantage-registration vantage-nbv vantage-thermal-model)
+vantage_unit_test(service_tls_test vantage_rpc vantage_grpc vantage_test_support
+  DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)

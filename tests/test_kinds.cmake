@@ -8,7 +8,7 @@
 set(VANTAGE_DB_TESTS mission_store_test mission_store_thermal_test mission_gateway_test mission_rest_test
     mission_orchestrator_test)
 set(VANTAGE_PROCESS_TESTS registration_server_test nbv_server_test thermal_model_server_test mission_orchestrator_test
-    thermal_service_test)
+    thermal_service_test service_auth_test service_tls_test)
 # The agent loop against a fake mission service (an in-process gRPC server on a loopback port), and the retry policy
 # against a closed loopback port; the HTTP server against slow and greedy socket clients.
 set(VANTAGE_INTEGRATION_TESTS agent_loop_test agent_missions_test agent_replay_test rpc_retry_test mission_http_server_test)

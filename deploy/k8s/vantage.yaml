@@ -1,5 +1,9 @@
 # Each cloud service is a stateless Deployment behind a Service; PostgreSQL is external (managed or replicated),
-# its URL in the Secret `vantage-db` (key `url`).
+# its URL in the Secret `vantage-db` (key `url`). The service token (role `service`: the mission service calling
+# registration, nbv and thermal-model) is the Secret `vantage-service-token` (key `token`), mounted as a file:
+#   openssl rand -hex 32 > token && kubectl create secret generic vantage-service-token --from-file=token && rm token
+# The probes are gRPC health checks, which stay anonymous; they speak plaintext, so TLS (--tls-cert-file,
+# --tls-key-file) needs exec probes or a mesh in front.
 apiVersion: apps/v1
 kind: Deployment
 metadata: {name: vantage-registration}
@@ -13,10 +17,15 @@ spec:
         - name: registration
           image: vantage:latest
           args: ["vantage-registration", "--listen", "0.0.0.0:50061"]
+          env:
+            - name: VANTAGE_SERVICE_TOKEN_FILE
+              value: /etc/vantage/service-token/token
+          volumeMounts: [{name: service-token, mountPath: /etc/vantage/service-token, readOnly: true}]
           ports: [{containerPort: 50061}]
           readinessProbe: {grpc: {port: 50061}}
           livenessProbe: {grpc: {port: 50061}}
           resources: {requests: {cpu: "2", memory: 4Gi}}
+      volumes: [{name: service-token, secret: {secretName: vantage-service-token, defaultMode: 0400}}]
 ---
 apiVersion: v1
 kind: Service
@@ -38,10 +47,15 @@ spec:
         - name: nbv
           image: vantage:latest
           args: ["vantage-nbv", "--listen", "0.0.0.0:50062"]
+          env:
+            - name: VANTAGE_SERVICE_TOKEN_FILE
+              value: /etc/vantage/service-token/token
+          volumeMounts: [{name: service-token, mountPath: /etc/vantage/service-token, readOnly: true}]
           ports: [{containerPort: 50062}]
           readinessProbe: {grpc: {port: 50062}}
           livenessProbe: {grpc: {port: 50062}}
           resources: {requests: {cpu: "2", memory: 4Gi}}
+      volumes: [{name: service-token, secret: {secretName: vantage-service-token, defaultMode: 0400}}]
 ---
 apiVersion: v1
 kind: Service
@@ -63,10 +77,15 @@ spec:
         - name: thermal-model
           image: vantage:latest
           args: ["vantage-thermal-model", "--listen", "0.0.0.0:50063"]
+          env:
+            - name: VANTAGE_SERVICE_TOKEN_FILE
+              value: /etc/vantage/service-token/token
+          volumeMounts: [{name: service-token, mountPath: /etc/vantage/service-token, readOnly: true}]
           ports: [{containerPort: 50063}]
           readinessProbe: {grpc: {port: 50063}}
           livenessProbe: {grpc: {port: 50063}}
           resources: {requests: {cpu: "1", memory: 2Gi}}
+      volumes: [{name: service-token, secret: {secretName: vantage-service-token, defaultMode: 0400}}]
 ---
 apiVersion: v1
 kind: Service
@@ -92,9 +111,13 @@ spec:
           env:
             - name: VANTAGE_DATABASE_URL
               valueFrom: {secretKeyRef: {name: vantage-db, key: url}}
+            - name: VANTAGE_SERVICE_TOKEN_FILE
+              value: /etc/vantage/service-token/token
+          volumeMounts: [{name: service-token, mountPath: /etc/vantage/service-token, readOnly: true}]
           ports: [{containerPort: 50060}]
           readinessProbe: {grpc: {port: 50060}}
           livenessProbe: {grpc: {port: 50060}}
+      volumes: [{name: service-token, secret: {secretName: vantage-service-token, defaultMode: 0400}}]
 ---
 apiVersion: v1
 kind: Service

@@ -13,43 +13,56 @@
 #include "vantage/geometry/logging.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
+#include "vantage/rpc/security_flags.hpp"
 
 int main(int argc, char** argv) {
   using namespace vantage;
-  const Flags flags(
-      argc, argv, "vantage-mission: robot gateway, fleet API and mission orchestrator",
-      {
-          {"listen", "127.0.0.1:50060", "address to serve RobotGateway and Fleet on", "VANTAGE_MISSION_LISTEN"},
-          {"database-url", "", "PostgreSQL connection URL", "VANTAGE_DATABASE_URL"},
-          {"registration", "127.0.0.1:50061", "address of the registration service", "VANTAGE_REGISTRATION"},
-          {"planner", "127.0.0.1:50062", "address of the planner (nbv) service", "VANTAGE_PLANNER"},
-          {"thermal-model", "127.0.0.1:50063", "address of the thermal-model service (the building's planes)",
-           "VANTAGE_THERMAL_MODEL"},
-          {"max-points-per-chunk", "1048576", "upload limit: points in one chunk", ""},
-          {"max-chunks-per-scan", "4096", "upload limit: chunks in one scan", ""},
-          {"max-points-per-scan", "33554432", "upload limit: points in one scan", ""},
-          {"max-long-poll-s", "10", "longest a NextTask call waits for a task", ""},
-          {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
-          {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
-          {"thermal-model-deadline-s", "120",
-           "deadline of one call to the thermal-model service (AddScan: a plane update)", ""},
-          {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
-          {"refine-poses", "true", "refine every scan's pose with the registration service's pose graph",
-           "VANTAGE_REFINE_POSES"},
-          {"http-listen", "127.0.0.1:8060", "address of the REST API and dashboard (port 0: a free one)",
-           "VANTAGE_HTTP_LISTEN"},
-          {"operator-token", "", "bearer token of the operators (REST and dashboard); HTTP is off without a token",
-           "VANTAGE_OPERATOR_TOKEN"},
-          {"operator-token-sha256", "", "the operator token's SHA-256 (hex) instead of the token itself",
-           "VANTAGE_OPERATOR_TOKEN_SHA256"},
-          {"web-dir", "web/dist", "the built dashboard's folder", "VANTAGE_WEB_DIR"},
-          {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
-      });
+  std::vector<FlagSpec> specs = {
+      {"listen", "127.0.0.1:50060", "address to serve RobotGateway and Fleet on", "VANTAGE_MISSION_LISTEN"},
+      {"database-url", "", "PostgreSQL connection URL", "VANTAGE_DATABASE_URL"},
+      {"registration", "127.0.0.1:50061", "address of the registration service", "VANTAGE_REGISTRATION"},
+      {"planner", "127.0.0.1:50062", "address of the planner (nbv) service", "VANTAGE_PLANNER"},
+      {"thermal-model", "127.0.0.1:50063", "address of the thermal-model service (the building's planes)",
+       "VANTAGE_THERMAL_MODEL"},
+      {"max-points-per-chunk", "1048576", "upload limit: points in one chunk", ""},
+      {"max-chunks-per-scan", "4096", "upload limit: chunks in one scan", ""},
+      {"max-points-per-scan", "33554432", "upload limit: points in one scan", ""},
+      {"max-long-poll-s", "10", "longest a NextTask call waits for a task", ""},
+      {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
+      {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
+      {"thermal-model-deadline-s", "120", "deadline of one call to the thermal-model service (AddScan: a plane update)",
+       ""},
+      {"mep-phase", "false", "after the structural phase stops, run the MEP phase", "VANTAGE_MEP_PHASE"},
+      {"refine-poses", "true", "refine every scan's pose with the registration service's pose graph",
+       "VANTAGE_REFINE_POSES"},
+      {"http-listen", "127.0.0.1:8060", "address of the REST API and dashboard (port 0: a free one)",
+       "VANTAGE_HTTP_LISTEN"},
+      {"operator-token", "", "bearer token of the operators (REST and dashboard); HTTP is off without a token",
+       "VANTAGE_OPERATOR_TOKEN"},
+      {"operator-token-sha256", "", "the operator token's SHA-256 (hex) instead of the token itself",
+       "VANTAGE_OPERATOR_TOKEN_SHA256"},
+      {"web-dir", "web/dist", "the built dashboard's folder", "VANTAGE_WEB_DIR"},
+      {"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+  };
+  // The service token it presents to registration, nbv and thermal-model, and TLS to them and on its own port.
+  for (FlagSpec& spec : ServiceTokenFlagSpecs(false)) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : ClientTransportFlagSpecs()) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : ServerTransportFlagSpecs()) specs.push_back(std::move(spec));
+  const Flags flags(argc, argv, "vantage-mission: robot gateway, fleet API and mission orchestrator", std::move(specs));
   SetupLogging("mission", flags.Get("log-level"));
   if (flags.Get("database-url").empty()) {
     spdlog::critical("event=config_error reason=\"--database-url (or VANTAGE_DATABASE_URL) is required\"");
     return 2;
   }
+  // One channel setting for the three services: every call on their channels carries the token.
+  ChannelSettings services_channel;
+  services_channel.bearer_token = RequireServiceToken(flags);
+  ApplyClientTransportFlags(flags, services_channel);
+  const auto channel_to = [&](const std::string& flag) {
+    ChannelSettings settings = services_channel;
+    settings.address = flags.Get(flag);
+    return MakeChannel(settings);
+  };
   try {
     mission::ConnectionPool pool({.database_url = flags.Get("database-url")});
     mission::Store store(pool);
@@ -75,10 +88,9 @@ int main(int argc, char** argv) {
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("thermal-model-deadline-s") * 1000));
     orchestrator_settings.mep_phase = flags.GetBool("mep-phase");
     orchestrator_settings.refine_poses = flags.GetBool("refine-poses");
-    mission::Orchestrator orchestrator(
-        store, notifier, v1::Registration::NewStub(MakeChannel(flags.Get("registration"))),
-        v1::Planner::NewStub(MakeChannel(flags.Get("planner"))),
-        v1::ThermalModel::NewStub(MakeChannel(flags.Get("thermal-model"))), orchestrator_settings);
+    mission::Orchestrator orchestrator(store, notifier, v1::Registration::NewStub(channel_to("registration")),
+                                       v1::Planner::NewStub(channel_to("planner")),
+                                       v1::ThermalModel::NewStub(channel_to("thermal-model")), orchestrator_settings);
     orchestrator.Start();
 
     // The plain token is hashed here and kept nowhere else (DESIGN §7: tokens are stored hashed).
@@ -106,6 +118,7 @@ int main(int argc, char** argv) {
 
     GrpcServerSettings server_settings;
     server_settings.listen_address = flags.Get("listen");
+    ApplyServerTransportFlags(flags, server_settings);
     RunGrpcServer(server_settings, {&gateway, &fleet});
     if (http_stack) http_stack->Stop();
     orchestrator.Stop();

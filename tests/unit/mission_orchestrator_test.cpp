@@ -43,10 +43,10 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     settings.retry.max_attempts = max_attempts;
     settings.retry.initial_backoff = std::chrono::milliseconds(100);
     settings.map_snapshot_every_scans = 1;
-    return std::make_unique<Orchestrator>(*store_, notifier_,
-                                          v1::Registration::NewStub(MakeChannel(registration_->address())),
-                                          v1::Planner::NewStub(MakeChannel(planner_->address())),
-                                          v1::ThermalModel::NewStub(MakeChannel(thermal_model_->address())), settings);
+    return std::make_unique<Orchestrator>(
+        *store_, notifier_, v1::Registration::NewStub(MakeChannel(registration_->channel_settings())),
+        v1::Planner::NewStub(MakeChannel(planner_->channel_settings())),
+        v1::ThermalModel::NewStub(MakeChannel(thermal_model_->channel_settings())), settings);
   }
 
   // Scans at a true world pose and stores the scan as the robot would upload it, with the drifted odometry pose.

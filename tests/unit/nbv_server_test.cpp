@@ -12,6 +12,7 @@
 
 #include "support/service_process.hpp"
 #include "support/two_room_world.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/grpc_server.hpp"
@@ -27,7 +28,7 @@ class NbvServer : public ::testing::Test {
   void SetUp() override {
     service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_NBV_BINARY);
     address_ = service_->address();
-    stub_ = v1::Planner::NewStub(MakeChannel(address_));
+    stub_ = v1::Planner::NewStub(MakeChannel(service_->channel_settings()));
   }
 
   v1::InsertScanRequest ScanRequest(const std::string& scan_id, const Eigen::Isometry3d& pose) const {
@@ -46,21 +47,25 @@ class NbvServer : public ::testing::Test {
   grpc::Status Call(const v1::InsertScanRequest& request, v1::InsertScanResponse& response) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    auth::AttachToken(context, service_->service_token());
     return stub_->InsertScan(&context, request, &response);
   }
   grpc::Status Call(const v1::PlanRequest& request, v1::PlanResponse& response) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    auth::AttachToken(context, service_->service_token());
     return stub_->PlanNextView(&context, request, &response);
   }
   grpc::Status Call(const v1::GetMapSnapshotRequest& request, v1::MapSnapshot& response) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    auth::AttachToken(context, service_->service_token());
     return stub_->GetMapSnapshot(&context, request, &response);
   }
   grpc::Status Call(const v1::LoadMapSnapshotRequest& request, v1::LoadMapSnapshotResponse& response) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    auth::AttachToken(context, service_->service_token());
     return stub_->LoadMapSnapshot(&context, request, &response);
   }
   v1::MapSnapshot Snapshot() {
@@ -75,8 +80,8 @@ class NbvServer : public ::testing::Test {
   void Restart() {
     service_->Kill();
     service_->Start();
-    // A channel with subchannels of its own: from the process-wide pool, it (and Start's wait) would get the killed
-    // server's connection back and report ready before the new process listens.
+    // A channel with subchannels of its own: from the process-wide pool, it would get the killed server's connection
+    // back and report ready before the new process listens. (Each call attaches the token: this channel has none.)
     grpc::ChannelArguments arguments;
     arguments.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
     arguments.SetMaxReceiveMessageSize(64 << 20);

@@ -37,7 +37,7 @@ class RegistrationServer : public ::testing::Test {
   void SetUp() override {
     service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_REGISTRATION_BINARY);
     address_ = service_->address();
-    stub_ = v1::Registration::NewStub(MakeChannel(address_));
+    stub_ = v1::Registration::NewStub(MakeChannel(service_->channel_settings()));
   }
 
   static std::unique_ptr<grpc::ClientContext> Context() {

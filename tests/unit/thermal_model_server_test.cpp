@@ -98,7 +98,7 @@ class ThermalModelServer : public ::testing::Test {
  protected:
   void SetUp() override {
     service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_THERMAL_MODEL_BINARY);
-    stub_ = v1::ThermalModel::NewStub(MakeChannel(service_->address()));
+    stub_ = v1::ThermalModel::NewStub(MakeChannel(service_->channel_settings()));
   }
 
   static v1::AddScanRequest ScanRequest(const std::string& scan_id, const Eigen::Isometry3d& pose,

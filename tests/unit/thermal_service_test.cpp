@@ -34,7 +34,8 @@ constexpr double kRoomC = 20.0;
 constexpr double kPatchDeltaK = -4.0;
 
 double TrueCelsius(const Eigen::Vector3d& point) {
-  const bool on_patch = std::abs(point.x() - kRoomM.x()) < 0.02 && std::abs(point.y() - kPatchCentre.y()) < kPatchHalfM &&
+  const bool on_patch = std::abs(point.x() - kRoomM.x()) < 0.02 &&
+                        std::abs(point.y() - kPatchCentre.y()) < kPatchHalfM &&
                         std::abs(point.z() - kPatchCentre.z()) < kPatchHalfM;
   return kRoomC + (on_patch ? kPatchDeltaK : 0.0);
 }
@@ -124,7 +125,7 @@ class ThermalService : public ::testing::Test {
  protected:
   void SetUp() override {
     service_ = std::make_unique<testing::ServiceProcess>(VANTAGE_THERMAL_MODEL_BINARY);
-    stub_ = v1::ThermalModel::NewStub(MakeChannel(service_->address()));
+    stub_ = v1::ThermalModel::NewStub(MakeChannel(service_->channel_settings()));
   }
   static std::unique_ptr<grpc::ClientContext> Context() {
     auto context = std::make_unique<grpc::ClientContext>();
@@ -241,8 +242,7 @@ TEST_F(ThermalService, AMovedScanMovesItsThermalPoints) {
   double after_z = 0.0;
   for (int i = 0; i < before.cloud().temperature_c_size(); ++i) before_z += before.cloud().xyz_m(3 * i + 2);
   for (int i = 0; i < after.cloud().temperature_c_size(); ++i) after_z += after.cloud().xyz_m(3 * i + 2);
-  EXPECT_NEAR(after_z / after.cloud().temperature_c_size() - before_z / before.cloud().temperature_c_size(), 0.5,
-              0.05);
+  EXPECT_NEAR(after_z / after.cloud().temperature_c_size() - before_z / before.cloud().temperature_c_size(), 0.5, 0.05);
 }
 
 TEST_F(ThermalService, ACalibrationScanWithoutTargetsIsRefusedWithItsReason) {
@@ -260,8 +260,7 @@ TEST_F(ThermalService, ACalibrationScanWithoutTargetsIsRefusedWithItsReason) {
   scan.intensities.clear();  // no reflectance at all
   request.clear_chunks();
   for (const v1::PackedCloud& chunk : PackChunks(scan)) *request.add_chunks() = chunk;
-  EXPECT_EQ(stub_->Calibrate(Context().get(), request, &calibration).error_code(),
-            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stub_->Calibrate(Context().get(), request, &calibration).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
-# What every gRPC server and client of Vantage shares: server start-up with health and reflection, the retry policy,
-# the exception -> status mapping, the per-mission cache, command-line flags.
-add_library(vantage_rpc STATIC src/flags.cpp src/grpc_server.cpp src/retry.cpp src/status.cpp)
+# What every gRPC server and client of Vantage shares: server start-up with health (and reflection where enabled),
+# channels that carry a token and TLS, the security flags, the retry policy, the exception -> status mapping, the
+# per-mission cache, command-line flags.
+add_library(vantage_rpc STATIC src/flags.cpp src/grpc_server.cpp src/channel.cpp src/pem_file.cpp
+                               src/security_flags.cpp src/retry.cpp src/status.cpp)
 target_include_directories(vantage_rpc PUBLIC include)
-target_link_libraries(vantage_rpc PUBLIC vantage_wire vantage_grpc gRPC::grpc++ spdlog::spdlog PRIVATE gRPC::grpc++_reflection)
+target_link_libraries(vantage_rpc PUBLIC vantage_wire vantage_grpc vantage_auth gRPC::grpc++ spdlog::spdlog
+                                  PRIVATE gRPC::grpc++_reflection)
 vantage_warnings(vantage_rpc)
 
 vantage_unit_test(rpc_flags_test vantage_rpc)

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/geometry/point_cloud_ops.hpp"
 #include "vantage/geometry/pose.hpp"
@@ -25,6 +26,7 @@
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/rpc/per_mission_cache.hpp"
+#include "vantage/rpc/security_flags.hpp"
 #include "vantage/rpc/status.hpp"
 #include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/planner.grpc.pb.h"
@@ -173,26 +175,37 @@ void FillDetails(const nbv::PhasedPlan& phased, v1::Phase phase, v1::PlanRespons
 // Synchronous service: a plan is up to seconds of CPU work, which would stall the callback API's shared executor.
 class PlannerService final : public v1::Planner::Service {
  public:
-  PlannerService(nbv::OccupancyMapSettings map_settings, ServiceLimits limits)
+  // Every call but health needs the `service` role (the mission service's token).
+  PlannerService(nbv::OccupancyMapSettings map_settings, ServiceLimits limits, const auth::Authenticator& authenticator)
       : limits_(limits),
-        maps_(limits.max_missions, [map_settings] { return std::make_shared<MissionMap>(map_settings); }) {}
+        maps_(limits.max_missions, [map_settings] { return std::make_shared<MissionMap>(map_settings); }),
+        authenticator_(authenticator) {}
 
-  grpc::Status InsertScan(grpc::ServerContext*, const v1::InsertScanRequest* request,
+  grpc::Status InsertScan(grpc::ServerContext* context, const v1::InsertScanRequest* request,
                           v1::InsertScanResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Insert(request, response); });
   }
 
-  grpc::Status PlanNextView(grpc::ServerContext*, const v1::PlanRequest* request, v1::PlanResponse* response) override {
+  grpc::Status PlanNextView(grpc::ServerContext* context, const v1::PlanRequest* request,
+                            v1::PlanResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Plan(request, response); });
   }
 
-  grpc::Status GetMapSnapshot(grpc::ServerContext*, const v1::GetMapSnapshotRequest* request,
+  grpc::Status GetMapSnapshot(grpc::ServerContext* context, const v1::GetMapSnapshotRequest* request,
                               v1::MapSnapshot* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Snapshot(request, response); });
   }
 
-  grpc::Status LoadMapSnapshot(grpc::ServerContext*, const v1::LoadMapSnapshotRequest* request,
+  grpc::Status LoadMapSnapshot(grpc::ServerContext* context, const v1::LoadMapSnapshotRequest* request,
                                v1::LoadMapSnapshotResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Load(request, response); });
   }
 
@@ -324,6 +337,7 @@ class PlannerService final : public v1::Planner::Service {
 
   ServiceLimits limits_;
   PerMissionCache<MissionMap> maps_;
+  const auth::Authenticator& authenticator_;
 };
 
 }  // namespace
@@ -331,22 +345,27 @@ class PlannerService final : public v1::Planner::Service {
 
 int main(int argc, char** argv) {
   using vantage::FlagSpec;
-  const vantage::Flags flags(
-      argc, argv, "vantage-nbv: next-best-view planning over a mission's occupancy map (BIMBot Algorithm 2)",
-      {
-          FlagSpec{"listen", "127.0.0.1:50062", "address to listen on", "VANTAGE_NBV_LISTEN"},
-          FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
-          FlagSpec{"max-missions", "16", "mission maps kept in memory (least recently used evicted)",
-                   "VANTAGE_NBV_MAX_MISSIONS"},
-          FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_NBV_MAX_POINTS"},
-      });
+  std::vector<FlagSpec> specs = {
+      FlagSpec{"listen", "127.0.0.1:50062", "address to listen on", "VANTAGE_NBV_LISTEN"},
+      FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+      FlagSpec{"max-missions", "16", "mission maps kept in memory (least recently used evicted)",
+               "VANTAGE_NBV_MAX_MISSIONS"},
+      FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_NBV_MAX_POINTS"},
+  };
+  for (FlagSpec& spec : vantage::ServiceTokenFlagSpecs(true)) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : vantage::ServerTransportFlagSpecs()) specs.push_back(std::move(spec));
+  const vantage::Flags flags(argc, argv,
+                             "vantage-nbv: next-best-view planning over a mission's occupancy map (BIMBot Algorithm 2)",
+                             std::move(specs));
   vantage::SetupLogging("nbv", flags.Get("log-level"));
 
   vantage::ServiceLimits limits;
   limits.max_missions = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-missions")));
   limits.max_points_per_scan = static_cast<std::uint64_t>(std::max(1L, flags.GetInt("max-points")));
-  vantage::PlannerService service(vantage::nbv::OccupancyMapSettings{}, limits);
+  const vantage::auth::StaticTokens service_tokens = vantage::RequireServiceTokens(flags);
+  vantage::PlannerService service(vantage::nbv::OccupancyMapSettings{}, limits, service_tokens);
   vantage::GrpcServerSettings server_settings;
   server_settings.listen_address = flags.Get("listen");
+  vantage::ApplyServerTransportFlags(flags, server_settings);
   return vantage::ServeUntilStopped(server_settings, {&service});
 }

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/angles.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/geometry/pose.hpp"
@@ -23,6 +24,7 @@
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/rpc/per_mission_cache.hpp"
+#include "vantage/rpc/security_flags.hpp"
 #include "vantage/rpc/status.hpp"
 #include "vantage/v1/enum_words.hpp"
 #include "vantage/v1/registration.grpc.pb.h"
@@ -91,21 +93,32 @@ constexpr char kLacksScans[] = "the combined map";
 // Synchronous service: each call is seconds of CPU work, which would stall the callback API's shared executor.
 class RegistrationService final : public v1::Registration::Service {
  public:
-  RegistrationService(registration::RegistrationSettings settings, ServiceLimits limits)
-      : settings_(std::move(settings)), limits_(limits), missions_(limits.max_missions, NewMissionState) {}
+  // Every call but health needs the `service` role (the mission service's token).
+  RegistrationService(registration::RegistrationSettings settings, ServiceLimits limits,
+                      const auth::Authenticator& authenticator)
+      : settings_(std::move(settings)),
+        limits_(limits),
+        missions_(limits.max_missions, NewMissionState),
+        authenticator_(authenticator) {}
 
-  grpc::Status PutScan(grpc::ServerContext*, const v1::PutScanRequest* request,
+  grpc::Status PutScan(grpc::ServerContext* context, const v1::PutScanRequest* request,
                        v1::PutScanResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Put(request, response); });
   }
 
-  grpc::Status RegisterScan(grpc::ServerContext*, const v1::RegisterScanRequest* request,
+  grpc::Status RegisterScan(grpc::ServerContext* context, const v1::RegisterScanRequest* request,
                             v1::RegisterScanResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Register(request, response); });
   }
 
-  grpc::Status RefineMission(grpc::ServerContext*, const v1::RefineMissionRequest* request,
+  grpc::Status RefineMission(grpc::ServerContext* context, const v1::RefineMissionRequest* request,
                              v1::RefineMissionResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Refine(request, response); });
   }
 
@@ -253,6 +266,7 @@ class RegistrationService final : public v1::Registration::Service {
   registration::RefinementSettings refinement_;
   ServiceLimits limits_;
   PerMissionCache<MissionState> missions_;
+  const auth::Authenticator& authenticator_;
 };
 
 }  // namespace
@@ -260,17 +274,20 @@ class RegistrationService final : public v1::Registration::Service {
 
 int main(int argc, char** argv) {
   using vantage::FlagSpec;
+  std::vector<FlagSpec> specs = {
+      FlagSpec{"listen", "127.0.0.1:50061", "address to listen on", "VANTAGE_REGISTRATION_LISTEN"},
+      FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
+      FlagSpec{"max-missions", "16", "mission caches kept in memory (least recently used evicted)",
+               "VANTAGE_REGISTRATION_MAX_MISSIONS"},
+      FlagSpec{"max-pending-scans", "4", "registered but uncommitted scans kept per mission", ""},
+      FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_REGISTRATION_MAX_POINTS"},
+      FlagSpec{"crop-radius-m", "20", "combined map crop around the robot", ""},
+  };
+  for (FlagSpec& spec : vantage::ServiceTokenFlagSpecs(true)) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : vantage::ServerTransportFlagSpecs()) specs.push_back(std::move(spec));
   const vantage::Flags flags(
       argc, argv, "vantage-registration: scan registration (pose normalization, coarse-to-fine ICP, quality gate)",
-      {
-          FlagSpec{"listen", "127.0.0.1:50061", "address to listen on", "VANTAGE_REGISTRATION_LISTEN"},
-          FlagSpec{"log-level", "info", "trace, debug, info, warn, error", "VANTAGE_LOG_LEVEL"},
-          FlagSpec{"max-missions", "16", "mission caches kept in memory (least recently used evicted)",
-                   "VANTAGE_REGISTRATION_MAX_MISSIONS"},
-          FlagSpec{"max-pending-scans", "4", "registered but uncommitted scans kept per mission", ""},
-          FlagSpec{"max-points", "16777216", "largest scan accepted, in points", "VANTAGE_REGISTRATION_MAX_POINTS"},
-          FlagSpec{"crop-radius-m", "20", "combined map crop around the robot", ""},
-      });
+      std::move(specs));
   vantage::SetupLogging("registration", flags.Get("log-level"));
   vantage::registration::KeepFreedMemoryForReuse();
 
@@ -285,8 +302,10 @@ int main(int argc, char** argv) {
   limits.max_pending_scans = static_cast<std::size_t>(std::max(1L, flags.GetInt("max-pending-scans")));
   limits.max_points_per_scan = static_cast<std::uint64_t>(std::max(1L, flags.GetInt("max-points")));
 
-  vantage::RegistrationService service(settings, limits);
+  const vantage::auth::StaticTokens service_tokens = vantage::RequireServiceTokens(flags);
+  vantage::RegistrationService service(settings, limits, service_tokens);
   vantage::GrpcServerSettings server_settings;
   server_settings.listen_address = flags.Get("listen");
+  vantage::ApplyServerTransportFlags(flags, server_settings);
   return vantage::ServeUntilStopped(server_settings, {&service});
 }

@@ -25,10 +25,12 @@
 #include "settings_flags.hpp"
 #include "thermal_conversion.hpp"
 #include "thermal_results.hpp"
+#include "vantage/auth/grpc_auth.hpp"
 #include "vantage/geometry/logging.hpp"
 #include "vantage/rpc/flags.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/rpc/per_mission_cache.hpp"
+#include "vantage/rpc/security_flags.hpp"
 #include "vantage/rpc/status.hpp"
 #include "vantage/thermal_model/plane_map.hpp"
 #include "vantage/v1/thermal_model.grpc.pb.h"
@@ -95,32 +97,46 @@ v1::PlaneUpdateStats ToProto(const thermal_model::PlaneUpdateStats& stats) {
 // Synchronous service: an update is up to a second of CPU work, which would stall the callback API's executor.
 class ThermalModelService final : public v1::ThermalModel::Service {
  public:
-  ThermalModelService(thermal_model::PlaneMapSettings settings, ServiceLimits limits, ThermalServiceSettings thermal)
+  // Every call but health needs the `service` role (the mission service's token).
+  ThermalModelService(thermal_model::PlaneMapSettings settings, ServiceLimits limits, ThermalServiceSettings thermal,
+                      const auth::Authenticator& authenticator)
       : limits_(limits),
         thermal_(std::move(thermal)),
-        models_(limits.max_missions, [settings] { return std::make_shared<MissionModel>(settings); }) {}
+        models_(limits.max_missions, [settings] { return std::make_shared<MissionModel>(settings); }),
+        authenticator_(authenticator) {}
 
-  grpc::Status AddScan(grpc::ServerContext*, const v1::AddScanRequest* request,
+  grpc::Status AddScan(grpc::ServerContext* context, const v1::AddScanRequest* request,
                        v1::AddScanResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Add(*request, *response); });
   }
 
-  grpc::Status SyncPoses(grpc::ServerContext*, const v1::SyncPosesRequest* request,
+  grpc::Status SyncPoses(grpc::ServerContext* context, const v1::SyncPosesRequest* request,
                          v1::SyncPosesResponse* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Sync(*request, *response); });
   }
 
-  grpc::Status GetPlanes(grpc::ServerContext*, const v1::GetPlanesRequest* request, v1::PlaneModel* response) override {
+  grpc::Status GetPlanes(grpc::ServerContext* context, const v1::GetPlanesRequest* request,
+                         v1::PlaneModel* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Planes(*request, *response); });
   }
 
-  grpc::Status Calibrate(grpc::ServerContext*, const v1::CalibrateRequest* request,
+  grpc::Status Calibrate(grpc::ServerContext* context, const v1::CalibrateRequest* request,
                          v1::CameraCalibration* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return CalibrateCamera(*request, *response); });
   }
 
-  grpc::Status GetThermal(grpc::ServerContext*, const v1::GetThermalRequest* request,
+  grpc::Status GetThermal(grpc::ServerContext* context, const v1::GetThermalRequest* request,
                           v1::ThermalResults* response) override {
+    const auth::Authorization authorization = auth::AuthorizeCall(*context, authenticator_, {auth::Role::kService});
+    if (!authorization) return auth::StatusOf(authorization);
     return Handle([&] { return Thermal(*request, *response); });
   }
 
@@ -273,6 +289,7 @@ class ThermalModelService final : public v1::ThermalModel::Service {
   ServiceLimits limits_;
   ThermalServiceSettings thermal_;
   PerMissionCache<MissionModel> models_;
+  const auth::Authenticator& authenticator_;
 };
 
 }  // namespace
@@ -294,6 +311,8 @@ int main(int argc, char** argv) {
       FlagSpec{"thermal-cloud-voxel-m", "0.05", "the thermal cloud's downsampling in GetThermal", ""},
   };
   for (FlagSpec& spec : vantage::thermal_model::PlaneMapFlagSpecs()) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : vantage::ServiceTokenFlagSpecs(true)) specs.push_back(std::move(spec));
+  for (FlagSpec& spec : vantage::ServerTransportFlagSpecs()) specs.push_back(std::move(spec));
   const vantage::Flags flags(argc, argv,
                              "vantage-thermal-model: the building model, a mission's structural planes as labelled "
                              "polygons (the wall-climbing paper's parametric expression map)",
@@ -314,8 +333,10 @@ int main(int argc, char** argv) {
   thermal.nominal.vertical_fov_deg = flags.GetDouble("camera-vfov-deg");
   thermal.cloud.scan_step_deg = flags.GetDouble("scan-step-deg");
   thermal.results.cloud_voxel_m = flags.GetDouble("thermal-cloud-voxel-m");
-  vantage::ThermalModelService service(settings, limits, thermal);
+  const vantage::auth::StaticTokens service_tokens = vantage::RequireServiceTokens(flags);
+  vantage::ThermalModelService service(settings, limits, thermal, service_tokens);
   vantage::GrpcServerSettings server_settings;
   server_settings.listen_address = flags.Get("listen");
+  vantage::ApplyServerTransportFlags(flags, server_settings);
   return vantage::ServeUntilStopped(server_settings, {&service});
 }

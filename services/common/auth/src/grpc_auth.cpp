@@ -26,7 +26,7 @@ grpc::Status StatusOf(const Authorization& authorization) {
 }
 
 void AttachToken(grpc::ClientContext& context, std::string_view token) {
-  if (!token.empty()) context.AddMetadata("authorization", "Bearer " + std::string(token));
+  if (!token.empty()) context.AddMetadata("authorization", BearerAuthorization(token));
 }
 
 }  // namespace vantage::auth

@@ -79,4 +79,6 @@ std::optional<std::string_view> BearerTokenOf(std::string_view header) {
   return token;
 }
 
+std::string BearerAuthorization(std::string_view token) { return "Bearer " + std::string(token); }
+
 }  // namespace vantage::auth

@@ -23,5 +23,7 @@ std::string NewToken();
 // The token of an `Authorization: Bearer <token>` header (scheme case-insensitive, RFC 7235); nullopt when the header
 // is absent, of another scheme, or carries an empty token.
 std::optional<std::string_view> BearerTokenOf(std::string_view authorization_header);
+// The header value that presents a token: "Bearer <token>".
+std::string BearerAuthorization(std::string_view token);
 
 }  // namespace vantage::auth
