@@ -4,8 +4,10 @@
 // someone who knows only the address would. Health stays anonymous (probes need it); reflection is absent unless
 // enabled; a binary with no service token configured refuses to start.
 //
-// To cover another binary (the mission service, once its own methods authenticate), add a row to kBinaries: its
-// path, the flags it needs to start, and the services it must list.
+// To cover another binary (the mission service, once its own methods authenticate), add a row to Binaries(): its
+// path, the flags it needs to start (the mission service: --database-url of a throwaway PostgreSQL, see
+// tests/support/database), the services it must list, and whether the service token is what its methods accept
+// (the mission's take robot, operator and admin tokens: for it the test checks the refusals only).
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -35,13 +37,18 @@ struct Binary {
   std::vector<std::string> arguments;  // what it needs to start besides --listen and the token
   // The schema's services it must serve (the compiled descriptors are the ground truth for their methods).
   std::vector<const google::protobuf::ServiceDescriptor*> services;
+  bool accepts_service_token = true;
 };
 
 std::vector<Binary> Binaries() {
   return {
-      {"registration", VANTAGE_REGISTRATION_BINARY, {}, {v1::RegisterScanRequest::descriptor()->file()->service(0)}},
-      {"nbv", VANTAGE_NBV_BINARY, {}, {v1::PlanRequest::descriptor()->file()->service(0)}},
-      {"thermal_model", VANTAGE_THERMAL_MODEL_BINARY, {}, {v1::AddScanRequest::descriptor()->file()->service(0)}},
+      {"registration",
+       VANTAGE_REGISTRATION_BINARY,
+       {},
+       {v1::RegisterScanRequest::descriptor()->file()->service(0)},
+       true},
+      {"nbv", VANTAGE_NBV_BINARY, {}, {v1::PlanRequest::descriptor()->file()->service(0)}, true},
+      {"thermal_model", VANTAGE_THERMAL_MODEL_BINARY, {}, {v1::AddScanRequest::descriptor()->file()->service(0)}, true},
   };
 }
 
@@ -92,6 +99,7 @@ TEST_P(ServiceAuth, EveryMethodRefusesAnonymousAndWrongTokens) {
                 wrong.error_code() == grpc::StatusCode::PERMISSION_DENIED)
         << method << ": " << wrong.error_code() << " " << wrong.error_message();
     // The service token gets past the check: the empty request then fails on its contents, not on who sent it.
+    if (!GetParam().accepts_service_token) continue;
     const grpc::Status authorized = testing::CallByName(channel, method, service.service_token());
     EXPECT_NE(authorized.error_code(), grpc::StatusCode::UNAUTHENTICATED) << method;
     EXPECT_NE(authorized.error_code(), grpc::StatusCode::PERMISSION_DENIED) << method;
@@ -160,6 +168,7 @@ TEST_P(ServiceAuth, RefusesToStartWithoutAServiceToken) {
 
 // The token may come from the environment, or the server may know only its SHA-256.
 TEST_P(ServiceAuth, AcceptsTheTokenFromTheEnvironmentOrItsDigest) {
+  if (!GetParam().accepts_service_token) GTEST_SKIP() << GetParam().name << " does not serve the service role";
   const std::string method =
       "/" + GetParam().services.front()->full_name() + "/" + GetParam().services.front()->method(0)->name();
   const std::string by_digest = auth::NewToken();

@@ -9,3 +9,4 @@ vantage_warnings(vantage_auth)
 
 vantage_unit_test(auth_token_test vantage_auth)
 vantage_unit_test(auth_authorize_test vantage_auth)
+vantage_unit_test(auth_service_token_test vantage_auth)

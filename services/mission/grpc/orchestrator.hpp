@@ -48,6 +48,8 @@ struct OrchestratorSettings {
 // plan after the last registered one (first bringing the thermal-model service's planes up to date and storing them),
 // or send the robot to rescan. Every step is idempotent and committed before
 // the next, so a restart (of this process or of a called service) resumes where the mission was.
+// The stubs' channels carry the service token (MakeChannel with ChannelSettings::bearer_token): the services refuse
+// any call without it, and no call site here attaches it.
 class Orchestrator {
  public:
   Orchestrator(Store& store, ChangeNotifier& notifier, std::unique_ptr<v1::Registration::StubInterface> registration,
