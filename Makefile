@@ -1,7 +1,8 @@
 # The two set-up commands of the README:
 #   make demo   — a complete autonomous scanning mission on a built-in simulated building (THERMAL=1: with the
 #                 thermal camera, a calibration mission first; adds thermal.ply, anomalies.json, orthoimages/;
-#                 REPLAY=DIR [POSES=FILE] [GT=FILE]: the recorded scans of DIR replayed as one mission instead)
+#                 REPLAY=DIR [POSES=FILE] [GT=FILE]: the recorded scans of DIR replayed as one mission instead;
+#                 TLS=1: the mission service reaches the other services over TLS with a throwaway CA)
 #   make test   — every test: unit tests, the whole stack on loopback with PostgreSQL, independent gRPC clients
 # Both install what they need (Debian packages, npm ci) when it is missing.
 BUILD ?= build
@@ -11,6 +12,7 @@ SEED ?= 1
 PRESET ?=
 STAY ?=
 THERMAL ?=
+TLS ?=
 REPLAY ?=
 POSES ?=
 GT ?=
@@ -64,7 +66,7 @@ unit-test: build
 	@cd $(BUILD) && ctest --output-on-failure -L '^unit$$'
 
 demo: build web
-	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay) $(if $(filter 1 true yes,$(THERMAL)),--thermal) $(if $(REPLAY),--replay $(REPLAY)) $(if $(POSES),--poses $(POSES)) $(if $(GT),--gt $(GT))
+	@bash scripts/demo.sh --world $(WORLD) --seed $(SEED) --build $(BUILD) $(if $(PRESET),--preset $(PRESET)) $(if $(REGISTRATION),--registration $(REGISTRATION)) $(if $(STAY),--stay) $(if $(filter 1 true yes,$(THERMAL)),--thermal) $(if $(filter 1 true yes,$(TLS)),--tls) $(if $(REPLAY),--replay $(REPLAY)) $(if $(POSES),--poses $(POSES)) $(if $(GT),--gt $(GT))
 
 # The benchmark tables (minutes; run by hand, never part of `make test`).
 bench: build

@@ -14,7 +14,8 @@
 # The results are runs/<mission-id>/{summary.json,combined.ply,scans.csv}: scans.csv names each scan by its file,
 # with the true pose beside the registered one when --gt FILE gives the recordings' ground truth.
 # Usage: scripts/demo.sh [--world NAME|FILE] [--seed N] [--preset 1/32|1/16|1/8] [--registration icp|ndt]
-#                       [--realtime] [--thermal] [--build DIR] [--replay DIR [--poses FILE] [--gt FILE]]
+#                       [--realtime] [--thermal] [--tls] [--build DIR] [--replay DIR [--poses FILE] [--gt FILE]]
+#   --tls: the mission service reaches registration, nbv and thermal-model over TLS with a throwaway CA (stack.sh).
 #   (make demo WORLD=... SEED=...). FILE is a .obj, .ply or .stl mesh, relative to the current folder or the repo root.
 set -euo pipefail
 caller_dir=$PWD
@@ -31,7 +32,7 @@ replay=
 replay_poses=
 replay_truth=
 agent_options=()
-usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --build DIR --http-port N --stay --replay DIR --poses FILE --gt FILE"
+usage="use --world NAME|FILE --seed N --preset 1/32|1/16|1/8 --registration icp|ndt --realtime --thermal --tls --build DIR --http-port N --stay --replay DIR --poses FILE --gt FILE"
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) world=$2; shift 2 ;;
@@ -40,6 +41,7 @@ while [ $# -gt 0 ]; do
     --realtime) agent_options+=(--realtime true); shift ;;
     --registration) registration=$2; shift 2 ;;
     --thermal) thermal=true; shift ;;
+    --tls) export VANTAGE_STACK_TLS=true; shift ;;
     --build) build=$2; shift 2 ;;
     --http-port) http_port=$2; shift 2 ;;
     --stay) stay=true; shift ;;

@@ -34,13 +34,35 @@ stack_wait_listening() {
 stack_start_mission() {
   stack_service mission --listen "127.0.0.1:$MISSION_PORT" --database-url "$DATABASE_URL" \
     --registration "127.0.0.1:$REGISTRATION_PORT" --planner "127.0.0.1:$NBV_PORT" \
-    --thermal-model "127.0.0.1:$THERMAL_MODEL_PORT"
+    --thermal-model "127.0.0.1:$THERMAL_MODEL_PORT" ${STACK_CLIENT_TLS[@]+"${STACK_CLIENT_TLS[@]}"}
 }
 
 # The building model's service on its port (again, after stack_kill thermal-model: the mission service re-sends it
 # the scans it lacks).
 stack_start_thermal_model() {
-  stack_service thermal-model --listen "127.0.0.1:$THERMAL_MODEL_PORT"
+  stack_service thermal-model --listen "127.0.0.1:$THERMAL_MODEL_PORT" ${STACK_SERVER_TLS[@]+"${STACK_SERVER_TLS[@]}"}
+}
+
+# With VANTAGE_STACK_TLS=true the mission service reaches registration, nbv and thermal-model over TLS: a throwaway
+# CA and a certificate for 127.0.0.1, made with openssl in RUN_DIR/tls. (The mission service's own port, which the
+# robot and vantage-ctl dial, stays plaintext.)
+STACK_SERVER_TLS=()
+STACK_CLIENT_TLS=()
+stack_tls() {
+  local dir="$RUN_DIR/tls"
+  mkdir -p "$dir"
+  (
+    cd "$dir" && umask 077 &&
+      openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -keyout ca.key -out ca.pem -days 2 \
+        -subj "/CN=Vantage stack CA" &&
+      openssl req -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -keyout server.key -out server.csr \
+        -subj "/CN=localhost" &&
+      printf 'subjectAltName=IP:127.0.0.1,DNS:localhost\nextendedKeyUsage=serverAuth\n' >server.ext &&
+      openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key -CAcreateserial -days 2 -out server.pem \
+        -extfile server.ext
+  ) >"$RUN_DIR/logs/tls.log" 2>&1 || { echo "stack: could not make the TLS certificates" >&2; return 1; }
+  STACK_SERVER_TLS=(--tls-cert-file "$dir/server.pem" --tls-key-file "$dir/server.key")
+  STACK_CLIENT_TLS=(--tls-ca-file "$dir/ca.pem")
 }
 
 # stack_service_token: writes a fresh 256-bit token to RUN_DIR/service-token (mode 0600) and exports its path.
@@ -55,6 +77,7 @@ export VANTAGE_REFLECTION=${VANTAGE_REFLECTION:-true}
 stack_start() {
   mkdir -p "$RUN_DIR/logs" "$RUN_DIR/pids"
   stack_service_token
+  if [ "${VANTAGE_STACK_TLS:-false}" = true ]; then stack_tls || return 1; fi
   PG_DIR=$(mktemp -d "${TMPDIR:-/tmp}/vantage-pg.XXXXXX")
   DATABASE_URL=$(scripts/pg-start.sh "$PG_DIR") || return 1
   REGISTRATION_PORT=$(stack_free_port)
@@ -62,8 +85,8 @@ stack_start() {
   THERMAL_MODEL_PORT=$(stack_free_port)
   MISSION_PORT=$(stack_free_port)
   export DATABASE_URL REGISTRATION_PORT NBV_PORT THERMAL_MODEL_PORT MISSION_PORT PG_DIR
-  stack_service registration --listen "127.0.0.1:$REGISTRATION_PORT"
-  stack_service nbv --listen "127.0.0.1:$NBV_PORT"
+  stack_service registration --listen "127.0.0.1:$REGISTRATION_PORT" ${STACK_SERVER_TLS[@]+"${STACK_SERVER_TLS[@]}"}
+  stack_service nbv --listen "127.0.0.1:$NBV_PORT" ${STACK_SERVER_TLS[@]+"${STACK_SERVER_TLS[@]}"}
   stack_start_thermal_model
   stack_start_mission
   stack_wait_listening registration && stack_wait_listening nbv && stack_wait_listening thermal-model &&
