@@ -14,6 +14,7 @@
 #include "sim/worlds/world.hpp"
 #include "support/database/store_fixture.hpp"
 #include "support/service_process.hpp"
+#include "vantage/auth/token.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/enum_words.hpp"
@@ -228,6 +229,36 @@ TEST_F(MissionOrchestratorTest, AThermalModelOutagePostponesThePlanStep) {
   ASSERT_TRUE(planes.has_value());
   EXPECT_EQ(planes->scan_ids_size(), 1);
   EXPECT_TRUE(HasFloorFacingUp(*planes));
+}
+
+// A mission service configured with another token than the services': every call is refused, and the work waits
+// (nothing registered, the mission not failed) until it is given the right one.
+TEST_F(MissionOrchestratorTest, ARefusedServiceTokenPostponesTheWorkAndFailsNothing) {
+  const Eigen::Isometry3d first_world =
+      PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
+  ScanAndStore(1, first_world, Eigen::Isometry3d::Identity());
+  const v1::MissionState before = store_->GetMission(mission_.mission_id())->state();
+  {
+    const std::string wrong_token = auth::NewToken();
+    const auto channel_to = [&](const vantage::testing::ServiceProcess& service) {
+      ChannelSettings settings = service.channel_settings();
+      settings.bearer_token = wrong_token;
+      return MakeChannel(settings);
+    };
+    Orchestrator orchestrator(*store_, notifier_, v1::Registration::NewStub(channel_to(*registration_)),
+                              v1::Planner::NewStub(channel_to(*planner_)),
+                              v1::ThermalModel::NewStub(channel_to(*thermal_model_)));
+    EXPECT_FALSE(orchestrator.RunOnce()) << "a refused call does no work";
+  }
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 0u);
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), before);
+
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+  }
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 1u);
+  EXPECT_TRUE(store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL).has_value());
 }
 
 // A mission set to NDT registers each scan from the motion the robot's IMU measured (stored with the scan), so an

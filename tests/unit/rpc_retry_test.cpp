@@ -63,6 +63,21 @@ TEST(Retry, ErrorsRetryingCannotFixAreReturnedAtOnce) {
   EXPECT_EQ(attempts, 1);
 }
 
+TEST(Retry, ARefusedTokenPostponesTheWorkWithoutRetrying) {
+  RetrySettings retry;
+  CallCanceller canceller;
+  for (const grpc::StatusCode code : {grpc::StatusCode::UNAUTHENTICATED, grpc::StatusCode::PERMISSION_DENIED}) {
+    int attempts = 0;
+    EXPECT_THROW(CallWithRetry("Registration.PutScan", std::chrono::milliseconds(100), retry, canceller,
+                               [&](grpc::ClientContext&) {
+                                 ++attempts;
+                                 return grpc::Status(code, "the bearer token is not valid");
+                               }),
+                 ServiceUnavailable);
+    EXPECT_EQ(attempts, 1);
+  }
+}
+
 TEST(Retry, ShuttingDownCutsABackoffShort) {
   RetrySettings retry{.max_attempts = 100,
                       .initial_backoff = std::chrono::milliseconds(2000),

@@ -39,6 +39,13 @@ grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds de
     const grpc::Status status = call(context);
     canceller.Untrack(&context);
     if (canceller.Stopped()) throw ServiceUnavailable(what + " cut short: shutting down");
+    if (status.error_code() == grpc::StatusCode::UNAUTHENTICATED ||
+        status.error_code() == grpc::StatusCode::PERMISSION_DENIED) {
+      spdlog::error("event=call_refused call={} code={} reason=\"{}\"", what, static_cast<int>(status.error_code()),
+                    status.error_message());
+      throw ServiceUnavailable(what + " was refused (" + status.error_message() +
+                               "): is the service token the called service's?");
+    }
     if (status.ok() || !IsRetryable(status.error_code())) return status;
     if (attempt >= retry.max_attempts) {
       throw ServiceUnavailable(what + " failed after " + std::to_string(attempt) +

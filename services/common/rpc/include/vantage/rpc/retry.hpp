@@ -52,7 +52,9 @@ class CallCanceller {
 bool IsRetryable(grpc::StatusCode code);
 
 // Runs `call` with a fresh context and deadline per attempt; retries retryable failures with exponential backoff.
-// Throws ServiceUnavailable when the attempts run out or `canceller` stops the worker; returns any other status
+// Throws ServiceUnavailable when the attempts run out or `canceller` stops the worker, and at once (logged,
+// event=call_refused) when the service refuses the caller's credentials (UNAUTHENTICATED, PERMISSION_DENIED): a
+// misconfigured token is the deployment's to fix, so the work waits rather than fails. Returns any other status
 // (OK included).
 grpc::Status CallWithRetry(const std::string& what, std::chrono::milliseconds deadline, const RetrySettings& retry,
                            CallCanceller& canceller, const std::function<grpc::Status(grpc::ClientContext&)>& call);
