@@ -237,7 +237,6 @@ TEST_F(MissionOrchestratorTest, ARefusedServiceTokenPostponesTheWorkAndFailsNoth
   const Eigen::Isometry3d first_world =
       PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
   ScanAndStore(1, first_world, Eigen::Isometry3d::Identity());
-  const v1::MissionState before = store_->GetMission(mission_.mission_id())->state();
   {
     const std::string wrong_token = auth::NewToken();
     const auto channel_to = [&](const vantage::testing::ServiceProcess& service) {
@@ -251,7 +250,8 @@ TEST_F(MissionOrchestratorTest, ARefusedServiceTokenPostponesTheWorkAndFailsNoth
     EXPECT_FALSE(orchestrator.RunOnce()) << "a refused call does no work";
   }
   EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 0u);
-  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), before);
+  // The step began (the mission is registering) and waits there, as for an unreachable service.
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), v1::MISSION_STATE_REGISTERING);
 
   {
     std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
