@@ -8,7 +8,7 @@ packages=(
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   libpqxx-dev postgresql libboost-dev libboost-program-options-dev libspdlog-dev libssl-dev
   libgtest-dev libgmock-dev nlohmann-json3-dev libassimp-dev
-  python3 procps
+  python3 procps openssl
   chromium
   clang libclang-rt-14-dev
 )
