@@ -14,6 +14,7 @@
 #include "sim/worlds/world.hpp"
 #include "support/database/store_fixture.hpp"
 #include "support/service_process.hpp"
+#include "vantage/auth/token.hpp"
 #include "vantage/geometry/pose.hpp"
 #include "vantage/rpc/grpc_server.hpp"
 #include "vantage/v1/enum_words.hpp"
@@ -43,10 +44,10 @@ class MissionOrchestratorTest : public testing::StoreFixture {
     settings.retry.max_attempts = max_attempts;
     settings.retry.initial_backoff = std::chrono::milliseconds(100);
     settings.map_snapshot_every_scans = 1;
-    return std::make_unique<Orchestrator>(*store_, notifier_,
-                                          v1::Registration::NewStub(MakeChannel(registration_->address())),
-                                          v1::Planner::NewStub(MakeChannel(planner_->address())),
-                                          v1::ThermalModel::NewStub(MakeChannel(thermal_model_->address())), settings);
+    return std::make_unique<Orchestrator>(
+        *store_, notifier_, v1::Registration::NewStub(MakeChannel(registration_->channel_settings())),
+        v1::Planner::NewStub(MakeChannel(planner_->channel_settings())),
+        v1::ThermalModel::NewStub(MakeChannel(thermal_model_->channel_settings())), settings);
   }
 
   // Scans at a true world pose and stores the scan as the robot would upload it, with the drifted odometry pose.
@@ -228,6 +229,36 @@ TEST_F(MissionOrchestratorTest, AThermalModelOutagePostponesThePlanStep) {
   ASSERT_TRUE(planes.has_value());
   EXPECT_EQ(planes->scan_ids_size(), 1);
   EXPECT_TRUE(HasFloorFacingUp(*planes));
+}
+
+// A mission service configured with another token than the services': every call is refused, and the work waits
+// (nothing registered, the mission not failed) until it is given the right one.
+TEST_F(MissionOrchestratorTest, ARefusedServiceTokenPostponesTheWorkAndFailsNothing) {
+  const Eigen::Isometry3d first_world =
+      PlanarPose(world_.default_start.x, world_.default_start.y, world_.default_start.yaw_rad, 1.4);
+  ScanAndStore(1, first_world, Eigen::Isometry3d::Identity());
+  {
+    const std::string wrong_token = auth::NewToken();
+    const auto channel_to = [&](const vantage::testing::ServiceProcess& service) {
+      ChannelSettings settings = service.channel_settings();
+      settings.bearer_token = wrong_token;
+      return MakeChannel(settings);
+    };
+    Orchestrator orchestrator(*store_, notifier_, v1::Registration::NewStub(channel_to(*registration_)),
+                              v1::Planner::NewStub(channel_to(*planner_)),
+                              v1::ThermalModel::NewStub(channel_to(*thermal_model_)));
+    EXPECT_FALSE(orchestrator.RunOnce()) << "a refused call does no work";
+  }
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 0u);
+  // The step began (the mission is registering) and waits there, as for an unreachable service.
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->state(), v1::MISSION_STATE_REGISTERING);
+
+  {
+    std::unique_ptr<Orchestrator> orchestrator = NewOrchestrator();
+    RunUntilIdle(*orchestrator);
+  }
+  EXPECT_EQ(store_->GetMission(mission_.mission_id())->scans_registered(), 1u);
+  EXPECT_TRUE(store_->FindPlan(mission_.mission_id(), 1, v1::PHASE_STRUCTURAL).has_value());
 }
 
 // A mission set to NDT registers each scan from the motion the robot's IMU measured (stored with the scan), so an
