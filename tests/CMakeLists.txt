@@ -30,13 +30,15 @@ set_tests_properties(web_dashboard_thermal PROPERTIES WORKING_DIRECTORY ${PROJEC
 add_subdirectory(support)
 add_subdirectory(bench)
 
-# Who may call the registration, nbv and thermal-model binaries (processes on loopback): every method enumerated by
+# Who may call the registration, nbv, thermal-model and mission binaries (processes on loopback): every method enumerated by
 # reflection and called anonymously, with a wrong token and with the service token; health anonymous; reflection off
 # unless enabled; no start without a service token. Then TLS and mutual TLS with a throwaway CA made by openssl.
 vantage_unit_test(service_auth_test vantage_rpc vantage_grpc vantage_test_support vantage_test_reflection
+  vantage_test_database
   DEFINITIONS VANTAGE_REGISTRATION_BINARY="$<TARGET_FILE:vantage-registration>"
               VANTAGE_NBV_BINARY="$<TARGET_FILE:vantage-nbv>"
               VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>"
-  RUNS vantage-registration vantage-nbv vantage-thermal-model)
+              VANTAGE_MISSION_BINARY="$<TARGET_FILE:vantage-mission>"
+  RUNS vantage-registration vantage-nbv vantage-thermal-model vantage-mission)
 vantage_unit_test(service_tls_test vantage_rpc vantage_grpc vantage_test_support
   DEFINITIONS VANTAGE_THERMAL_MODEL_BINARY="$<TARGET_FILE:vantage-thermal-model>" RUNS vantage-thermal-model)

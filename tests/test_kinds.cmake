@@ -6,7 +6,7 @@
 #   integration  several components together over loopback sockets (gRPC servers in the test, the whole stack)
 # A vantage_unit_test named in none of the lists below is `unit`.
 set(VANTAGE_DB_TESTS mission_store_test mission_store_thermal_test mission_gateway_test mission_rest_test
-    mission_orchestrator_test mission_attack_table_test mission_auth_test)
+    mission_orchestrator_test mission_attack_table_test mission_auth_test service_auth_test)
 set(VANTAGE_PROCESS_TESTS registration_server_test nbv_server_test thermal_model_server_test mission_orchestrator_test
     thermal_service_test mission_attack_table_test service_auth_test service_tls_test)
 # The agent loop against a fake mission service (an in-process gRPC server on a loopback port), and the retry policy

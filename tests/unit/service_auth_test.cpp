@@ -4,10 +4,10 @@
 // someone who knows only the address would. Health stays anonymous (probes need it); reflection is absent unless
 // enabled; a binary with no service token configured refuses to start.
 //
-// To cover another binary (the mission service, once its own methods authenticate), add a row to Binaries(): its
-// path, the flags it needs to start (the mission service: --database-url of a throwaway PostgreSQL, see
-// tests/support/database), the services it must list, and whether the service token is what its methods accept
-// (the mission's take robot, operator and admin tokens: for it the test checks the refusals only).
+// Each binary is a row of Binaries(): its path, the flags it needs to start, whether it needs a database (the mission
+// service: a throwaway PostgreSQL, tests/support/database), the services it must list, and whether the service token
+// is what its methods accept (the mission's take robot, operator and admin tokens: for it the test checks the
+// refusals only).
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -19,13 +19,17 @@
 #include <google/protobuf/descriptor.h>
 #include <gtest/gtest.h>
 
+#include "support/database/test_database.hpp"
 #include "support/reflection_client.hpp"
 #include "support/service_process.hpp"
 #include "vantage/auth/service_token.hpp"
 #include "vantage/auth/token.hpp"
 #include "vantage/rpc/grpc_server.hpp"
+#include "vantage/v1/admin.pb.h"
+#include "vantage/v1/fleet.pb.h"
 #include "vantage/v1/planner.pb.h"
 #include "vantage/v1/registration.pb.h"
+#include "vantage/v1/robot_gateway.pb.h"
 #include "vantage/v1/thermal_model.pb.h"
 
 namespace vantage {
@@ -38,6 +42,7 @@ struct Binary {
   // The schema's services it must serve (the compiled descriptors are the ground truth for their methods).
   std::vector<const google::protobuf::ServiceDescriptor*> services;
   bool accepts_service_token = true;
+  bool needs_database = false;
 };
 
 std::vector<Binary> Binaries() {
@@ -49,7 +54,22 @@ std::vector<Binary> Binaries() {
        true},
       {"nbv", VANTAGE_NBV_BINARY, {}, {v1::PlanRequest::descriptor()->file()->service(0)}, true},
       {"thermal_model", VANTAGE_THERMAL_MODEL_BINARY, {}, {v1::AddScanRequest::descriptor()->file()->service(0)}, true},
+      {"mission",
+       VANTAGE_MISSION_BINARY,
+       {"--http-listen=127.0.0.1:0"},
+       {v1::RegisterRobotRequest::descriptor()->file()->service(0),
+        v1::CreateMissionRequest::descriptor()->file()->service(0),
+        v1::CreateTokenRequest::descriptor()->file()->service(0)},
+       false,
+       true},
   };
+}
+
+// The row's flags, with the throwaway database's URL for a binary that needs one (made on first use only).
+std::vector<std::string> ArgumentsOf(const Binary& binary) {
+  std::vector<std::string> arguments = binary.arguments;
+  if (binary.needs_database) arguments.push_back("--database-url=" + mission::testing::TestDatabaseUrl());
+  return arguments;
 }
 
 bool Listed(const std::vector<std::string>& list, const std::string& item) {
@@ -65,7 +85,7 @@ class ServiceAuth : public ::testing::TestWithParam<Binary> {
  protected:
   testing::ServiceProcess Start(bool reflection) const {
     testing::ServiceProcessOptions options;
-    options.arguments = GetParam().arguments;
+    options.arguments = ArgumentsOf(GetParam());
     if (reflection) options.arguments.push_back("--reflection");
     return testing::ServiceProcess(GetParam().path, options);
   }
@@ -154,7 +174,7 @@ int ExitStatusWithoutToken(const std::string& path, std::vector<std::string> arg
 }
 
 TEST_P(ServiceAuth, RefusesToStartWithoutAServiceToken) {
-  std::vector<std::string> arguments = GetParam().arguments;
+  std::vector<std::string> arguments = ArgumentsOf(GetParam());
   arguments.push_back("--listen=127.0.0.1:" + std::to_string(testing::FreePort()));
   EXPECT_EQ(ExitStatusWithoutToken(GetParam().path, arguments), 2);
   // A token file that does not exist, or a digest that is not one, is refused the same way.
@@ -174,7 +194,7 @@ TEST_P(ServiceAuth, AcceptsTheTokenFromTheEnvironmentOrItsDigest) {
   const std::string by_digest = auth::NewToken();
   const std::string by_environment = auth::NewToken();
   testing::ServiceProcessOptions options;
-  options.arguments = GetParam().arguments;
+  options.arguments = ArgumentsOf(GetParam());
   options.arguments.push_back("--service-token-sha256=" + auth::HexOf(auth::DigestOf(by_digest)));
   options.environment.push_back(std::string(auth::kServiceTokenEnvironment) + "=" + by_environment);
   options.service_token = false;
