@@ -112,7 +112,10 @@ stack_start() {
   NBV_PORT=$(stack_free_port)
   THERMAL_MODEL_PORT=$(stack_free_port)
   MISSION_PORT=$(stack_free_port)
-  export DATABASE_URL REGISTRATION_PORT NBV_PORT THERMAL_MODEL_PORT MISSION_PORT PG_DIR
+  # The mission service serves REST whenever it has a token, so its HTTP port too is a free one unless the caller
+  # (the demo, the dashboard test) chose it: two stacks side by side must not both ask for the default.
+  VANTAGE_HTTP_LISTEN=${VANTAGE_HTTP_LISTEN:-127.0.0.1:$(stack_free_port)}
+  export DATABASE_URL REGISTRATION_PORT NBV_PORT THERMAL_MODEL_PORT MISSION_PORT PG_DIR VANTAGE_HTTP_LISTEN
   stack_service registration --listen "127.0.0.1:$REGISTRATION_PORT" ${STACK_SERVER_TLS[@]+"${STACK_SERVER_TLS[@]}"}
   stack_service nbv --listen "127.0.0.1:$NBV_PORT" ${STACK_SERVER_TLS[@]+"${STACK_SERVER_TLS[@]}"}
   stack_start_thermal_model
