@@ -134,6 +134,9 @@ void CheckHeader(const std::string& path) {
   static const std::set<std::string> kKeywords = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
                                                   "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   bool has_fields = false;
+  bool has_point_count = false;
+  std::vector<std::string> field_names;
+  std::vector<std::string> field_types;
   DeclaredSize declared;
   std::string line;
   for (std::size_t line_number = 1; std::getline(in, line); ++line_number) {
@@ -142,20 +145,51 @@ void CheckHeader(const std::string& path) {
     if (!(words >> keyword) || keyword[0] == '#') continue;
     const std::string where = path + ": header line " + std::to_string(line_number) + ": ";
     if (kKeywords.count(keyword) == 0) throw std::runtime_error(where + "unknown keyword '" + keyword + "'");
-    if (keyword == "FIELDS" || keyword == "COLUMNS") has_fields = true;
     std::string word;
-    if (keyword == "SIZE" || keyword == "COUNT") {
+    if (keyword == "FIELDS" || keyword == "COLUMNS") {
+      has_fields = true;
+      while (words >> word) field_names.push_back(word);
+    } else if (keyword == "TYPE") {
+      while (words >> word) {
+        if (word != "I" && word != "U" && word != "F") {
+          throw std::runtime_error(where + "TYPE '" + word + "' is not I, U or F");
+        }
+        field_types.push_back(word);
+      }
+    } else if (keyword == "SIZE" || keyword == "COUNT") {
       auto& list = keyword == "SIZE" ? declared.field_bytes : declared.field_counts;
       while (words >> word) list.push_back(ParseCount(word, where));
     } else if (keyword == "WIDTH" || keyword == "HEIGHT" || keyword == "POINTS") {
       if (!(words >> word)) throw std::runtime_error(where + keyword + " without a value");
       const std::uint64_t value = ParseCount(word, where);
       (keyword == "WIDTH" ? declared.width : keyword == "HEIGHT" ? declared.height : declared.points) = value;
+      if (keyword != "HEIGHT") has_point_count = true;
     }
     if (keyword == "DATA") {
       if (!has_fields) throw std::runtime_error(where + "DATA before any FIELDS");
+      // PCL reads past its buffers on a header whose lists disagree (found by fuzz_pcd_reader), so they must agree
+      // before it sees the file.
+      const std::size_t fields = field_names.size();
+      const auto check_list = [&](const char* name, std::size_t entries) {
+        if (entries != fields) {
+          throw std::runtime_error(path + ": the header's " + name + " has " + std::to_string(entries) +
+                                   " entries for " + std::to_string(fields) + " FIELDS");
+        }
+      };
+      check_list("SIZE", declared.field_bytes.size());
+      check_list("TYPE", field_types.size());
+      if (!declared.field_counts.empty()) check_list("COUNT", declared.field_counts.size());
+      for (const char* axis : {"x", "y", "z"}) {
+        if (std::find(field_names.begin(), field_names.end(), axis) == field_names.end()) {
+          throw std::runtime_error(path + ": the FIELDS lack x, y or z");
+        }
+      }
+      if (!has_point_count) throw std::runtime_error(path + ": the header has neither WIDTH nor POINTS");
       std::string kind;
       words >> kind;
+      if (kind != "ascii" && kind != "binary" && kind != "binary_compressed") {
+        throw std::runtime_error(where + "DATA must be ascii, binary or binary_compressed");
+      }
       const auto body_start = static_cast<std::uint64_t>(in.tellg());
       const std::uint64_t file_bytes = std::filesystem::file_size(path);
       CheckDeclaredSizeFits(declared, kind, file_bytes > body_start ? file_bytes - body_start : 0, path);
@@ -179,8 +213,16 @@ PointCloud ReadPcd(const std::string& path) {
   CheckHeader(path);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 stored;
-  // PCL reports what it found wrong on stderr and only returns a code; the message here names the file.
-  if (reader.read(path, stored) < 0) {
+  // PCL reports most of what it finds wrong on stderr and returns a code, but some malformed headers make it throw
+  // what it is not documented to (std::out_of_range from a field list shorter than a COUNT line, found by
+  // fuzz_pcd_reader): both become this reader's one error, naming the file.
+  int read = -1;
+  try {
+    read = reader.read(path, stored);
+  } catch (const std::exception& error) {
+    throw std::runtime_error(path + ": not a PCD file PCL can read (" + error.what() + ")");
+  }
+  if (read < 0) {
     throw std::runtime_error(path + ": not a PCD file PCL can read (bad header, or fewer points than it declares)");
   }
   const pcl::PCLPointField* x = Find(stored, "x");

@@ -99,7 +99,15 @@ TEST(Pcd, BrokenFilesNameTheFile) {
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("lack x, y or z"), std::string::npos);
   path = TempFile("size.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   error = ErrorOf([&] { ReadPcd(path.string()); });
-  EXPECT_NE(error.find(path.string() + ": not a PCD file PCL can read"), std::string::npos) << error;
+  EXPECT_NE(error.find(path.string() + ": the header's SIZE has 2 entries for 3 FIELDS"), std::string::npos) << error;
+  path =
+      TempFile("type.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("TYPE 'Q' is not I, U or F"), std::string::npos);
+  path = TempFile("count.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nDATA ascii\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("neither WIDTH nor POINTS"), std::string::npos);
+  path = TempFile("kind.pcd", "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binarx\n1 2 3\n");
+  EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("DATA must be ascii, binary or binary_compressed"),
+            std::string::npos);
   path = TempFile("ascii.pcd",
                   "VERSION .5\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n4 x 6\n");
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("line 9: 'x' is not a number"), std::string::npos)
@@ -113,6 +121,13 @@ TEST(Pcd, BrokenFilesNameTheFile) {
   EXPECT_NE(ErrorOf([&] { ReadPcd(path.string()); }).find("the header ends without a DATA line"), std::string::npos);
   fs::remove(path);
   EXPECT_NE(ErrorOf([&] { ReadPcd("no/such/file.pcd"); }).find("no/such/file.pcd: cannot open"), std::string::npos);
+  // Headers on which PCL threw std::out_of_range or read out of its buffers (found by fuzz_pcd_reader): this reader's
+  // own error, naming the file.
+  for (const std::string fuzzed : {"tests/fuzz/regressions/fuzz_pcd_reader/pcl_header_out_of_range",
+                                   "tests/fuzz/regressions/fuzz_pcd_reader/pcl_fields_without_sizes",
+                                   "tests/fuzz/regressions/fuzz_pcd_reader/pcl_unknown_data_kind"}) {
+    EXPECT_EQ(ErrorOf([&] { ReadPcd(fuzzed); }).rfind(fuzzed + ": ", 0), 0u) << fuzzed;
+  }
 }
 
 // PCL sizes its buffer from the header: these few bytes would ask it for exabytes, or wrap width × height to 1.
