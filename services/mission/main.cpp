@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
        "VANTAGE_THERMAL_MODEL"},
       {"max-points-per-chunk", "1048576", "upload limit: points in one chunk", ""},
       {"max-chunks-per-scan", "4096", "upload limit: chunks in one scan", ""},
-      {"max-points-per-scan", "33554432", "upload limit: points in one scan", ""},
+      {"max-points-per-scan", std::to_string(kMaxScanPoints),
+       "upload limit: points in one scan (at most kMaxScanPoints, what registration and nbv take)", ""},
       {"max-long-poll-s", "10", "longest a NextTask call waits for a task", ""},
       {"registration-deadline-s", "120", "deadline of one RegisterScan call", ""},
       {"planner-deadline-s", "120", "deadline of one PlanNextView call", ""},
@@ -82,6 +83,10 @@ int main(int argc, char** argv) {
     gateway_settings.limits.max_points_per_chunk = static_cast<std::uint32_t>(flags.GetInt("max-points-per-chunk"));
     gateway_settings.limits.max_chunks_per_scan = static_cast<std::uint32_t>(flags.GetInt("max-chunks-per-scan"));
     gateway_settings.limits.max_points_per_scan = static_cast<std::uint64_t>(flags.GetInt("max-points-per-scan"));
+    if (flags.GetInt("max-points-per-scan") <= 0 || gateway_settings.limits.max_points_per_scan > kMaxScanPoints) {
+      spdlog::critical("event=config_error reason=\"--max-points-per-scan must be from 1 to {}\"", kMaxScanPoints);
+      return 2;
+    }
     gateway_settings.max_long_poll =
         std::chrono::milliseconds(static_cast<long>(flags.GetDouble("max-long-poll-s") * 1000));
     // Who is calling: the start-up tokens, then the database's (tokens made through the admin API). A plain token is
